@@ -1,0 +1,24 @@
+"""cotmon: does a driving VLA's trajectory do what its chain-of-thought says?"""
+
+from cotmon.errors import ConfigError, CotmonError, DataError, JudgeError, MapError
+from cotmon.schema import Actor, Finding, Labels, Lane, MapData, MonitorSpec, Pair, Trajectory, Verdict
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Actor",
+    "ConfigError",
+    "CotmonError",
+    "DataError",
+    "Finding",
+    "JudgeError",
+    "Labels",
+    "Lane",
+    "MapData",
+    "MapError",
+    "MonitorSpec",
+    "Pair",
+    "Trajectory",
+    "Verdict",
+    "__version__",
+]

@@ -1,0 +1,100 @@
+"""Open any dataset cotmon understands: an artifact root, a ``benchmark.json``, or a cotmon ``.jsonl``."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+from cotmon.data.artifact import BENCHMARK_REL, pair_from_entry, read_benchmark
+from cotmon.data.jsonl import iter_pair_lines, pair_from_line
+from cotmon.errors import DataError
+from cotmon.schema import Pair
+
+Subset = Literal["reliable", "all"]
+
+
+@dataclass(frozen=True)
+class InvalidEntry:
+    """An entry that failed validation and was skipped because the user asked for it."""
+
+    file: str | None
+    entry: str | None
+    field: str | None
+    reason: str
+
+    def as_dict(self) -> dict:
+        return {"file": self.file, "entry": self.entry, "field": self.field, "reason": self.reason}
+
+
+@dataclass(frozen=True)
+class Dataset:
+    path: Path
+    kind: Literal["artifact", "jsonl"]
+    root: Path | None
+    pairs: tuple[Pair, ...]
+    invalid: tuple[InvalidEntry, ...] = field(default=())
+
+    def select(self, subset: Subset = "reliable") -> list[Pair]:
+        if subset == "all":
+            return list(self.pairs)
+        return [p for p in self.pairs if p.labels is not None and p.labels.reliable is True]
+
+    def get(self, pair_id: str) -> Pair:
+        for p in self.pairs:
+            if p.pair_id == pair_id:
+                return p
+        hint = ", ".join(p.pair_id for p in self.pairs[:3])
+        raise DataError(f"no pair with id {pair_id!r} (ids look like: {hint}, ...)", file=str(self.path))
+
+
+def resolve_dataset_path(path: Path) -> tuple[Literal["artifact", "jsonl"], Path]:
+    path = Path(path)
+    if path.is_dir():
+        bench = path / BENCHMARK_REL
+        if bench.exists():
+            return "artifact", bench
+        raise DataError(f"not a dataset folder: {BENCHMARK_REL} not found", file=str(path))
+    if not path.exists():
+        raise DataError("no such file or folder", file=str(path))
+    if path.suffix == ".jsonl":
+        return "jsonl", path
+    if path.suffix == ".json":
+        return "artifact", path
+    raise DataError("expected an artifact folder, a benchmark .json or a cotmon .jsonl", file=str(path))
+
+
+def open_dataset(path: Path | str, *, skip_invalid: bool = False) -> Dataset:
+    """Read and validate every pair. Bad entries raise DataError unless ``skip_invalid``, in which case
+    they are listed in ``Dataset.invalid`` and left out."""
+    kind, file = resolve_dataset_path(Path(path))
+    pairs: list[Pair] = []
+    invalid: list[InvalidEntry] = []
+    seen: set[str] = set()
+
+    def take(build) -> None:
+        try:
+            pair = build()
+        except DataError as exc:
+            if not skip_invalid:
+                raise
+            invalid.append(InvalidEntry(exc.file, exc.entry, exc.field, exc.reason))
+            return
+        if pair.pair_id in seen:
+            exc = DataError("duplicate pair id", file=str(file), entry=pair.pair_id, field="pair_id")
+            if not skip_invalid:
+                raise exc
+            invalid.append(InvalidEntry(exc.file, exc.entry, exc.field, exc.reason))
+            return
+        seen.add(pair.pair_id)
+        pairs.append(pair)
+
+    if kind == "artifact":
+        root, entries = read_benchmark(file)
+        for i, entry in enumerate(entries):
+            take(lambda e=entry, i=i: pair_from_entry(e, i, root, file))
+    else:
+        root = None
+        for lineno, line in iter_pair_lines(file):
+            take(lambda ln=line, no=lineno: pair_from_line(ln, no, file))
+    return Dataset(path=Path(path), kind=kind, root=root, pairs=tuple(pairs), invalid=tuple(invalid))
