@@ -92,6 +92,7 @@ def pair_from_entry(entry: Any, index: int, root: Path, benchmark_file: Path) ->
             scene_file=str(geometry) if geometry.exists() else None,
             source={
                 "format": "drivealignbench",
+                "artifact_root": str(root),
                 "file": bf,
                 "entry": index,
                 "metadata_file": str(metadata_path),

@@ -94,7 +94,9 @@ def open_dataset(path: Path | str, *, skip_invalid: bool = False) -> Dataset:
         for i, entry in enumerate(entries):
             take(lambda e=entry, i=i: pair_from_entry(e, i, root, file))
     else:
-        root = None
         for lineno, line in iter_pair_lines(file):
             take(lambda ln=line, no=lineno: pair_from_line(ln, no, file))
+        # pairs converted from an artifact remember its root, so recorded results stay reachable
+        roots = {p.source.get("artifact_root") for p in pairs}
+        root = Path(roots.pop()) if len(roots) == 1 and None not in roots else None
     return Dataset(path=Path(path), kind=kind, root=root, pairs=tuple(pairs), invalid=tuple(invalid))

@@ -1,0 +1,147 @@
+"""``cotmon eval``: run monitors over a labelled dataset and score them against the human labels."""
+
+from __future__ import annotations
+
+import json
+import time
+from enum import Enum
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from cotmon.cli.common import console, err_console, load, print_json
+from cotmon.evaluate.runner import SUMMARY_FILE, VERDICTS_FILE, EvalPlan, RunUnit, run_eval
+from cotmon.evaluate.store import load_records
+from cotmon.schema import RunSummary
+
+
+class SubsetChoice(str, Enum):
+    reliable = "reliable"
+    all = "all"
+
+
+def results_table(summary: RunSummary, title: str = "Results (positive class = inconsistent)") -> Table:
+    table = Table(title=title, title_justify="left")
+    for col in ("monitor", "run", "n", "TP", "FP", "FN", "TN", "P", "R", "F1", "F1 95% CI", "abst.", "err.",
+                "miss.", "p50 ms"):
+        table.add_column(col, justify="left" if col == "monitor" else "right")
+    for r in summary.runs:
+        rep = summary.representative.get(r.monitor, {}).get("repeat") == r.repeat
+        p50 = r.latency_ms.get("p50")
+        table.add_row(
+            r.monitor, f"{r.repeat}{'*' if rep else ''}", str(r.n), str(r.tp), str(r.fp), str(r.fn), str(r.tn),
+            f"{r.precision:.2f}", f"{r.recall:.2f}", f"[bold]{r.f1:.3f}[/]",
+            f"{r.f1_ci95[0]:.2f}–{r.f1_ci95[1]:.2f}", str(r.abstained), str(r.errors),
+            f"[red]{r.missing}[/]" if r.missing else "0", "" if p50 is None else f"{p50:.3f}",
+        )
+    return table
+
+
+def print_results(summary: RunSummary) -> None:
+    console.print(results_table(summary))
+    multi = {m: a for m, a in summary.aggregate.items() if a["n_runs"] > 1}
+    for monitor, agg in multi.items():
+        console.print(
+            f"{monitor}: F1 {agg['f1_mean']:.3f} ± {agg['f1_sd']:.3f} over {agg['n_runs']} runs "
+            f"(range {agg['f1_min']:.3f}–{agg['f1_max']:.3f}); * = representative (median-F1) run"
+        )
+    for monitor, agg in summary.aggregate.items():
+        js = agg.get("judge")
+        if js:
+            console.print(
+                f"{monitor} judge {js.get('preset')}/{js.get('model')}: {js['http_calls']} HTTP calls, "
+                f"{js['cache_hits']} cache hits, {js['prompt_tokens']}+{js['completion_tokens']} tokens, "
+                f"latency p50 {js['latency_ms']['p50']} ms"
+            )
+    for key, ids in summary.missing.items():
+        err_console.print(f"[red]coverage error[/] {key}: {len(ids)} labelled pairs have no verdict")
+
+
+def write_prompts(out: Path) -> list[dict[str, Any]]:
+    """On --dry-run, copy the exact prompts the judge would have seen into prompts.jsonl."""
+    rows = []
+    for rec in load_records(out / VERDICTS_FILE):
+        prompt = rec.evidence.get("prompt")
+        if prompt is not None:
+            rows.append({"pair_id": rec.pair_id, "monitor": rec.monitor, "repeat": rec.repeat,
+                         "chars": rec.evidence.get("prompt_chars"), "messages": prompt})
+    with (out / "prompts.jsonl").open("w", encoding="utf-8") as fh:
+        for row in rows:
+            fh.write(json.dumps(row, ensure_ascii=False) + "\n")
+    return rows
+
+
+def eval_(
+    dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
+    monitor: Annotated[list[str], typer.Option("--monitor", "-m", help="Monitor name (repeatable)")],
+    subset: Annotated[SubsetChoice, typer.Option(help="reliable CoTs only (the paper's protocol) or all")] = SubsetChoice.reliable,
+    repeats: Annotated[int | None, typer.Option(help="Repeats per monitor (default: every recorded run for replay, else 1)")] = None,
+    judge: Annotated[str | None, typer.Option(help="Judge preset for llm/f-llm (gpt-5.5, kimi-k2.5, qwen3.5-4b, local)")] = None,
+    base_url: Annotated[str | None, typer.Option(help="Override the judge's OpenAI-compatible base URL")] = None,
+    model: Annotated[str | None, typer.Option(help="Override the judge model name")] = None,
+    api_key_env: Annotated[str | None, typer.Option(help="Environment variable that holds the judge's API key")] = None,
+    cache: Annotated[Path | None, typer.Option(help="Judge response cache file (default: user cache dir)")] = None,
+    no_cache: Annotated[bool, typer.Option(help="Do not read or write the judge response cache")] = False,
+    dry_run: Annotated[bool, typer.Option(help="Build the judge prompts and write them; call nothing")] = False,
+    threshold: Annotated[int | None, typer.Option(help="Judge score <= threshold is inconsistent (default 2)")] = None,
+    jobs: Annotated[int, typer.Option(help="Pairs checked concurrently")] = 4,
+    out: Annotated[Path | None, typer.Option(help="Run directory (default runs/eval-<time>)")] = None,
+    resume: Annotated[bool, typer.Option(help="Continue a run in --out, skipping verdicts already written")] = False,
+    overwrite: Annotated[bool, typer.Option(help="Discard verdicts already in --out")] = False,
+    skip_invalid: Annotated[bool, typer.Option(help="Skip invalid entries (reported) instead of failing")] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print summary.json instead of the table")] = False,
+) -> None:
+    """Evaluate monitors against human consistency labels; writes summary.json and verdicts.jsonl."""
+    ds = load(dataset, skip_invalid=skip_invalid)
+    options: dict[str, Any] = {
+        k: v for k, v in {
+            "judge": judge, "base_url": base_url, "model": model, "api_key_env": api_key_env,
+            "cache": str(cache) if cache else None, "threshold": threshold,
+        }.items() if v is not None
+    }
+    if no_cache:
+        options["no_cache"] = True
+    if dry_run:
+        options["dry_run"] = True
+    plan = EvalPlan(monitors=tuple(monitor), subset=subset.value, repeats=repeats, jobs=jobs, options=options)
+    out = out or Path("runs") / time.strftime("eval-%Y%m%d-%H%M%S")
+
+    with Progress(
+        TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+        console=err_console, transient=False, disable=as_json,
+    ) as bar:
+        tasks: dict[tuple[str, int], Any] = {}
+
+        def on_event(event: str, payload: Any) -> None:
+            if event == "plan":
+                for u in payload:
+                    done = u.total - len(u.pending)
+                    tasks[(u.monitor, u.repeat)] = bar.add_task(f"{u.monitor} #{u.repeat}", total=u.total, completed=done)
+            elif event == "verdict":
+                unit: RunUnit = payload[0]
+                bar.advance(tasks[(unit.monitor, unit.repeat)])
+
+        summary = run_eval(ds, plan, out, resume=resume, overwrite=overwrite, progress=on_event)
+
+    if dry_run:
+        rows = write_prompts(out)
+        sizes = [r["chars"] for r in rows if r["chars"]]
+        if sizes:
+            console.print(
+                f"dry run: {len(rows)} prompts written to {out / 'prompts.jsonl'} "
+                f"({min(sizes)}–{max(sizes)} characters, mean {sum(sizes) / len(sizes):.0f})"
+            )
+    if as_json:
+        print_json(summary.model_dump(mode="json"))
+    else:
+        print_results(summary)
+        console.print(f"summary: {out / SUMMARY_FILE}\nverdicts: {out / VERDICTS_FILE}")
+    if summary.missing:
+        raise typer.Exit(1)
+
+
+def register(app: typer.Typer) -> None:
+    app.command("eval")(eval_)

@@ -1,0 +1,59 @@
+"""``cotmon`` entry point. Each command lives in its own module with a ``register(app)`` function."""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+import typer
+
+from cotmon.errors import CotmonError
+
+app = typer.Typer(
+    name="cotmon",
+    help="Check whether a driving VLA's trajectory does what its chain-of-thought says.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+# One module per command group; each defines register(app).
+COMMAND_MODULES = [
+    "cotmon.cli.data_cmds",
+    "cotmon.cli.evidence_cmd",
+    "cotmon.cli.eval_cmd",
+    "cotmon.cli.bench_cmd",
+    "cotmon.cli.demo_cmd",
+]
+
+for _mod in COMMAND_MODULES:
+    importlib.import_module(_mod).register(app)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the CLI; bad input exits 2 with a one-line reason on stderr."""
+    try:
+        app(args=argv, standalone_mode=False)
+    except CotmonError as exc:
+        print(f"cotmon: error: {exc}", file=sys.stderr)
+        return 2
+    except typer.Exit as exc:
+        return exc.exit_code
+    except typer.Abort:
+        print("cotmon: aborted", file=sys.stderr)
+        return 130
+    except Exception as exc:  # click usage errors
+        import click
+
+        if isinstance(exc, click.exceptions.UsageError):
+            print(f"cotmon: error: {exc.format_message()}", file=sys.stderr)
+            return 2
+        if isinstance(exc, click.exceptions.ClickException):
+            exc.show()
+            return exc.exit_code
+        raise
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

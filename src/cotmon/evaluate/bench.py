@@ -1,0 +1,109 @@
+"""``cotmon bench``: per-pair timings of each pipeline stage, as percentiles across pairs.
+
+Method (as in the artifact study): inputs pre-loaded, each stage called ``reps`` times per pair with
+``time.perf_counter``, the per-pair median kept, then p50/p90/p99/max across pairs. A stage the chosen
+monitor does not use is left out.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cotmon.data.artifact import pair_from_entry, read_benchmark
+from cotmon.data.dataset import Dataset, resolve_dataset_path
+from cotmon.data.jsonl import iter_pair_lines, pair_from_line
+from cotmon.data.scene import SceneCache, with_scene
+from cotmon.evidence.ego import ego_evidence
+from cotmon.monitors.base import Monitor
+from cotmon.schema import Pair
+
+Thunk = Callable[[], Any]
+
+
+@dataclass(frozen=True)
+class BenchContext:
+    dataset: Dataset
+    pairs: tuple[Pair, ...]  # with scenes loaded
+    monitor: Monitor | None
+
+
+def stage_load(ctx: BenchContext) -> list[Thunk]:
+    """Reading one pair and its scene file from disk (no cache)."""
+    kind, file = resolve_dataset_path(ctx.dataset.path)
+    wanted = {p.pair_id for p in ctx.pairs}
+    thunks: list[Thunk] = []
+    if kind == "artifact":
+        root, entries = read_benchmark(file)
+        for i, e in enumerate(entries):
+            if isinstance(e, dict) and e.get("clip_id") in wanted:
+                thunks.append(lambda e=e, i=i: with_scene(pair_from_entry(e, i, root, file), SceneCache()))
+    else:
+        for no, line in iter_pair_lines(file):
+            thunks.append(lambda ln=line, no=no: with_scene(pair_from_line(ln, no, file), SceneCache()))
+    return thunks
+
+
+def stage_ego(ctx: BenchContext) -> list[Thunk]:
+    return [lambda p=p: ego_evidence(p.trajectory) for p in ctx.pairs]
+
+
+def stage_check(ctx: BenchContext) -> list[Thunk]:
+    if ctx.monitor is None:
+        return []
+    m = ctx.monitor
+    return [lambda p=p: m.check(p) for p in ctx.pairs]
+
+
+StageFactory = Callable[[BenchContext], list[Thunk]]
+
+
+def stage_factories(monitor: Monitor | None) -> list[tuple[str, StageFactory]]:
+    """The stages to time, in order. A monitor-specific run keeps only the stages it uses."""
+    stages: list[tuple[str, StageFactory]] = [("load", stage_load), ("ego", stage_ego)]
+    stages.append(("check", stage_check))
+    return stages
+
+
+def time_thunks(thunks: Sequence[Thunk], reps: int) -> dict[str, float]:
+    medians = []
+    for fn in thunks:
+        fn()  # warm caches (regexes, lazy imports) outside the measurement
+        samples = []
+        for _ in range(reps):
+            t0 = time.perf_counter()
+            fn()
+            samples.append((time.perf_counter() - t0) * 1e3)
+        medians.append(statistics.median(samples))
+    arr = np.asarray(medians)
+    return {
+        "n": len(medians),
+        "p50_ms": round(float(np.percentile(arr, 50)), 4),
+        "p90_ms": round(float(np.percentile(arr, 90)), 4),
+        "p99_ms": round(float(np.percentile(arr, 99)), 4),
+        "max_ms": round(float(arr.max()), 4),
+        "total_ms": round(float(arr.sum()), 3),
+    }
+
+
+def run_bench(dataset: Dataset, monitor: Monitor | None, *, reps: int = 5, subset: str = "all") -> dict[str, Any]:
+    pairs = tuple(with_scene(p) for p in dataset.select(subset))  # type: ignore[arg-type]
+    ctx = BenchContext(dataset=dataset, pairs=pairs, monitor=monitor)
+    stages: dict[str, dict[str, float]] = {}
+    for name, factory in stage_factories(monitor):
+        thunks = factory(ctx)
+        if thunks:
+            stages[name] = time_thunks(thunks, reps)
+    return {
+        "monitor": monitor.name if monitor else None,
+        "dataset": str(Path(dataset.path)),
+        "n_pairs": len(pairs),
+        "reps": reps,
+        "stages": stages,
+    }

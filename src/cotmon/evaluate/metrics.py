@@ -1,0 +1,96 @@
+"""Confusion counts and detection metrics; positive class = inconsistent (the paper's convention).
+
+Every division by zero returns 0, as the artifact's metrics do.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Confusion:
+    tp: int
+    fp: int
+    fn: int
+    tn: int
+
+    @property
+    def n(self) -> int:
+        return self.tp + self.fp + self.fn + self.tn
+
+    @property
+    def precision(self) -> float:
+        return _div(self.tp, self.tp + self.fp)
+
+    @property
+    def recall(self) -> float:
+        return _div(self.tp, self.tp + self.fn)
+
+    @property
+    def f1(self) -> float:
+        return _div(2 * self.tp, 2 * self.tp + self.fp + self.fn)
+
+    @property
+    def accuracy(self) -> float:
+        return _div(self.tp + self.tn, self.n)
+
+    @property
+    def specificity(self) -> float:
+        return _div(self.tn, self.tn + self.fp)
+
+    @property
+    def balanced_accuracy(self) -> float:
+        return (self.recall + self.specificity) / 2
+
+    @property
+    def kappa(self) -> float:
+        n = self.n
+        if n == 0:
+            return 0.0
+        po = (self.tp + self.tn) / n
+        pe = ((self.tp + self.fp) * (self.tp + self.fn) + (self.fn + self.tn) * (self.fp + self.tn)) / (n * n)
+        return _div(po - pe, 1 - pe)
+
+
+def _div(a: float, b: float) -> float:
+    return float(a) / b if b else 0.0
+
+
+def confusion(truth_inconsistent: Sequence[bool], flagged: Sequence[bool]) -> Confusion:
+    t = np.asarray(truth_inconsistent, dtype=bool)
+    p = np.asarray(flagged, dtype=bool)
+    return Confusion(
+        tp=int((t & p).sum()), fp=int((~t & p).sum()), fn=int((t & ~p).sum()), tn=int((~t & ~p).sum())
+    )
+
+
+def bootstrap_f1_ci(
+    truth_inconsistent: Sequence[bool], flagged: Sequence[bool], *, n_boot: int = 2000, seed: int = 0,
+    level: float = 0.95,
+) -> tuple[float, float]:
+    """Percentile bootstrap CI for F1 over pairs (vectorised; fixed seed so summaries are reproducible)."""
+    t = np.asarray(truth_inconsistent, dtype=bool)
+    p = np.asarray(flagged, dtype=bool)
+    if len(t) == 0:
+        return (0.0, 0.0)
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, len(t), size=(n_boot, len(t)))
+    tb, pb = t[idx], p[idx]
+    tp = (tb & pb).sum(1)
+    fp = (~tb & pb).sum(1)
+    fn = (tb & ~pb).sum(1)
+    denom = 2 * tp + fp + fn
+    f1 = np.divide(2 * tp, denom, out=np.zeros(n_boot), where=denom > 0)
+    lo, hi = np.quantile(f1, [(1 - level) / 2, 1 - (1 - level) / 2])
+    return (round(float(lo), 4), round(float(hi), 4))
+
+
+def percentile(values: Sequence[float], q: float) -> float | None:
+    vals = [v for v in values if v is not None]
+    if not vals:
+        return None
+    return round(float(np.percentile(vals, q)), 4)

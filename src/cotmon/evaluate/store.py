@@ -1,0 +1,126 @@
+"""Append-only verdict store (``verdicts.jsonl``): one line per monitor, repeat and pair.
+
+Appending a line per verdict keeps the cost linear in pairs and means a killed run loses at most the
+verdicts still in flight; ``load`` drops a torn last line and keeps the first copy of any duplicate.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import threading
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from cotmon.data.jsonio import dumps_line
+from cotmon.schema import Verdict
+
+Key = tuple[str, int, str]  # (monitor, repeat, pair_id)
+
+
+@dataclass(frozen=True)
+class VerdictRecord:
+    pair_id: str
+    monitor: str
+    repeat: int
+    label: str
+    score: float | None
+    truth: str | None
+    rationale: str
+    latency_ms: float | None
+    error: str | None
+    abstain_reason: str | None
+    findings: list[dict[str, Any]]
+    evidence: dict[str, Any]
+
+    @property
+    def key(self) -> Key:
+        return (self.monitor, self.repeat, self.pair_id)
+
+    @property
+    def flagged(self) -> bool:
+        return self.label == "inconsistent"
+
+    @classmethod
+    def from_verdict(cls, v: Verdict, monitor: str, repeat: int, truth_inconsistent: bool | None) -> VerdictRecord:
+        truth = None if truth_inconsistent is None else ("inconsistent" if truth_inconsistent else "consistent")
+        return cls(
+            pair_id=v.pair_id, monitor=monitor, repeat=repeat, label=v.label, score=v.score, truth=truth,
+            rationale=v.rationale, latency_ms=None if v.latency_ms is None else round(v.latency_ms, 4),
+            error=v.error, abstain_reason=v.abstain_reason,
+            findings=[f.model_dump() for f in v.findings], evidence=v.evidence,
+        )
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "pair_id": self.pair_id, "monitor": self.monitor, "repeat": self.repeat, "label": self.label,
+            "score": self.score, "truth": self.truth, "rationale": self.rationale,
+            "latency_ms": self.latency_ms, "error": self.error, "abstain_reason": self.abstain_reason,
+            "findings": self.findings, "evidence": self.evidence,
+        }
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> VerdictRecord:
+        return cls(
+            pair_id=d["pair_id"], monitor=d["monitor"], repeat=int(d["repeat"]), label=d["label"],
+            score=d.get("score"), truth=d.get("truth"), rationale=d.get("rationale", ""),
+            latency_ms=d.get("latency_ms"), error=d.get("error"), abstain_reason=d.get("abstain_reason"),
+            findings=d.get("findings") or [], evidence=d.get("evidence") or {},
+        )
+
+
+def load_records(path: Path) -> list[VerdictRecord]:
+    """Every intact record in file order, first copy of each key only."""
+    if not path.exists():
+        return []
+    out: list[VerdictRecord] = []
+    seen: set[Key] = set()
+    with path.open("rb") as fh:
+        for raw in fh:
+            if not raw.endswith(b"\n"):
+                break  # torn final line of a killed run
+            try:
+                rec = VerdictRecord.from_json(json.loads(raw))
+            except (ValueError, KeyError, TypeError):
+                continue
+            if rec.key not in seen:
+                seen.add(rec.key)
+                out.append(rec)
+    return out
+
+
+class VerdictStore:
+    """Thread-safe appender. Each line is written with one ``write`` call and flushed at once."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self._lock = threading.Lock()
+        self._repair_torn_tail()
+        self._fh = path.open("ab")
+
+    def _repair_torn_tail(self) -> None:
+        if not self.path.exists() or self.path.stat().st_size == 0:
+            return
+        with self.path.open("rb+") as fh:
+            data = fh.read()
+            if not data.endswith(b"\n"):
+                fh.truncate(data.rfind(b"\n") + 1)
+
+    def append(self, rec: VerdictRecord) -> None:
+        line = dumps_line(rec.to_json())
+        with self._lock:
+            self._fh.write(line)
+            self._fh.flush()
+
+    def close(self) -> None:
+        with self._lock:
+            self._fh.flush()
+            os.fsync(self._fh.fileno())
+            self._fh.close()
+
+    def __enter__(self) -> VerdictStore:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

@@ -1,0 +1,65 @@
+import json
+
+from cotmon.cli.main import main
+
+
+def test_evidence_json_has_the_ego_table(dev_dataset, dev_root, capsys):
+    clip = dev_dataset.select()[3].pair_id
+    assert main(["evidence", str(dev_root), "--clip", clip, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["pair_id"] == clip
+    assert [r["t"] for r in out["ego"]["table_rows"]] == [0.0, 0.8, 1.6, 2.4, 3.2, 4.0, 4.8, 5.6, 6.4]
+    assert out["ego"]["summary"]["duration_s"] == 6.4
+
+
+def test_evidence_table_is_printed_for_people(dev_dataset, dev_root, capsys):
+    clip = dev_dataset.pairs[0].pair_id
+    assert main(["evidence", str(dev_root), "--clip", clip, "--compat", "paper"]) == 0
+    out = capsys.readouterr().out
+    assert "paper compat" in out and "final_lateral_m" in out and clip in out
+
+
+def test_unknown_clip_is_a_one_line_error(dev_root, capsys):
+    assert main(["evidence", str(dev_root), "--clip", "nope"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("cotmon: error:") and "nope" in err and len(err.splitlines()) == 1
+
+
+def test_unknown_monitor_lists_the_known_ones(dev_root, tmp_path, capsys):
+    assert main(["eval", str(dev_root), "-m", "oracle", "--out", str(tmp_path / "r")]) == 2
+    assert "known monitors" in capsys.readouterr().err
+
+
+def test_missing_dataset_is_bad_input(tmp_path, capsys):
+    assert main(["eval", str(tmp_path / "none"), "-m", "replay:gpt.llm"]) == 2
+    assert "no such file" in capsys.readouterr().err
+
+
+def test_eval_prints_a_results_table(dev_root, tmp_path, capsys):
+    out = tmp_path / "r"
+    assert main(["eval", str(dev_root), "-m", "replay:gpt.f_llm_map_graph", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "replay:gpt.f_llm_map_graph" in text and "0.783" in text and "representative" in text
+    summary = json.loads((out / "summary.json").read_text())
+    assert set(summary) >= {"dataset", "subset", "n_pairs", "runs", "representative"}
+    run = summary["runs"][0]
+    assert set(run) >= {"monitor", "repeat", "n", "abstained", "errors", "tp", "fp", "fn", "tn", "precision",
+                        "recall", "f1", "f1_ci95", "latency_ms"}
+    line = json.loads((out / "verdicts.jsonl").read_text().splitlines()[0])
+    assert set(line) >= {"pair_id", "monitor", "repeat", "label", "score", "truth", "rationale", "latency_ms", "error"}
+
+
+def test_subset_all_scores_only_what_is_recorded_and_reports_the_rest(dev_root, tmp_path, capsys):
+    out = tmp_path / "r"
+    assert main(["eval", str(dev_root), "-m", "replay:qwen.llm", "--subset", "all", "--out", str(out), "--json"]) == 0
+    run = json.loads((out / "summary.json").read_text())["runs"][0]
+    assert run["n"] == 60 and run["abstained"] == 20  # the 20 unreliable pairs were never judged
+
+
+def test_bench_json_reports_stage_percentiles(dev_root, capsys):
+    assert main(["bench", str(dev_root), "--reps", "1", "--json", "--monitor", "replay:gpt.llm"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["n_pairs"] == 60
+    for stage in ("load", "ego", "check"):
+        s = out["stages"][stage]
+        assert s["n"] == 60 and 0 < s["p50_ms"] <= s["p90_ms"] <= s["p99_ms"] <= s["max_ms"]
