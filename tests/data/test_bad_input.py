@@ -89,7 +89,7 @@ def test_fewer_than_three_poses(dev_root, tmp_path):
 
 
 def test_missing_field_in_benchmark_entry(dev_root, tmp_path):
-    root, entries = make_copy(dev_root, tmp_path)
+    root, _ = make_copy(dev_root, tmp_path)
     edit_entry(root, 3, lambda e: e.pop("source_scene_file"))
     expect_error(root, file_endswith="benchmark.json", entry_has="#3", field="source_scene_file",
                  reason_has="missing")
@@ -153,8 +153,8 @@ def test_cli_exits_2_with_a_one_line_reason(dev_root, tmp_path, capsys):
 
 
 def test_jsonl_errors_name_line_and_field(tmp_path):
-    from cotmon.demo import demo_pairs
     from cotmon.data import write_pairs
+    from cotmon.demo import demo_pairs
 
     path = tmp_path / "pairs.jsonl"
     write_pairs(demo_pairs()[:3], path)

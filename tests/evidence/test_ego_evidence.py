@@ -1,4 +1,5 @@
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -25,7 +26,7 @@ def test_paper_compat_equals_every_recorded_ego_table(dev_root, dev_dataset):
 
 def test_rig_frame_ends_at_the_recorded_rig_point(dev_root, dev_dataset):
     for p in dev_dataset.pairs:
-        meta = json.loads(open(p.source["metadata_file"]).read())
+        meta = json.loads(Path(p.source["metadata_file"]).read_text())
         last = meta["trajectory_xy_rig_frame"][-1]
         ev = ego_evidence(p.trajectory)
         assert abs(ev.xy_m[-1, 0] - last["rx"]) < 0.01 and abs(ev.xy_m[-1, 1] - last["ry"]) < 0.01

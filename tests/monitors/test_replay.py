@@ -55,9 +55,9 @@ def test_unrecorded_pair_abstains_with_a_reason(dev_root, dev_dataset):
 
 
 def test_bad_names_fail_with_what_is_known(dev_root):
-    with pytest.raises(UnknownMonitorError, match="known monitors: .*replay:<stem>"):
+    with pytest.raises(UnknownMonitorError, match=r"known monitors: .*replay:<stem>"):
         create_monitor("gpt-judge")
-    with pytest.raises(ConfigError, match="recorded: gpt.f_llm_map_graph"):
+    with pytest.raises(ConfigError, match=r"recorded: gpt\.f_llm_map_graph"):
         create_monitor("replay:nope", MonitorContext(dataset_root=dev_root))
     with pytest.raises(ConfigError, match="not repeat 2"):
         create_monitor("replay:qwen.llm", MonitorContext(repeat=2, dataset_root=dev_root))

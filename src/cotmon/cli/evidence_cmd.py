@@ -10,8 +10,10 @@ import typer
 from rich.table import Table
 
 from cotmon.cli.common import console, load, print_json
+from cotmon.data import with_scene
 from cotmon.errors import ConfigError
 from cotmon.evidence.ego import ego_evidence
+from cotmon.evidence.lane import lane_evidence
 from cotmon.schema import Pair
 
 
@@ -19,6 +21,11 @@ class Frame(str, Enum):
     ego = "ego"
     lane = "lane"
     both = "both"
+
+
+class LanePresetName(str, Enum):
+    default = "default"
+    paper = "paper"
 
 
 class CompatMode(str, Enum):
@@ -51,6 +58,24 @@ def render_summary(title: str, summary: dict[str, Any]) -> Table:
 
 
 EGO_COLUMNS = ["t", "x", "y", "speed", "lat_vel", "accel", "heading_deg"]
+LANE_COLUMNS = ["t", "s_lane", "offset_m", "delta_offset_m", "speed", "lat_vel", "accel", "heading_deg"]
+
+
+def lane_section(pair: Pair, preset: str) -> dict[str, Any]:
+    """Lane-relative evidence (owned by the maps issue); ``available`` false says why there is none."""
+    return lane_evidence(with_scene(pair), preset).as_dict()  # type: ignore[arg-type]
+
+
+def print_lane(lane: dict[str, Any]) -> None:
+    if not lane["available"]:
+        console.print(f"[yellow]no lane reference[/]: {lane['reason']}")
+        return
+    q = lane["quality"]
+    verdict = "[green]trustworthy[/]" if lane["trustworthy"] else "[red]not trustworthy[/]"
+    console.print(render_table(f"Lane evidence ({lane['preset']} preset)", lane["table_rows"], LANE_COLUMNS))
+    console.print(render_summary("Lane summary", lane["summary"]))
+    flags = {k: v for k, v in q.items() if k != "thresholds"}
+    console.print(render_summary(f"Lane reference quality: {verdict}", flags))
 
 
 def evidence(
@@ -58,6 +83,8 @@ def evidence(
     clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id)")],
     frame: Annotated[Frame, typer.Option(help="ego, lane or both")] = Frame.ego,
     compat: Annotated[CompatMode, typer.Option(help="rig: true rig frame; paper: the artifact's translated world")] = CompatMode.rig,
+    preset: Annotated[LanePresetName | None, typer.Option(
+        help="Lane reference: default (cotmon) or paper (the artifact's); --compat paper implies paper")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
     """Print the evidence table and summary for one pair."""
@@ -66,7 +93,8 @@ def evidence(
     if frame in (Frame.ego, Frame.both):
         out["ego"] = ego_section(pair, compat.value)
     if frame in (Frame.lane, Frame.both):
-        raise ConfigError("lane-relative evidence is not available in this build")
+        chosen = preset.value if preset else ("paper" if compat == CompatMode.paper else "default")
+        out["lane"] = lane_section(pair, chosen)
     if as_json:
         print_json(out)
         return
@@ -75,6 +103,8 @@ def evidence(
         frame_name = "translated world (paper compat)" if compat == CompatMode.paper else "rig frame at t0"
         console.print(render_table(f"Ego evidence, {frame_name}", out["ego"]["table_rows"], EGO_COLUMNS))
         console.print(render_summary("Ego summary", out["ego"]["summary"]))
+    if "lane" in out:
+        print_lane(out["lane"])
 
 
 def register(app: typer.Typer) -> None:

@@ -21,6 +21,8 @@ from cotmon.data.dataset import Dataset, resolve_dataset_path
 from cotmon.data.jsonl import iter_pair_lines, pair_from_line
 from cotmon.data.scene import SceneCache, with_scene
 from cotmon.evidence.ego import ego_evidence
+from cotmon.evidence.lane import lane_evidence
+from cotmon.maps.cache import LaneGraphCache
 from cotmon.monitors.base import Monitor
 from cotmon.schema import Pair
 
@@ -54,6 +56,22 @@ def stage_ego(ctx: BenchContext) -> list[Thunk]:
     return [lambda p=p: ego_evidence(p.trajectory) for p in ctx.pairs]
 
 
+def stage_lane(ctx: BenchContext) -> list[Thunk]:
+    """Lane evidence with the scene's map loaded and its graph cached (built by the warm-up call)."""
+    cache = LaneGraphCache()
+    return [lambda p=p: lane_evidence(p, cache=cache) for p in ctx.pairs if p.map is not None and p.map.lanes]
+
+
+def stage_lane_cold(ctx: BenchContext) -> list[Thunk]:
+    """Lane evidence with the graph built from scratch on every call (what the artifact does)."""
+    return [lambda p=p: lane_evidence(p, cache=LaneGraphCache(maxsize=0))
+            for p in ctx.pairs if p.map is not None and p.map.lanes]
+
+
+def _uses_lane(monitor: Monitor | None) -> bool:
+    return monitor is None or bool(getattr(monitor, "uses_lane_evidence", False))
+
+
 def stage_check(ctx: BenchContext) -> list[Thunk]:
     if ctx.monitor is None:
         return []
@@ -67,6 +85,8 @@ StageFactory = Callable[[BenchContext], list[Thunk]]
 def stage_factories(monitor: Monitor | None) -> list[tuple[str, StageFactory]]:
     """The stages to time, in order. A monitor-specific run keeps only the stages it uses."""
     stages: list[tuple[str, StageFactory]] = [("load", stage_load), ("ego", stage_ego)]
+    if _uses_lane(monitor):
+        stages += [("lane", stage_lane), ("lane_cold", stage_lane_cold)]
     stages.append(("check", stage_check))
     return stages
 

@@ -1,0 +1,350 @@
+"""Lane-relative (Frenet) evidence, paper §IV-B3: progress, signed offset and their rates along the route.
+
+Two presets:
+
+* ``paper`` reproduces the artifact's ``map_graph`` lane reference exactly (artifact-facts §2b): geometric
+  graph, route chosen by the smallest Σ e², route heading from the raw merged reference's segments.
+* ``default`` keeps the search but fixes what goes wrong there: start lanes are oriented with the rig
+  yaw (valid when the ego stands still) and must point within 60° of it; the route cost adds a heading
+  term (a route that runs straight through the ego's turn pays for every radian) and a shortfall term
+  (dead ends that stop before the plan does pay per uncovered metre); route heading is taken from
+  chords of the reference (±3 m) sampled every metre, so millimetre sideways steps at lane junctions no
+  longer add 2 × 90° of phantom turning, and segments shorter than 10 cm are dropped from the merged
+  reference so a point clamped onto a sideways junction step does not get a bogus offset; no lane
+  centre within 6 m of the ego means no reference; mid-lane forks (turn pockets) are followed when the
+  plain graph has no route that fits the plan.
+
+Both attach quality flags and a ``trustworthy`` verdict (thresholds in :class:`QualityConfig`). The graph
+runs in the map's frame (world for the artifact), cached per scene; offsets, progress and relative
+headings do not depend on that choice, and absolute headings are reported in the rig frame.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+from typing import Any, Literal
+
+import numpy as np
+
+from cotmon.errors import ConfigError, MapError
+from cotmon.evidence.ego import _r, table_indices
+from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
+from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
+from cotmon.maps.graph import GraphConfig
+from cotmon.maps.projection import Reference
+from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes
+from cotmon.schema import Pair
+
+__all__ = ["PRESETS", "LaneEvidence", "LanePreset", "QualityConfig", "lane_evidence"]
+
+PresetName = Literal["default", "paper"]
+
+
+@dataclass(frozen=True)
+class QualityConfig:
+    """When a lane reference is trustworthy enough for a monitor to lean on it."""
+
+    min_progress_coverage: float = 0.8  # lane progress / driven path length
+    max_abs_offset_m: float = 5.0  # beyond this the ego is not near the chosen route (about 1.5 lanes)
+    max_heading_mismatch_deg: float = 20.0  # |trajectory - route| net heading change
+    max_start_offset_m: float = 2.5  # the ego starts outside the start lane
+    min_path_length_m: float = 1.0  # shorter plans: offsets only, coverage undefined
+    ambiguity_ratio: float = 1.5  # a route is "competitive" when its cost ≤ ratio × best + slack
+    ambiguity_slack_m2: float = 5.0
+
+
+@dataclass(frozen=True)
+class LanePreset:
+    name: str
+    graph: GraphConfig
+    route: RouteConfig
+    quality: QualityConfig = QualityConfig()
+    heading: HeadingConfig = HeadingConfig()
+    table_stride_s: float = 0.8
+    artifact_stride: bool = True  # int(0.8 / dt), as the artifact truncates
+    route_heading: Literal["segments", "chords"] = "segments"
+    chord_half_m: float = 3.0
+    chord_step_m: float = 1.0
+
+
+PRESETS: dict[str, LanePreset] = {
+    "paper": LanePreset(name="paper", graph=GraphConfig(use_topology=False), route=RouteConfig()),
+    "default": LanePreset(
+        name="default",
+        graph=GraphConfig(fork_gap_m=2.0),
+        route=RouteConfig(
+            use_forks=True,
+            use_yaw_for_orientation=True,
+            min_start_tangent_dot=0.5,
+            heading_weight_m2=20.0,
+            shortfall_weight_m=10.0,
+            max_start_distance_m=6.0,
+            score_crop_m=20.0,
+            signed_distance=True,
+            min_segment_m=0.1,  # junction micro-steps (mm–cm, sideways) would flip offsets; drop them
+        ),
+        artifact_stride=False,
+        route_heading="chords",
+    ),
+}
+
+
+@dataclass(frozen=True)
+class LaneEvidence:
+    """Lane-relative evidence of one pair. Arrays are per trajectory point (T,), unrounded.
+
+    ``rows``/``summary`` use the artifact's keys and rounding (``trajectory_features.lane_features``).
+    ``route_heading_rad`` and ``heading_rad`` are absolute headings in the rig frame.
+    """
+
+    preset: str
+    available: bool
+    reason: str | None
+    rows: tuple[dict, ...] = ()
+    summary: dict = field(default_factory=dict)
+    quality: dict = field(default_factory=dict)
+    trustworthy: bool = False
+    s_m: np.ndarray | None = None  # progress from the first point's projection
+    offset_m: np.ndarray | None = None  # signed, + left of the route
+    delta_offset_m: np.ndarray | None = None
+    lat_vel_mps: np.ndarray | None = None  # (T-1,) forward difference of offset
+    speed_mps: np.ndarray | None = None  # (T-1,)
+    accel_mps2: np.ndarray | None = None  # (T-2,)
+    heading_rad: np.ndarray | None = None  # trajectory heading, rig frame
+    route_heading_rad: np.ndarray | None = None  # route tangent at each projection, rig frame
+    route_xy_rig_m: np.ndarray | None = None  # the chosen reference polyline, rig frame
+    route_lanes: tuple[str, ...] = ()  # lane ids of the chosen route in order
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "preset": self.preset,
+            "available": self.available,
+            "reason": self.reason,
+            "trustworthy": self.trustworthy,
+            "quality": self.quality,
+            "summary": self.summary,
+            "table_rows": list(self.rows),
+            "route_lanes": list(self.route_lanes),
+        }
+
+
+def _unavailable(preset: str, reason: str, **quality: Any) -> LaneEvidence:
+    return LaneEvidence(preset=preset, available=False, reason=reason,
+                        quality={"reason": reason, **quality}, trustworthy=False)
+
+
+def _point_at(ref: Reference, s: np.ndarray) -> np.ndarray:
+    s = np.clip(s, 0.0, ref.length_m)
+    k = np.clip(np.searchsorted(ref.seg_s0_m, s, side="right") - 1, 0, ref.n_segments - 1)
+    t = (s - ref.seg_s0_m[k]) / ref.seg_len_m[k]
+    return ref.seg_start_m[k] + t[:, None] * ref.seg_vec_m[k]
+
+
+def _chord_heading(ref: Reference, s: np.ndarray, half_m: float) -> np.ndarray:
+    d = _point_at(ref, s + half_m) - _point_at(ref, s - half_m)
+    return np.arctan2(d[:, 1], d[:, 0])
+
+
+def _route_heading_change(ref: Reference, s0: float, s1: float, preset: LanePreset) -> tuple[float, float]:
+    """Net and total heading change of the reference over [s0, s1], radians."""
+    if preset.route_heading == "chords":
+        n = max(2, int(math.ceil((s1 - s0) / preset.chord_step_m)) + 1)
+        h = np.unwrap(_chord_heading(ref, np.linspace(s0, s1, n), preset.chord_half_m))
+    else:
+        seg_end = ref.seg_s0_m + ref.seg_len_m
+        m = (seg_end >= s0) & (ref.seg_s0_m <= s1)
+        h = ref.seg_heading_rad[m] if m.any() else ref.seg_heading_rad
+        if len(h) < 2:
+            return 0.0, 0.0
+        h = np.unwrap(h)
+    return float(h[-1] - h[0]), float(np.abs(np.diff(h)).sum())
+
+
+def _quality(search: RouteSearch, s_lane: np.ndarray, offset: np.ndarray, path_len_m: float,
+             mismatch_deg: float, q: QualityConfig) -> tuple[dict, bool]:
+    route = search.route
+    assert route is not None
+    best = route.cost
+    competitive = sum(1 for r in search.routes if r.cost <= q.ambiguity_ratio * best + q.ambiguity_slack_m2)
+    coverage = float(s_lane[-1] / path_len_m) if path_len_m >= q.min_path_length_m else None
+    max_abs = float(np.abs(offset).max())
+    start_off = float(abs(offset[0]))
+    checks = {
+        "coverage_ok": coverage is None or coverage >= q.min_progress_coverage,
+        "offset_ok": max_abs <= q.max_abs_offset_m,
+        "heading_ok": abs(mismatch_deg) <= q.max_heading_mismatch_deg,
+        "start_ok": start_off <= q.max_start_offset_m,
+    }
+    quality = {
+        "progress_coverage": None if coverage is None else round(coverage, 3),
+        "max_abs_offset_m": _r(max_abs),
+        "start_offset_m": _r(start_off),
+        "heading_mismatch_deg": _r(mismatch_deg, 1),
+        "lanes_used": len(route.lanes),
+        "route_end": route.ended,
+        "candidate_routes": len(search.routes),
+        "competitive_routes": competitive,
+        "start_lanes": len(search.start_nodes),
+        **checks,
+        "thresholds": {
+            "min_progress_coverage": q.min_progress_coverage,
+            "max_abs_offset_m": q.max_abs_offset_m,
+            "max_heading_mismatch_deg": q.max_heading_mismatch_deg,
+            "max_start_offset_m": q.max_start_offset_m,
+        },
+    }
+    return quality, all(checks.values())
+
+
+def _search(graph, xy: np.ndarray, yaw0: float, heading_abs: np.ndarray, heading_rel: np.ndarray,
+            p: LanePreset) -> RouteSearch:
+    """Route search; forks (mid-lane branches) are tried only when the plain graph gives no fitting route,
+    which keeps the common case as cheap as the paper's search."""
+    h = heading_abs if p.route.heading_weight_m2 else None
+    plain = replace(p.route, use_forks=False)
+    search = find_routes(graph, xy, plain, yaw0_rad=yaw0, traj_heading_rad=h)
+    if not p.route.use_forks:
+        return search
+    r = search.route
+    if r is not None:
+        net, _ = _route_heading_change(r.reference, float(r.projection.s_m[0]), float(r.projection.s_m[-1]), p)
+        fits = (abs(math.degrees(float(heading_rel[-1]) - net)) <= p.quality.max_heading_mismatch_deg
+                and float(np.abs(r.projection.offset_m).max()) <= p.quality.max_abs_offset_m)
+        if fits:
+            return search
+    forked = find_routes(graph, xy, p.route, yaw0_rad=yaw0, traj_heading_rad=h)
+    if forked.route is None or (r is not None and r.cost <= forked.route.cost):
+        return search
+    return forked
+
+
+def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
+                  cache: LaneGraphCache | None = None) -> LaneEvidence:
+    """Lane-relative evidence of ``pair`` (its map must be loaded: ``cotmon.data.with_scene``).
+
+    ``cache`` defaults to the process-wide per-scene graph cache; pass ``LaneGraphCache(maxsize=0)`` to
+    build the graph from scratch. Malformed map geometry raises :class:`~cotmon.errors.MapError`; a
+    missing map or no usable lane gives ``available=False`` with the reason.
+    """
+    if isinstance(preset, str):
+        if preset not in PRESETS:
+            raise ConfigError(f"unknown lane preset {preset!r} (known: {', '.join(sorted(PRESETS))})")
+        p = PRESETS[preset]
+    else:
+        p = preset
+    cache = DEFAULT_GRAPH_CACHE if cache is None else cache
+    traj = pair.trajectory
+    if pair.map is None:
+        why = "scene not loaded (call cotmon.data.with_scene first)" if pair.needs_scene_load else "no map"
+        return _unavailable(p.name, why)
+    if not pair.map.lanes:
+        return _unavailable(p.name, "map has no lane centres")
+    if pair.map.frame == "world":
+        if traj.xy_world_m is None or traj.yaw0_world_rad is None:
+            return _unavailable(p.name, "world-frame map but the trajectory has no world poses/yaw")
+        xy = np.asarray(traj.xy_world_m)
+        yaw0 = float(traj.yaw0_world_rad)
+    else:
+        xy = np.asarray(traj.xy_rig_m)
+        yaw0 = 0.0
+    try:
+        _, graph = cache.get(pair.map, p.graph, pair.scene_file)
+    except MapError as exc:
+        if exc.file is None and exc.entry is None:
+            raise MapError(exc.reason, entry=pair.pair_id, field=exc.field) from None
+        raise
+    if graph.n_nodes == 0:
+        return _unavailable(p.name, "map has no usable lane centre (all shorter than two points)")
+
+    dt = traj.dt_s
+    n = len(xy)
+    steps = np.diff(xy, axis=0)
+    step_len = np.hypot(steps[:, 0], steps[:, 1])
+    path_len = float(step_len.sum())
+    heading_rel = step_headings_rad(xy, p.heading)
+    valid = np.flatnonzero(step_len >= p.heading.min_step_m)
+    h0 = float(math.atan2(steps[valid[0], 1], steps[valid[0], 0])) if len(valid) else yaw0
+    heading_abs = heading_rel + h0  # map frame
+
+    search = _search(graph, xy, yaw0, heading_abs, heading_rel, p)
+    route = search.route
+    if route is None:
+        return _unavailable(p.name, search.reason or "no connected lane path",
+                            start_distance_m=None if search.start_distance_m is None else _r(search.start_distance_m))
+    ref, pr = route.reference, route.projection
+    s_lane = pr.s_m - pr.s_m[0]
+    offset = pr.offset_m
+    delta = offset - offset[0]
+    lat_vel = np.diff(offset) / dt
+    speed = step_len / dt
+    accel = np.diff(speed) / dt
+    net_r, total_r = _route_heading_change(ref, float(pr.s_m[0]), float(pr.s_m[-1]), p)
+    traj_net = float(heading_rel[-1])
+    traj_total = float(np.abs(np.diff(heading_rel)).sum())
+    mismatch_deg = math.degrees(traj_net - net_r)
+    if p.route_heading == "chords":
+        route_h = _chord_heading(ref, pr.s_m, p.chord_half_m)
+    else:
+        route_h = ref.seg_heading_rad[pr.segment]
+
+    hdeg = np.degrees(heading_rel)
+    rows = []
+    for i in table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride):
+        si, ai = min(i, n - 2), min(i, n - 3)
+        rows.append({
+            "t": _r(i * dt, 1),
+            "s_lane": _r(s_lane[i]),
+            "offset_m": _r(offset[i]),
+            "delta_offset_m": _r(delta[i]),
+            "speed": _r(speed[si]),
+            "lat_vel": _r(lat_vel[si]),
+            "accel": _r(accel[ai]),
+            "heading_deg": _r(hdeg[i], 1),
+        })
+    stride = table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride)
+    summary = {
+        "reference_frame": "lane_center",
+        "lane_reference": "map_graph",
+        "duration_s": _r((n - 1) * dt, 1),
+        "lane_path_length_m": _r(s_lane[-1]),
+        "traj_net_heading_change_deg": _r(math.degrees(traj_net), 1),
+        "traj_total_heading_change_deg": _r(math.degrees(traj_total), 1),
+        "route_net_heading_change_deg": _r(math.degrees(net_r), 1),
+        "route_total_heading_change_deg": _r(math.degrees(total_r), 1),
+        "heading_minus_route_net_deg": _r(mismatch_deg, 1),
+        "initial_offset_m": _r(offset[0]),
+        "final_offset_m": _r(offset[-1]),
+        "delta_offset_m": _r(delta[-1]),
+        "min_offset_m": _r(offset.min()),
+        "max_offset_m": _r(offset.max()),
+        "mean_speed_ms": _r(speed.mean()),
+        "max_speed_ms": _r(speed.max()),
+        "min_speed_ms": _r(speed.min()),
+        "mean_accel_ms2": _r(accel.mean()),
+        "lane_sample_count": len(ref.xy_m),
+        "lane_sample_stride": stride[1] - stride[0] if len(stride) > 1 else 1,
+        "lane_segment_count_used": len(route.lanes),
+    }
+    quality, ok = _quality(search, s_lane, offset, path_len, mismatch_deg, p.quality)
+    origin = xy[0]
+    rot = np.array([[math.cos(-yaw0), -math.sin(-yaw0)], [math.sin(-yaw0), math.cos(-yaw0)]])
+    return LaneEvidence(
+        preset=p.name,
+        available=True,
+        reason=None,
+        rows=tuple(rows),
+        summary=summary,
+        quality=quality,
+        trustworthy=ok,
+        s_m=s_lane,
+        offset_m=offset,
+        delta_offset_m=delta,
+        lat_vel_mps=lat_vel,
+        speed_mps=speed,
+        accel_mps2=accel,
+        heading_rad=heading_abs - yaw0,
+        route_heading_rad=np.unwrap(route_h - yaw0),
+        route_xy_rig_m=(ref.xy_m - origin) @ rot.T,
+        route_lanes=tuple(graph.lane_id(k) for k in route.nodes),
+    )

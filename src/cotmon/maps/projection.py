@@ -1,0 +1,125 @@
+"""Frenet projection of points onto a reference polyline: progress ``s`` and signed offset (+ left).
+
+Vectorised over points × segments. The monotone variant follows the artifact: the first point takes the
+globally nearest segment, each later one only segments whose own clamped projection lies within a
+window [s_prev - back, s_prev + ahead]. When the global nearest already lies in that window it is the
+windowed answer too, so the Python loop only does work where the window actually bites.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Projection", "Reference", "project", "project_monotone"]
+
+
+@dataclass(frozen=True)
+class Reference:
+    """A polyline with its degenerate segments removed (kept segments define ``s``)."""
+
+    xy_m: np.ndarray  # (M, 2) the polyline as given
+    seg_start_m: np.ndarray  # (S, 2)
+    seg_vec_m: np.ndarray  # (S, 2)
+    seg_len_m: np.ndarray  # (S,)
+    seg_s0_m: np.ndarray  # (S,) cumulative length at each kept segment's start
+    seg_unit: np.ndarray  # (S, 2)
+    seg_index: np.ndarray  # (S,) index in ``xy_m`` of each kept segment's first vertex
+
+    @classmethod
+    def from_xy(cls, xy_m: np.ndarray, min_segment_m: float = 1e-6) -> Reference:
+        xy = np.asarray(xy_m, dtype=np.float64)
+        vec = np.diff(xy, axis=0)
+        length = np.hypot(vec[:, 0], vec[:, 1])
+        keep = length >= min_segment_m
+        vec, length = vec[keep], length[keep]
+        s0 = np.concatenate(([0.0], np.cumsum(length)[:-1])) if len(length) else np.zeros(0)
+        return cls(
+            xy_m=xy,
+            seg_start_m=xy[:-1][keep],
+            seg_vec_m=vec,
+            seg_len_m=length,
+            seg_s0_m=s0,
+            seg_unit=vec / length[:, None] if len(length) else vec,
+            seg_index=np.flatnonzero(keep),
+        )
+
+    def crop(self, s_lo_m: float, s_hi_m: float) -> Reference:
+        """The segments overlapping [s_lo, s_hi], keeping their ``s`` (for cheap candidate scoring)."""
+        m = (self.seg_s0_m + self.seg_len_m >= s_lo_m) & (self.seg_s0_m <= s_hi_m)
+        if m.all() or not m.any():
+            return self
+        return Reference(self.xy_m, self.seg_start_m[m], self.seg_vec_m[m], self.seg_len_m[m],
+                         self.seg_s0_m[m], self.seg_unit[m], self.seg_index[m])
+
+    @property
+    def n_segments(self) -> int:
+        return len(self.seg_len_m)
+
+    @property
+    def length_m(self) -> float:
+        return float(self.seg_s0_m[-1] + self.seg_len_m[-1]) if self.n_segments else 0.0
+
+    @property
+    def seg_heading_rad(self) -> np.ndarray:
+        return np.arctan2(self.seg_vec_m[:, 1], self.seg_vec_m[:, 0])
+
+
+@dataclass(frozen=True)
+class Projection:
+    s_m: np.ndarray  # (P,) progress along the reference
+    offset_m: np.ndarray  # (P,) signed, + left of the reference direction
+    segment: np.ndarray  # (P,) index of the kept segment used
+    dist_m: np.ndarray  # (P,) distance to the foot point
+
+
+def _all_pairs(ref: Reference, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Clamped parameter, squared distance, s and offset for every (point, segment): (P, S) each."""
+    rel = pts[:, None, :] - ref.seg_start_m[None, :, :]
+    t = (rel[..., 0] * ref.seg_vec_m[:, 0] + rel[..., 1] * ref.seg_vec_m[:, 1]) / (ref.seg_len_m**2)
+    np.clip(t, 0.0, 1.0, out=t)
+    dx = rel[..., 0] - t * ref.seg_vec_m[:, 0]
+    dy = rel[..., 1] - t * ref.seg_vec_m[:, 1]
+    d2 = dx * dx + dy * dy
+    s = ref.seg_s0_m + t * ref.seg_len_m
+    off = ref.seg_unit[:, 0] * dy - ref.seg_unit[:, 1] * dx
+    return t, d2, s, off
+
+
+def project(ref: Reference, pts_m: np.ndarray) -> Projection:
+    """Nearest-segment projection of each point (ties → the earlier segment)."""
+    pts = np.atleast_2d(np.asarray(pts_m, dtype=np.float64))
+    _, d2, s, off = _all_pairs(ref, pts)
+    k = np.argmin(d2, axis=1)
+    r = np.arange(len(pts))
+    return Projection(s_m=s[r, k], offset_m=off[r, k], segment=k, dist_m=np.sqrt(d2[r, k]))
+
+
+def project_monotone(ref: Reference, pts_m: np.ndarray, back_m: float, ahead_m: float,
+                     signed_distance: bool = False) -> Projection:
+    """Projection whose progress may only move back ``back_m`` or ahead ``ahead_m`` per point.
+
+    ``signed_distance``: the offset is ± the distance to the foot (the artifact takes only the cross
+    component, which shrinks where the foot is clamped at a segment end, e.g. at a polyline kink).
+    """
+    pts = np.atleast_2d(np.asarray(pts_m, dtype=np.float64))
+    _, d2, s, off = _all_pairs(ref, pts)
+    k = np.argmin(d2, axis=1)
+    s_near = s[np.arange(len(pts)), k].tolist()
+    chosen = k.tolist()
+    prev = s_near[0]
+    for i in range(1, len(pts)):
+        si = s_near[i]
+        if not (prev - back_m <= si <= prev + ahead_m):
+            ok = (s[i] >= prev - back_m) & (s[i] <= prev + ahead_m)
+            if ok.any():
+                masked = np.where(ok, d2[i], np.inf)
+                chosen[i] = int(np.argmin(masked))
+                si = float(s[i, chosen[i]])
+        prev = si
+    c = np.asarray(chosen)
+    r = np.arange(len(pts))
+    dist = np.sqrt(d2[r, c])
+    offset = np.where(off[r, c] >= 0, dist, -dist) if signed_distance else off[r, c]
+    return Projection(s_m=s[r, c], offset_m=offset, segment=c, dist_m=dist)
