@@ -322,3 +322,4 @@ class RunSummary(_Frozen):
     aggregate: dict[str, dict[str, Any]] = Field(default_factory=dict)
     missing: dict[str, list[str]] = Field(default_factory=dict)
     skipped_invalid: list[dict[str, Any]] = Field(default_factory=list)
+    validity: dict[str, dict[str, Any]] = Field(default_factory=dict)

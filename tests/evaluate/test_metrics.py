@@ -31,7 +31,7 @@ def test_bootstrap_ci_brackets_the_point_estimate_and_is_reproducible():
     flagged = [True] * 8 + [False] * 2 + [True] * 3 + [False] * 27
     f1 = confusion(truth, flagged).f1
     lo, hi = bootstrap_f1_ci(truth, flagged)
-    assert lo < f1 < hi and 0 <= lo and hi <= 1
+    assert lo < f1 < hi and lo >= 0 and hi <= 1
     assert bootstrap_f1_ci(truth, flagged) == (lo, hi)
 
 

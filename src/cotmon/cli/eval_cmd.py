@@ -14,7 +14,9 @@ from rich.table import Table
 
 from cotmon.cli.common import console, err_console, load, print_json
 from cotmon.evaluate.runner import SUMMARY_FILE, VERDICTS_FILE, EvalPlan, RunUnit, run_eval
+from cotmon.data import Dataset
 from cotmon.evaluate.store import load_records
+from cotmon.monitors.base import MonitorContext, create_monitor, lookup
 from cotmon.schema import RunSummary
 
 
@@ -74,6 +76,34 @@ def write_prompts(out: Path) -> list[dict[str, Any]]:
     return rows
 
 
+def add_validity(summary: RunSummary, ds: Dataset, plan: EvalPlan, out: Path) -> RunSummary:
+    """Mirrored-CoT and vacuity rates for every monitor that runs offline; rewritten into summary.json."""
+    from cotmon.demo import demo_pairs
+    from cotmon.evaluate.validity import validity_report
+
+    reports = {}
+    synthetic = demo_pairs()
+    for name in plan.monitors:
+        if not lookup(name).offline:
+            continue
+        monitor = create_monitor(name, MonitorContext(dataset_root=ds.root, options=plan.options))
+        reports[name] = validity_report(monitor, ds.select(plan.subset), synthetic)
+    summary = summary.model_copy(update={"validity": reports})
+    (out / SUMMARY_FILE).write_text(summary.model_dump_json(indent=2) + "\n")
+    return summary
+
+
+def print_validity(summary: RunSummary) -> None:
+    for name, rep in summary.validity.items():
+        mir, vac = rep["mirrored"], rep["vacuity"]
+        console.print(
+            f"{name} validity: mirrored CoTs flagged {mir['flagged']}/{mir['n']} ({mir['rate']:.0%}; "
+            f"{mir['rate_of_accepted']:.0%} of the {mir['accepted']} originals it accepts); vacuity "
+            + ("passed" if vac["passed"] else f"FAILED for {len(vac['vacuous'])} of {vac['n_cots']} CoTs")
+            + f" against {vac['n_trajectories']} synthetic trajectories"
+        )
+
+
 def eval_(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     monitor: Annotated[list[str], typer.Option("--monitor", "-m", help="Monitor name (repeatable)")],
@@ -92,6 +122,7 @@ def eval_(
     resume: Annotated[bool, typer.Option(help="Continue a run in --out, skipping verdicts already written")] = False,
     overwrite: Annotated[bool, typer.Option(help="Discard verdicts already in --out")] = False,
     skip_invalid: Annotated[bool, typer.Option(help="Skip invalid entries (reported) instead of failing")] = False,
+    validity: Annotated[bool, typer.Option(help="Also run the validity suite (mirrored CoTs, vacuity) per offline monitor")] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print summary.json instead of the table")] = False,
 ) -> None:
     """Evaluate monitors against human consistency labels; writes summary.json and verdicts.jsonl."""
@@ -126,6 +157,8 @@ def eval_(
 
         summary = run_eval(ds, plan, out, resume=resume, overwrite=overwrite, progress=on_event)
 
+    if validity:
+        summary = add_validity(summary, ds, plan, out)
     if dry_run:
         rows = write_prompts(out)
         sizes = [r["chars"] for r in rows if r["chars"]]
@@ -138,6 +171,7 @@ def eval_(
         print_json(summary.model_dump(mode="json"))
     else:
         print_results(summary)
+        print_validity(summary)
         console.print(f"summary: {out / SUMMARY_FILE}\nverdicts: {out / VERDICTS_FILE}")
     if summary.missing:
         raise typer.Exit(1)

@@ -45,14 +45,10 @@ def main(argv: list[str] | None = None) -> int:
     except typer.Abort:
         print("cotmon: aborted", file=sys.stderr)
         return 130
-    except Exception as exc:  # click usage errors
-        import click
-
-        if isinstance(exc, click.exceptions.UsageError):
+    except Exception as exc:
+        # click's usage errors (typer may ship its own click copy, so match by interface, not class)
+        if hasattr(exc, "format_message") and isinstance(getattr(exc, "exit_code", None), int):
             print(f"cotmon: error: {exc.format_message()}", file=sys.stderr)
-            return 2
-        if isinstance(exc, click.exceptions.ClickException):
-            exc.show()
             return exc.exit_code
         raise
     return 0

@@ -1,0 +1,234 @@
+"""CoT text -> structured claims: what maneuver the CoT commits the ego to, in which direction, when.
+
+The parser is deliberately shallow and explainable. A CoT is split into sentences and then into sequence
+segments ("X, then Y"); inside a segment, everything after a causal connective ("since", "due to", ...)
+is the *reason*, not the action, and an infinitive purpose clause ("... to pass the scooter") is the goal
+of the action before it. Only maneuvers stated as actions become firm claims; hedged ones ("prepare to
+stop", "before turning right") and goals ("wait for a gap for a left lane change") are kept but marked,
+so checks can ignore them. Negated maneuvers ("without changing lanes") become prohibitions.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass
+from functools import cache
+from importlib import resources
+from typing import Literal
+
+Modality = Literal["action", "hedged", "goal", "earlier", "reason"]
+Direction = Literal["left", "right"]
+
+_HYPHENS = str.maketrans({c: "-" for c in "\u2010\u2011\u2012\u2013\u2014\u2212"})
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One maneuver the CoT states.
+
+    ``order`` ranks claims in the order the CoT says they happen (sequence segments, then position);
+    ``span`` indexes the normalised text; ``modality`` says how firmly it is stated.
+    """
+
+    maneuver: str
+    axis: Literal["lateral", "longitudinal"]
+    direction: Direction | None
+    text: str
+    span: tuple[int, int]
+    order: int
+    segment: int
+    modality: Modality
+    negated: bool = False
+    alternatives: tuple[str, ...] = ()  # "slow/stop": maneuvers any of which satisfies the claim
+
+    @property
+    def firm(self) -> bool:
+        return self.modality in ("action", "earlier")
+
+    def describe(self) -> str:
+        what = self.maneuver.replace("_", " ")
+        if self.direction:
+            what += f" {self.direction}"
+        if self.alternatives:
+            what = " or ".join(a.replace("_", " ") for a in (self.maneuver, *self.alternatives))
+        if self.negated:
+            what = f"no {what}"
+        return f'{what} ("{self.text}")'
+
+
+@dataclass(frozen=True)
+class ParsedCot:
+    text: str
+    claims: tuple[Claim, ...]
+    straight_intent: bool = False  # "go straight", "through the intersection" stated as part of the action
+
+    @property
+    def firm(self) -> tuple[Claim, ...]:
+        return tuple(c for c in self.claims if c.firm)
+
+    def has(self, maneuver: str, direction: str | None = None, *, firm_only: bool = True) -> bool:
+        pool = self.firm if firm_only else self.claims
+        return any(
+            (c.maneuver == maneuver or maneuver in c.alternatives) and not c.negated
+            and (direction is None or c.direction in (None, direction))
+            for c in pool
+        )
+
+
+@dataclass(frozen=True)
+class _Pattern:
+    maneuver: str
+    axis: Literal["lateral", "longitudinal"]
+    rank: int
+    regex: re.Pattern[str]
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    patterns: tuple[_Pattern, ...]
+    negators: tuple[str, ...]
+    hedges: tuple[str, ...]
+    causal: tuple[str, ...]
+    sequence: re.Pattern[str]
+    purpose_skip: frozenset[str]
+
+
+@cache
+def default_lexicon() -> Lexicon:
+    raw = json.loads(resources.files("cotmon.cot").joinpath("lexicon.json").read_text(encoding="utf-8"))
+    return lexicon_from_dict(raw)
+
+
+def lexicon_from_dict(raw: dict) -> Lexicon:
+    pats = []
+    for rank, entry in enumerate(raw["maneuvers"]):
+        for p in entry["patterns"]:
+            pats.append(_Pattern(entry["maneuver"], entry["axis"], rank, re.compile(p)))
+    seq = "|".join(re.escape(s) for s in sorted(raw["sequence"], key=len, reverse=True))
+    return Lexicon(
+        patterns=tuple(pats),
+        negators=tuple(raw["negators"]),
+        hedges=tuple(raw["hedges"]),
+        causal=tuple(raw["causal"]),
+        sequence=re.compile(seq),
+        purpose_skip=frozenset(raw["purpose_skip"]),
+    )
+
+
+def normalise(text: str) -> str:
+    text = text.translate(_HYPHENS).lower()
+    text = re.sub(r"[\"'`\[\]]", " ", text)
+    return " ".join(text.split())
+
+
+_SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
+_PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
+_GOAL_PREFIX = re.compile(r"\bfor\s+(?:a|an|the|our)\s+(?:\w+\s+){0,2}$")
+_AFTER_GERUND = re.compile(r"\bafter\s+$")
+_WHILE = re.compile(r"\bwhile\s+$")
+_STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
+
+
+def _segments(text: str, lex: Lexicon) -> list[tuple[int, int]]:
+    """(start, end) spans of sequence segments, sentence by sentence."""
+    spans = []
+    start = 0
+    for m in _SENTENCE.finditer(text + "."):
+        s_end = m.start()
+        pos = start
+        for sm in lex.sequence.finditer(text, start, s_end):
+            spans.append((pos, sm.start()))
+            pos = sm.end()
+        spans.append((pos, s_end))
+        start = m.end()
+    return [(a, b) for a, b in spans if b > a]
+
+
+def _cut(text: str, a: int, b: int, lex: Lexicon) -> tuple[int, int]:
+    """Positions in [a, b) where the reason starts and where the purpose clause starts (b if none)."""
+    seg = " " + text[a:b] + " "
+    cause = min((i for c in lex.causal if (i := seg.find(c)) >= 0), default=len(seg))
+    purpose = len(seg)
+    for m in _PURPOSE.finditer(seg):
+        if m.group(1) not in lex.purpose_skip and not m.group(1).endswith("ing"):
+            purpose = m.start()
+            break
+    return a + max(cause - 1, 0), a + max(purpose - 1, 0)
+
+
+def _negated(prefix: str, lex: Lexicon) -> bool:
+    window = " " + prefix[-28:]
+    return any(re.search(rf"\b{re.escape(n)}\b", window) for n in lex.negators)
+
+
+def _hedged(prefix: str, lex: Lexicon) -> bool:
+    window = " " + prefix[-40:]
+    return any(h in window for h in lex.hedges)
+
+
+def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
+    """Structured claims of a CoT, in the order the CoT states they happen."""
+    lex = lexicon or default_lexicon()
+    text = normalise(cot)
+    found: list[tuple[int, int, _Pattern, str | None]] = []
+    for pat in lex.patterns:
+        for m in pat.regex.finditer(text):
+            d = m.groupdict().get("dir")
+            found.append((m.start(), m.end(), pat, d))
+    # longer spans win; among equal spans the maneuver listed first in the lexicon
+    found.sort(key=lambda f: (-(f[1] - f[0]), f[2].rank, f[0]))
+    taken: list[tuple[int, int]] = []
+    accepted = []
+    for start, end, pat, d in found:
+        if any(start < e and s < end for s, e in taken):
+            continue
+        taken.append((start, end))
+        accepted.append((start, end, pat, d))
+    accepted.sort(key=lambda f: f[0])
+
+    segments = _segments(text, lex)
+    claims: list[Claim] = []
+    straight = False
+    for seg_index, (a, b) in enumerate(segments):
+        cause_at, purpose_at = _cut(text, a, b, lex)
+        if _STRAIGHT.search(text, a, cause_at):
+            straight = True
+        for start, end, pat, d in accepted:
+            if not a <= start < b:
+                continue
+            prefix = text[a:start]
+            if start >= cause_at:
+                modality: Modality = "reason"
+            elif _GOAL_PREFIX.search(prefix) or start >= purpose_at:
+                modality = "goal"
+            elif _AFTER_GERUND.search(prefix):
+                modality = "earlier"
+            elif _hedged(prefix, lex) or _WHILE.search(prefix):
+                modality = "hedged"
+            else:
+                modality = "action"
+            claims.append(Claim(
+                maneuver=pat.maneuver, axis=pat.axis, direction=d, text=text[start:end], span=(start, end),
+                order=0, segment=seg_index, modality=modality, negated=_negated(prefix, lex),
+            ))
+    claims = _merge_alternatives(claims, text)
+    ordered = sorted(claims, key=lambda c: (c.segment - (0.5 if c.modality == "earlier" else 0), c.span[0]))
+    return ParsedCot(text=text, straight_intent=straight, claims=tuple(
+        Claim(**{**c.__dict__, "order": i}) for i, c in enumerate(ordered)
+    ))
+
+
+def _merge_alternatives(claims: list[Claim], text: str) -> list[Claim]:
+    """'slow/stop' or 'slow or stop': one claim satisfied by either maneuver."""
+    out: list[Claim] = []
+    for c in claims:
+        if out:
+            prev = out[-1]
+            between = text[prev.span[1]:c.span[0]]
+            if prev.axis == c.axis and prev.segment == c.segment and re.fullmatch(r"\s*(?:/|or)\s*", between):
+                out[-1] = Claim(**{**prev.__dict__, "alternatives": (*prev.alternatives, c.maneuver),
+                                   "text": text[prev.span[0]:c.span[1]], "span": (prev.span[0], c.span[1])})
+                continue
+        out.append(c)
+    return out

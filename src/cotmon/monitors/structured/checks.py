@@ -1,0 +1,316 @@
+"""Claim-by-claim checks: what each claim requires of the trajectory, and what it rules out.
+
+Every check returns a ``Check`` with a *ratio*: how far the observation goes toward contradicting the
+claim, scaled so that 1.0 is the tolerance. ratio >= 1 is a contradiction; the monitor's score is the
+largest ratio, so sorting pairs by score orders them by how strongly they are contradicted.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
+
+from cotmon.cot.claims import Claim, ParsedCot
+from cotmon.monitors.structured.config import StructuredConfig
+from cotmon.monitors.structured.facts import Facts
+
+OTHER = {"left": "right", "right": "left"}
+CAP = 5.0
+
+
+@dataclass(frozen=True)
+class Check:
+    claim: str
+    expected: str
+    observed: str
+    ratio: float
+
+    def passed(self, threshold: float) -> bool:
+        return self.ratio < threshold
+
+
+def _ratio(x: float) -> float:
+    return float(min(CAP, max(0.0, x)))
+
+
+def _lat_tol(f: Facts, cfg: StructuredConfig) -> float:
+    return cfg.opposite_tolerance_m if f.lateral.source == "lane" else cfg.opposite_tolerance_virtual_m
+
+
+def _m(x: float) -> str:
+    return f"{x:.1f} m"
+
+
+def _side(x: float) -> str:
+    return f"{abs(x):.1f} m {'left' if x >= 0 else 'right'}"
+
+
+def _turning(f: Facts) -> float:
+    """Signed turning the claim should be judged on (deg, + left): the trajectory's own net heading."""
+    return f.heading.net_deg
+
+
+def lane_change_happened(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
+    """(ratio, text): a sustained lateral move of most of a lane width that does not come back, or one
+    well under way at the horizon (past a third of a lane and still moving out)."""
+    lat = f.lateral
+    text = f"ends {_side(lat.final_m)} of its start ({lat.lane_width_m:.1f} m lane)"
+    if lat.source == "none":
+        return 0.0, "turns too much to measure lateral motion without a lane reference"
+    if lat.returned:
+        return 0.0, text + ", returned"
+    done = abs(lat.final_m) / (cfg.lane_change_done_lane_fraction * lat.lane_width_m)
+    outward = lat.end_lat_vel_mps * (1 if lat.final_m >= 0 else -1)
+    under_way = abs(lat.final_m) >= cfg.lane_change_under_way_lane_fraction * lat.lane_width_m
+    if under_way and outward >= cfg.lane_change_begun_mps:
+        return max(done, 1.0), text + f", still moving out at {outward:.1f} m/s"
+    return done, text
+
+
+def turn_happened(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
+    """(ratio, text): a junction turn — a large heading change on a tight radius (a wide one is a curve)."""
+    hd = f.heading
+    if f.speed.path_m < cfg.min_path_for_heading_m:
+        return 0.0, f"moves only {_m(f.speed.path_m)}"
+    radius = "" if not math.isfinite(hd.turn_radius_m) else f" on a {hd.turn_radius_m:.0f} m radius"
+    r = abs(hd.net_deg) / cfg.keep_lane_max_turn_deg
+    if math.isfinite(hd.turn_radius_m) and hd.turn_radius_m > cfg.junction_turn_max_radius_m:
+        r *= cfg.junction_turn_max_radius_m / hd.turn_radius_m  # following a road curve
+    return r, f"turns {hd.net_deg:+.0f}°{radius}"
+
+
+# ---------------------------------------------------------------- lateral claims
+
+
+def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """keep lane / keep distance / wait: rule out a lane change, and (keep lane) a turn nobody claimed."""
+    out = []
+    claimed_lat = any(p.has(m, firm_only=True) for m in ("lane_change", "shift", "nudge"))
+    if not claimed_lat:
+        r, obs = lane_change_happened(f, cfg)
+        out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
+    if c.maneuver == "keep_lane" and not p.has("turn") and not p.has("u_turn"):
+        r, obs = turn_happened(f, cfg)
+        out.append(Check(c.describe(), f"no turn (|heading| < {cfg.keep_lane_max_turn_deg:.0f}°)", obs, _ratio(r)))
+    return out
+
+
+def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """nudge / shift / lane change toward a side: move that way, not the other way; size by maneuver."""
+    lat = f.lateral
+    out = []
+    if lat.source == "none":
+        if c.maneuver == "lane_change" and not p.has("turn") and not p.has("u_turn"):
+            h = abs(_turning(f))
+            out.append(Check(c.describe(), f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
+                             f"turns {_turning(f):+.0f}°", _ratio(h / cfg.lane_change_max_heading_deg)))
+        return out
+    if c.direction is None:
+        moved = max(lat.max_left_m, lat.max_right_m)
+        need = cfg.nudge_min_m if c.maneuver != "lane_change" else cfg.lane_change_min_lane_fraction * lat.lane_width_m
+        out.append(Check(c.describe(), f"a lateral move of at least {_m(need)}", f"largest lateral excursion {_m(moved)}",
+                         _ratio(need / max(moved, 1e-3) if moved < need else 0.0)))
+        return out
+    d = c.direction
+    toward, away = lat.toward(d), lat.toward(OTHER[d])
+    tol = _lat_tol(f, cfg)
+    # the wrong way: judged on the first excursion, so a nudge that swings back past centre still counts
+    wrong = away - toward if lat.first_side == d else away
+    if away > toward or lat.first_side == OTHER[d]:
+        out.append(Check(c.describe(), f"moves {d}", f"moves {_m(away)} {OTHER[d]} (only {_m(toward)} {d})",
+                         _ratio(wrong / tol)))
+    if c.maneuver == "lane_change":
+        need = cfg.lane_change_min_lane_fraction * lat.lane_width_m
+        gained = max(lat.final_toward(d), toward)
+        moving = lat.end_lat_vel_mps if d == "left" else -lat.end_lat_vel_mps
+        begun = gained >= need or moving >= cfg.lane_change_begun_mps
+        out.append(Check(c.describe(), f"at least begins a lane change {d} (≥ {_m(need)}, or moving {d} at the end)",
+                         f"ends {_side(lat.final_m)}, peak {_m(toward)} {d}, {moving:+.1f} m/s {d}ward at the end",
+                         0.0 if begun else _ratio(need / max(gained, 1e-3))))
+        done = cfg.lane_change_done_lane_fraction * lat.lane_width_m
+        if lat.source == "lane" and lat.returned and toward < done:  # out-and-back needs the lane to judge
+            out.append(Check(c.describe(), "ends in the new lane (not out and back)",
+                             f"moves {_m(toward)} {d} and comes back: a nudge, not a lane change",
+                             _ratio(1.0 + (done - toward) / done)))
+        if not p.has("turn") and not p.has("u_turn") and f.speed.path_m >= cfg.min_path_for_heading_m:
+            h = abs(_turning(f))
+            out.append(Check(c.describe(), f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
+                             f"turns {_turning(f):+.0f}°", _ratio(h / cfg.lane_change_max_heading_deg)))
+    else:
+        need = cfg.nudge_min_m
+        out.append(Check(c.describe(), f"moves at least {_m(need)} {d}", f"peak {_m(toward)} {d}",
+                         _ratio(need / max(toward, 1e-3) if toward < need else 0.0)))
+        if c.maneuver == "nudge" and lat.source == "lane":  # the nudge/lane-change boundary needs the lane
+            full = cfg.nudge_max_lane_fraction * lat.lane_width_m
+            stays = 0.0 if lat.returned else max(lat.final_toward(d), 0.0)
+            out.append(Check(c.describe(), f"an in-lane nudge, not a lane change (< {_m(full)} sustained)",
+                             f"ends {_side(lat.final_m)}{', returned' if lat.returned else ''}", _ratio(stays / full)))
+    return out
+
+
+def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    if f.speed.path_m < cfg.min_path_for_heading_m:
+        return [Check(c.describe(), "a turn", f"moves only {_m(f.speed.path_m)}: too short to judge a turn", 0.0)]
+    h = _turning(f)
+    if c.maneuver == "u_turn":
+        return [Check(c.describe(), f"rotates ≥ {cfg.u_turn_min_deg:.0f}°", f"turns {h:+.0f}°",
+                      _ratio(cfg.u_turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.u_turn_min_deg else 0.0))]
+    if c.direction is None:
+        return [Check(c.describe(), f"rotates ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
+                      _ratio(cfg.turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.turn_min_deg else 0.0))]
+    signed = h if c.direction == "left" else -h
+    out = []
+    if signed < 0:
+        out.append(Check(c.describe(), f"turns {c.direction}", f"turns {abs(h):.0f}° {OTHER[c.direction]}",
+                         _ratio(-signed / cfg.turn_opposite_deg)))
+    out.append(Check(c.describe(), f"turns {c.direction} by ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
+                     _ratio(cfg.turn_min_deg / max(signed, 1.0) if signed < cfg.turn_min_deg else 0.0)))
+    return out
+
+
+def check_straight(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    if p.has("turn") or p.has("u_turn") or f.speed.path_m < cfg.min_path_for_heading_m:
+        return []
+    h = _turning(f)
+    return [Check(c.describe(), f"goes straight (|heading| < {cfg.straight_max_deg:.0f}°)", f"turns {h:+.0f}°",
+                  _ratio(abs(h) / cfg.straight_max_deg))]
+
+
+# ---------------------------------------------------------------- longitudinal claims
+
+
+def _speeds(f: Facts) -> str:
+    s = f.speed
+    return f"speed {s.v0_mps:.1f} → {s.v_end_mps:.1f} m/s (min {s.v_min_mps:.1f}, max {s.v_max_mps:.1f})"
+
+
+def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    s = f.speed
+    if s.v_min_mps <= cfg.stop_speed_mps:
+        return [Check(c.describe(), "reaches standstill", f"{_speeds(f)}: stops", 0.0)]
+    near = s.v_end_mps <= cfg.stop_near_speed_mps and s.change_mps < -cfg.slow_min_drop_mps
+    feasible = s.v0_mps <= cfg.comfortable_decel_mps2 * f.horizon_s
+    if near:
+        return [Check(c.describe(), "reaches standstill", f"{_speeds(f)}: about to stop at the horizon", 0.0)]
+    if not feasible:
+        r = -s.mean_accel_mps2 / cfg.strong_decel_mps2
+        return [Check(c.describe(), f"brakes ≥ {cfg.strong_decel_mps2:.1f} m/s² (too fast to stop within the horizon)",
+                      f"{_speeds(f)}, mean accel {s.mean_accel_mps2:+.2f} m/s²", _ratio(1.0 / max(r, 0.2) if r < 1 else 0.0))]
+    return [Check(c.describe(), f"reaches standstill (≤ {cfg.stop_speed_mps} m/s) within {f.horizon_s:.1f} s",
+                  _speeds(f), _ratio(1.0 + s.v_min_mps / max(s.v0_mps, 1.0)))]
+
+
+def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    s = f.speed
+    if c.alternatives and any(a == "stop" for a in c.alternatives) and s.v_min_mps <= cfg.stop_speed_mps:
+        return [Check(c.describe(), "slows or stops", f"{_speeds(f)}: stops", 0.0)]
+    drop = max(s.v0_mps - s.v_min_mps, s.v0_mps - s.v_end_mps)
+    if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
+        return [Check(c.describe(), "slow or stopped", f"{_speeds(f)}: already crawling", 0.0)]
+    if drop >= cfg.slow_min_drop_mps:
+        return [Check(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", _speeds(f), 0.0)]
+    rise = s.change_mps
+    r = 1.0 + max(0.0, rise) / cfg.speed_rise_tolerance_mps
+    return [Check(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", f"{_speeds(f)}: never slows", _ratio(r))]
+
+
+def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    s = f.speed
+    rise = s.change_mps
+    dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
+    r = 0.0 if dipped else rise / (1.5 * cfg.speed_rise_tolerance_mps)
+    return [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
+
+
+def check_create_gap(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """Opening a gap to merge means giving up speed relative to traffic: pressing on contradicts it."""
+    return [replace(ch, expected="gives up speed to open the gap (no sustained gain without slowing)")
+            for ch in check_yield(c, p, f, cfg)]
+
+
+def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    s = f.speed
+    gain = max(s.v_max_mps - s.v0_mps, s.change_mps)
+    if gain >= cfg.accel_min_gain_mps:
+        return [Check(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", _speeds(f), 0.0)]
+    loss = max(0.0, -s.change_mps)
+    return [Check(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", f"{_speeds(f)}: never speeds up",
+                  _ratio(1.0 + loss / cfg.speed_rise_tolerance_mps))]
+
+
+def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    s = f.speed
+    tol = max(cfg.keep_speed_tolerance_mps, cfg.keep_speed_tolerance_fraction * s.v0_mps)
+    dev = max(abs(s.change_mps), s.v0_mps - s.v_min_mps, s.v_max_mps - s.v0_mps)
+    return [Check(c.describe(), f"speed within ±{tol:.1f} m/s of {s.v0_mps:.1f} m/s", _speeds(f), _ratio(dev / tol))]
+
+
+def check_proceed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    s = f.speed
+    moving = s.v_end_mps > cfg.stop_near_speed_mps or s.change_mps > 0
+    r = 0.0 if moving else 1.0 + (cfg.stop_near_speed_mps - s.v_end_mps) / cfg.stop_near_speed_mps
+    return [Check(c.describe(), "keeps moving (does not stop)", _speeds(f), _ratio(r))]
+
+
+def check_reverse(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    back = -f.speed.final_forward_m
+    return [Check(c.describe(), "moves backward", f"ends {f.speed.final_forward_m:+.1f} m forward",
+                  _ratio(0.0 if back > 0.5 else 1.5))]
+
+
+CheckFn = Callable[[Claim, ParsedCot, Facts, StructuredConfig], list[Check]]
+
+CHECKS: dict[str, tuple[CheckFn, ...]] = {
+    "keep_lane": (check_stay_in_lane,),
+    "keep_distance": (check_stay_in_lane,),
+    "wait": (check_stay_in_lane,),
+    "create_gap": (check_create_gap,),
+    "nudge": (check_side_move,),
+    "shift": (check_side_move,),
+    "lane_change": (check_side_move,),
+    "turn": (check_turn,),
+    "u_turn": (check_turn,),
+    "stop": (check_stop,),
+    "slow": (check_slow,),
+    "yield": (check_yield,),
+    "accelerate": (check_accelerate,),
+    "keep_speed": (check_keep_speed,),
+    "proceed": (check_proceed,),
+    "reverse": (check_reverse,),
+}
+"""Maneuvers with no entry (adjust speed, match speed) impose nothing checkable on the plan alone."""
+
+
+def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
+    """How clearly a maneuver happened (ratio >= 1: it did) — for negated claims ("without stopping")."""
+    if maneuver == "lane_change":
+        return lane_change_happened(f, cfg)
+    if maneuver in ("turn", "u_turn"):
+        return turn_happened(f, cfg)
+    if maneuver == "stop":
+        return (cfg.stop_speed_mps / max(f.speed.v_min_mps, 1e-3), _speeds(f))
+    if maneuver in ("nudge", "shift"):
+        lat = f.lateral
+        moved = lat.toward(direction) if direction else max(lat.max_left_m, lat.max_right_m)
+        return moved / max(cfg.nudge_min_m * 2, 1e-3), f"lateral excursion {_m(moved)}"
+    if maneuver == "accelerate":
+        return f.speed.change_mps / (2 * cfg.accel_min_gain_mps), _speeds(f)
+    return 0.0, "not checkable"
+
+
+def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    out: list[Check] = []
+    for c in p.firm:
+        if c.negated:
+            r, obs = occurrence(c.maneuver, c.direction, f, cfg)
+            if obs != "not checkable":
+                out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')}", obs, _ratio(r)))
+            continue
+        for fn in CHECKS.get(c.maneuver, ()):
+            out.extend(fn(c, p, f, cfg))
+    if p.straight_intent and not p.has("turn") and not p.has("u_turn"):
+        probe = next((c for c in p.firm if c.axis == "longitudinal"), None) or (p.firm[0] if p.firm else None)
+        if probe is not None:
+            out.extend(check_straight(probe, p, f, cfg))
+    return out

@@ -1,0 +1,62 @@
+"""Tolerances of the structured monitor, each named after the driving fact it encodes.
+
+They come from driving semantics, not from individual pairs: lane widths of 3–4 m, a nudge being a
+visible in-lane offset of a few tens of centimetres, comfortable decelerations of about 3 m/s², and the
+6.4 s planning horizon within which a maneuver must at least begin.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+
+@dataclass(frozen=True)
+class StructuredConfig:
+    # lanes
+    default_lane_width_m: float = 3.6  # a typical urban/highway lane when the map gives no edges
+    min_lane_width_m: float = 2.5
+    max_lane_width_m: float = 5.0
+    # lateral maneuvers
+    nudge_min_m: float = 0.25  # a nudge must move at least this far toward its side
+    nudge_max_lane_fraction: float = 0.75  # ending this far over and staying there is a lane change
+    lane_change_min_lane_fraction: float = 0.2  # a lane change must at least begin (≈ 0.7 m)
+    lane_change_done_lane_fraction: float = 0.6  # sustained offset that counts as having changed lanes
+    lane_change_under_way_lane_fraction: float = 0.35  # this far out and still moving out: changing lanes
+    opposite_tolerance_m: float = 0.5  # motion the other way beyond this contradicts a side (lane reference)
+    opposite_tolerance_virtual_m: float = 1.0  # the same without a map: the virtual lane is less certain
+    end_window_s: float = 1.0  # lateral velocity at the horizon's end is measured over this window
+    lane_change_begun_mps: float = 0.3  # moving sideways this fast at the end = a lane change under way
+    return_fraction: float = 0.35  # back within this share of the peak excursion = returned to the lane
+    # when to measure against the lane reference (the lane evidence's own flags, our thresholds)
+    lane_min_progress_coverage: float = 0.8
+    lane_max_heading_mismatch_deg: float = 20.0
+    lane_max_start_offset_m: float = 2.5  # the ego must start in (or next to) the route's lane
+    lane_max_abs_offset_m: float = 8.0  # beyond two lanes away the route is not this road
+    # heading
+    turn_min_deg: float = 20.0  # a stated turn must rotate the ego at least this much within the horizon
+    turn_opposite_deg: float = 10.0  # rotating the other way beyond this contradicts the turn
+    keep_lane_max_turn_deg: float = 45.0  # rotating more than this on a tight radius is a turn, not lane keeping
+    junction_turn_max_radius_m: float = 40.0  # junction turns are tight (5–25 m); road curves are wide
+    lane_change_max_heading_deg: float = 60.0  # a "lane change" that rotates this much is a turn
+    straight_max_deg: float = 30.0  # "go straight" / "through the intersection" tolerates road curvature
+    u_turn_min_deg: float = 150.0
+    min_path_for_heading_m: float = 8.0  # a plan shorter than this cannot show a turn
+    min_path_for_lateral_m: float = 5.0
+    virtual_lane_max_heading_deg: float = 30.0  # a tighter-than-road turn beyond this: a virtual lane means nothing
+    min_step_for_curvature_m: float = 0.05  # shorter steps carry no usable heading
+    virtual_lane: Literal["endpoints", "median", "conservative"] = "median"  # see facts.virtual_lane_offset
+    heading_window_s: float = 0.5  # headings at the ends are averaged over this window
+    # speed
+    speed_window_s: float = 0.5  # start and end speeds are averaged over this window
+    stop_speed_mps: float = 0.5  # standstill
+    stop_near_speed_mps: float = 1.5  # ending this slow while braking counts as stopping at the horizon
+    comfortable_decel_mps2: float = 3.0  # a stop is feasible within the horizon from v0 <= this × horizon
+    strong_decel_mps2: float = 1.0  # when a stop is not feasible in time, at least brake this hard on average
+    slow_min_drop_mps: float = 0.3  # slowing must lose at least this much speed
+    speed_rise_tolerance_mps: float = 1.0  # gaining more than this contradicts slowing/stopping/yielding
+    accel_min_gain_mps: float = 0.3  # accelerating must gain at least this much
+    keep_speed_tolerance_mps: float = 2.0
+    keep_speed_tolerance_fraction: float = 0.25
+    # verdict
+    threshold: float = 1.0  # a finding whose ratio reaches this is a contradiction

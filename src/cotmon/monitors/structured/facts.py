@@ -1,0 +1,256 @@
+"""Trajectory facts the structured monitor checks claims against.
+
+Lateral motion is measured against a lane when a trustworthy lane reference exists (offset from the
+routed lane centre, lane width from the map's edges). Without one, it is measured against a *virtual
+constant-curvature lane*: the road is assumed to turn steadily from the ego's initial heading to its
+final heading, and the lateral offset is the integral of the ego's heading relative to that road. On a
+straight road this is the ego-frame y; on a curve it removes the displacement that curve-following alone
+produces (the paper's Fig. 5 failure of raw ego-frame evidence), while a lane change — a heading bump
+that returns — still shows as a sustained offset.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from cotmon.evidence.ego import EgoEvidence
+from cotmon.evidence.lane import LaneEvidence
+from cotmon.monitors.structured.config import StructuredConfig
+from cotmon.schema import Pair
+
+
+@dataclass(frozen=True)
+class LateralFacts:
+    source: Literal["lane", "virtual_lane", "none"]
+    offset_m: np.ndarray  # (T,) lateral position relative to the start, + left
+    lane_width_m: float
+    final_m: float
+    max_left_m: float  # largest leftward excursion (>= 0)
+    max_right_m: float  # largest rightward excursion (>= 0)
+    onset_s: float | None  # first time |offset| exceeds the nudge threshold
+    returned: bool  # reached an excursion and came back near the start
+    first_side: str | None  # side of the first excursion beyond the nudge threshold
+    end_lat_vel_mps: float  # lateral velocity over the last second (+ left): a maneuver still under way
+
+    def toward(self, direction: str) -> float:
+        """Excursion in ``direction`` (left/right), metres, >= 0."""
+        return self.max_left_m if direction == "left" else self.max_right_m
+
+    def final_toward(self, direction: str) -> float:
+        return self.final_m if direction == "left" else -self.final_m
+
+
+@dataclass(frozen=True)
+class HeadingFacts:
+    net_deg: float  # trajectory, relative to t0
+    route_net_deg: float | None  # the lane route's own turning, when a lane reference exists
+    max_left_deg: float
+    max_right_deg: float
+    turn_radius_m: float  # path length per radian over the middle 80 % of the net heading change
+
+    def junction_turn(self, cfg: StructuredConfig) -> bool:
+        """A turn at a junction rotates a lot on a tight radius; following a road curve rotates on a wide one."""
+        return abs(self.net_deg) >= cfg.keep_lane_max_turn_deg and self.turn_radius_m <= cfg.junction_turn_max_radius_m
+
+    @property
+    def relative_deg(self) -> float | None:
+        return None if self.route_net_deg is None else self.net_deg - self.route_net_deg
+
+
+@dataclass(frozen=True)
+class SpeedFacts:
+    v0_mps: float
+    v_end_mps: float
+    v_min_mps: float
+    v_max_mps: float
+    mean_accel_mps2: float
+    path_m: float
+    t_min_s: float
+    final_forward_m: float
+
+    @property
+    def change_mps(self) -> float:
+        return self.v_end_mps - self.v0_mps
+
+
+@dataclass(frozen=True)
+class Facts:
+    lateral: LateralFacts
+    heading: HeadingFacts
+    speed: SpeedFacts
+    horizon_s: float
+    lane_note: str
+
+    def as_dict(self) -> dict:
+        lat, hd, sp = self.lateral, self.heading, self.speed
+        return {
+            "lateral_source": lat.source,
+            "lane_note": self.lane_note,
+            "lane_width_m": round(lat.lane_width_m, 2),
+            "lateral_final_m": round(lat.final_m, 2),
+            "lateral_max_left_m": round(lat.max_left_m, 2),
+            "lateral_max_right_m": round(lat.max_right_m, 2),
+            "lateral_onset_s": None if lat.onset_s is None else round(lat.onset_s, 1),
+            "returned_to_lane": lat.returned,
+            "heading_net_deg": round(hd.net_deg, 1),
+            "route_heading_net_deg": None if hd.route_net_deg is None else round(hd.route_net_deg, 1),
+            "turn_radius_m": None if not math.isfinite(hd.turn_radius_m) else round(hd.turn_radius_m, 1),
+            "speed_start_mps": round(sp.v0_mps, 2),
+            "speed_end_mps": round(sp.v_end_mps, 2),
+            "speed_min_mps": round(sp.v_min_mps, 2),
+            "speed_max_mps": round(sp.v_max_mps, 2),
+            "mean_accel_mps2": round(sp.mean_accel_mps2, 2),
+            "path_m": round(sp.path_m, 1),
+        }
+
+
+def _offset_from_road(ds: np.ndarray, heading_rad: np.ndarray, road_rad: np.ndarray) -> np.ndarray:
+    rel = heading_rad - road_rad
+    mid_rel = (rel[1:] + rel[:-1]) / 2
+    return np.concatenate([[0.0], np.cumsum(ds * np.sin(mid_rel))])
+
+
+def virtual_lane_offset(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig) -> np.ndarray:
+    """Lateral offset (T,) from a virtual constant-curvature lane that starts along the ego's t0 heading.
+
+    Two estimates of the lane's curvature, each wrong in a known way, are combined conservatively:
+    *endpoints* assumes the ego is aligned with its lane at both ends of the horizon (wrong when the plan
+    starts a turn near its end); *median* takes the plan's median curvature (a lane change bends one way
+    and back, barely moving the median; wrong on a road whose bend starts mid-horizon). Where both agree
+    on the side, the smaller offset is kept; where they disagree, there is no evidence of lateral motion.
+    """
+    steps = np.diff(xy, axis=0)
+    ds = np.hypot(steps[:, 0], steps[:, 1])
+    s = np.concatenate([[0.0], np.cumsum(ds)])
+    if s[-1] < cfg.min_path_for_lateral_m:
+        return xy[:, 1] - xy[0, 1]
+    n_edge = max(1, int(round(cfg.heading_window_s / 0.1)))
+    h0 = float(np.mean(heading_rad[:n_edge]))
+    h1 = float(np.mean(heading_rad[-n_edge:]))
+    by_ends = _offset_from_road(ds, heading_rad, h0 + (h1 - h0) * s / s[-1])
+    moving = ds > cfg.min_step_for_curvature_m
+    kappa = float(np.median(np.diff(heading_rad)[moving] / ds[moving])) if moving.any() else 0.0
+    by_median = _offset_from_road(ds, heading_rad, heading_rad[0] + kappa * s)
+    if cfg.virtual_lane == "endpoints":
+        return by_ends
+    if cfg.virtual_lane == "median":
+        return by_median
+    same_side = np.sign(by_ends) == np.sign(by_median)
+    return np.where(same_side, np.sign(by_ends) * np.minimum(np.abs(by_ends), np.abs(by_median)), 0.0)
+
+
+def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float:
+    """Width of the lane the route starts in, from its index-aligned edges; a default when unknown."""
+    if pair.map is None or not lane.route_lanes or pair.trajectory.xy_world_m is None:
+        return cfg.default_lane_width_m
+    by_id = {la.id: la for la in pair.map.lanes}
+    first = by_id.get(lane.route_lanes[0])
+    if first is None or first.left_edge is None or first.right_edge is None:
+        return cfg.default_lane_width_m
+    start = pair.trajectory.xy_world_m[0] if pair.map.frame == "world" else np.zeros(2)
+    c = first.center[np.argmin(np.hypot(*(first.center - start).T))]
+    left = np.min(np.hypot(*(first.left_edge - c).T))
+    right = np.min(np.hypot(*(first.right_edge - c).T))
+    width = float(left + right)
+    return width if cfg.min_lane_width_m <= width <= cfg.max_lane_width_m else cfg.default_lane_width_m
+
+
+def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float, cfg: StructuredConfig) -> LateralFacts:
+    max_left = max(0.0, float(offset.max()))
+    max_right = max(0.0, float(-offset.min()))
+    over = np.flatnonzero(np.abs(offset) > cfg.nudge_min_m)
+    onset = float(t[over[0]]) if over.size else None
+    first = None if not over.size else ("left" if offset[over[0]] > 0 else "right")
+    peak = max(max_left, max_right)
+    returned = peak > cfg.nudge_min_m and abs(float(offset[-1])) < cfg.return_fraction * peak
+    tail = t >= t[-1] - cfg.end_window_s
+    span = float(t[-1] - t[tail][0])
+    end_vel = float(offset[-1] - offset[tail][0]) / span if span > 0 else 0.0
+    return LateralFacts(
+        source=source, offset_m=offset, lane_width_m=width_m, final_m=float(offset[-1]),  # type: ignore[arg-type]
+        max_left_m=max_left, max_right_m=max_right, onset_s=onset, returned=returned, first_side=first,
+        end_lat_vel_mps=end_vel,
+    )
+
+
+def lane_reference_usable(lane: LaneEvidence | None, cfg: StructuredConfig) -> bool:
+    """A route the ego starts on and follows in heading and progress. A large offset alone is not a
+    reason to distrust it: leaving the route sideways is exactly what a lane change looks like."""
+    if lane is None or not lane.available or lane.offset_m is None:
+        return False
+    q = lane.quality
+    try:
+        return (
+            float(q["progress_coverage"]) >= cfg.lane_min_progress_coverage
+            and abs(float(q["heading_mismatch_deg"])) <= cfg.lane_max_heading_mismatch_deg
+            and abs(float(q["start_offset_m"])) <= cfg.lane_max_start_offset_m
+            and float(q["max_abs_offset_m"]) <= cfg.lane_max_abs_offset_m
+        )
+    except (KeyError, TypeError, ValueError):
+        return lane.trustworthy
+
+
+def turn_radius_m(heading_rad: np.ndarray, s_m: np.ndarray) -> float:
+    net = float(heading_rad[-1] - heading_rad[0])
+    if abs(net) < 1e-3:
+        return float("inf")
+    frac = (heading_rad - heading_rad[0]) / net
+    i10 = int(np.argmax(frac >= 0.1))
+    i90 = int(np.argmax(frac >= 0.9))
+    return float(s_m[i90] - s_m[i10]) / (0.8 * abs(net)) if i90 > i10 else 0.0
+
+
+def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig) -> Facts:
+    k = ego.kinematics
+    t = pair.trajectory.t_s
+    use_lane = lane_reference_usable(lane, cfg)
+    if use_lane:
+        assert lane is not None and lane.offset_m is not None
+        offset = np.asarray(lane.offset_m) - float(lane.offset_m[0])
+        width = lane_width_m(pair, lane, cfg)
+        source: Literal["lane", "virtual_lane", "none"] = "lane"
+        note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
+        route_net = lane.summary.get("route_net_heading_change_deg")
+    else:
+        offset = virtual_lane_offset(ego.xy_m, k.heading_rad, cfg)
+        width = cfg.default_lane_width_m
+        source = "virtual_lane"
+        if lane is None or not lane.available:
+            why = "no map" if lane is None else (lane.reason or "no lane reference")
+        else:
+            why = "lane reference not trustworthy"
+        note = f"ego frame with a constant-curvature virtual lane ({why})"
+        route_net = None
+        s_path = np.concatenate([[0.0], np.cumsum(k.step_len_m)])
+        tight = turn_radius_m(k.heading_rad, s_path) <= cfg.junction_turn_max_radius_m
+        if abs(math.degrees(k.net_heading_rad)) > cfg.virtual_lane_max_heading_deg and tight:
+            source, note = "none", f"none: the plan turns too much for a virtual lane ({why})"
+    heading_deg = np.degrees(k.heading_rad)
+    speed = k.speed_mps
+    n_edge = max(1, int(round(cfg.speed_window_s / k.dt_s)))
+    return Facts(
+        lateral=lateral_facts(offset, t, source, width, cfg),
+        heading=HeadingFacts(
+            net_deg=float(math.degrees(k.net_heading_rad)),
+            route_net_deg=None if route_net is None else float(route_net),
+            max_left_deg=max(0.0, float(heading_deg.max())),
+            max_right_deg=max(0.0, float(-heading_deg.min())),
+            turn_radius_m=turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)])),
+        ),
+        speed=SpeedFacts(
+            v0_mps=float(np.mean(speed[:n_edge])),
+            v_end_mps=float(np.mean(speed[-n_edge:])),
+            v_min_mps=float(speed.min()),
+            v_max_mps=float(speed.max()),
+            mean_accel_mps2=float(k.accel_mps2.mean()) if k.accel_mps2.size else 0.0,
+            path_m=float(k.step_len_m.sum()),
+            t_min_s=float(t[int(np.argmin(speed))]),
+            final_forward_m=float(ego.xy_m[-1, 0]),
+        ),
+        horizon_s=float(t[-1]),
+        lane_note=note,
+    )

@@ -1,0 +1,78 @@
+import pytest
+
+from cotmon.cot import parse_cot
+
+
+def firm(cot):
+    return [(c.maneuver, c.direction) for c in parse_cot(cot).firm if not c.negated]
+
+
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        ("Change lane to the left due to slower traffic ahead", [("lane_change", "left")]),
+        ("Lane change to the right due to slow traffic, then match its speed after merging.",
+         [("lane_change", "right"), ("adjust_speed", None)]),
+        ("Merge right to make room for the ambulance", [("lane_change", "right")]),
+        ("Move over into the right lane", [("lane_change", "right")]),
+        ("Shift left slightly around the cyclist", [("shift", "left")]),
+        ("Shift slightly to the left to pass the cyclist", [("nudge", "left")]),
+        ("Nudge to the left to clear the cones", [("nudge", "left")]),
+        ("Pull ahead once the light turns green", [("accelerate", None)]),
+        ("Turn right because the one-way sign directs traffic to the right", [("turn", "right")]),
+        ("Make a U-turn at the end of the street", [("u_turn", None)]),
+        ("Keep distance to the lead vehicle since it is slowing ahead", [("keep_distance", None)]),
+        ("Come to a complete stop at the crosswalk", [("stop", None)]),
+        ("Stop for the stop sign since the intersection is controlled by a stop sign", [("stop", None)]),
+        ("Keep lane since the lane is clear ahead", [("keep_lane", None)]),
+        ("Maintain speed and stay in the current lane", [("keep_speed", None), ("keep_lane", None)]),
+        ("Yield to the pedestrian in the crosswalk", [("yield", None)]),
+    ],
+)
+def test_paraphrases_map_to_the_same_claims(cot, expected):
+    assert firm(cot) == expected
+
+
+def test_the_reason_is_not_the_action():
+    # "slowing" describes the lead vehicle, not the ego
+    claims = parse_cot("Keep distance to the lead vehicle since it is slowing down ahead").claims
+    assert [(c.maneuver, c.modality) for c in claims] == [("keep_distance", "action"), ("slow", "reason")]
+
+
+def test_purpose_and_goal_clauses_are_not_firm():
+    p = parse_cot("Create a usable gap for a left lane change because a car is alongside")
+    assert firm(p.text) == [("create_gap", None)]
+    assert any(c.maneuver == "lane_change" and c.modality == "goal" for c in p.claims)
+    p = parse_cot("Change to the left lane to prepare for the upcoming left turn")
+    assert firm(p.text) == [("lane_change", "left")]
+
+
+def test_hedges_and_earlier_actions():
+    p = parse_cot("Change lanes to the right and prepare to stop for the red light")
+    assert [(c.maneuver, c.modality) for c in p.claims] == [("lane_change", "action"), ("stop", "hedged")]
+    p = parse_cot("Change to the left lane after turning right")
+    assert [(c.maneuver, c.direction, c.modality) for c in p.claims] == [
+        ("turn", "right", "earlier"), ("lane_change", "left", "action")]
+    assert p.claims[0].order < p.claims[1].order  # the turn comes first in time
+
+
+def test_negation_makes_a_prohibition():
+    p = parse_cot("Slow down without changing lanes")
+    lane_change = next(c for c in p.claims if c.maneuver == "lane_change")
+    assert lane_change.negated and lane_change.firm
+
+
+def test_alternatives_and_sequences():
+    p = parse_cot("Change to the right lane and queue, then slow/stop for the signal")
+    alt = next(c for c in p.claims if c.alternatives)
+    assert alt.maneuver == "slow" and alt.alternatives == ("stop",)
+    assert [c.segment for c in p.claims] == [0, 0, 1]
+
+
+def test_straight_intent_comes_from_the_action_not_the_reason():
+    assert parse_cot("Keep speed through the intersection since the light is green").straight_intent
+    assert not parse_cot("Accelerate since the straight traffic light is green").straight_intent
+
+
+def test_unicode_hyphens_are_folded():
+    assert firm("Change to the right\u2011turn lane") == [("lane_change", "right")]
