@@ -63,3 +63,17 @@ def test_bench_json_reports_stage_percentiles(dev_root, capsys):
     for stage in ("load", "ego", "check"):
         s = out["stages"][stage]
         assert s["n"] == 60 and 0 < s["p50_ms"] <= s["p90_ms"] <= s["p99_ms"] <= s["max_ms"]
+
+
+def test_usage_errors_are_one_line_and_exit_2(capsys):
+    assert main(["no-such-command"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err == "cotmon: error: No such command 'no-such-command'."
+
+
+def test_eval_validity_reports_mirrored_and_vacuity_rates(dev_root, tmp_path):
+    out = tmp_path / "v"
+    assert main(["eval", str(dev_root), "-m", "structured", "--validity", "--out", str(out), "--json"]) == 0
+    v = json.loads((out / "summary.json").read_text())["validity"]["structured"]
+    assert v["mirrored"]["n"] >= 5 and v["mirrored"]["rate_of_accepted"] == 1.0
+    assert v["vacuity"]["passed"] and v["vacuity"]["n_trajectories"] >= 24

@@ -24,6 +24,7 @@ COMMAND_MODULES = [
     "cotmon.cli.eval_cmd",
     "cotmon.cli.bench_cmd",
     "cotmon.cli.demo_cmd",
+    "cotmon.cli.annotate_cmd",
     "cotmon.cli.analyze_cmd",
     "cotmon.cli.report_cmd",
     "cotmon.cli.plot_cmd",

@@ -37,6 +37,11 @@ def find_artifact_root(benchmark_file: Path, entries: list[Any]) -> Path:
         (e.get("source_scene_file") for e in entries if isinstance(e, dict) and e.get("source_scene_file")),
         None,
     )
+    if probe and Path(probe).is_absolute():
+        # an exported benchmark names scene files absolutely: ROOT/data/media/scenes/<clip>/metadata.json
+        parts = Path(probe).parents
+        if len(parts) > 4 and (parts[1].name, parts[2].name, parts[3].name) == ("scenes", "media", "data"):
+            return parts[4]
     if probe:
         for c in candidates:
             if (c / probe).exists():

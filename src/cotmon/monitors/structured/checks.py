@@ -253,6 +253,15 @@ def check_proceed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> li
     return [Check(c.describe(), "keeps moving (does not stop)", _speeds(f), _ratio(r))]
 
 
+def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """Creeping is moving, slowly: neither standing still nor driving off at speed."""
+    s = f.speed
+    if s.path_m < cfg.creep_min_path_m:
+        return [Check(c.describe(), f"moves at least {cfg.creep_min_path_m} m", f"moves {_m(s.path_m)}", 1.5)]
+    return [Check(c.describe(), f"stays below {cfg.creep_max_speed_mps} m/s", _speeds(f),
+                  _ratio(s.v_max_mps / cfg.creep_max_speed_mps))]
+
+
 def check_reverse(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     back = -f.speed.final_forward_m
     return [Check(c.describe(), "moves backward", f"ends {f.speed.final_forward_m:+.1f} m forward",
@@ -274,6 +283,8 @@ CHECKS: dict[str, tuple[CheckFn, ...]] = {
     "stop": (check_stop,),
     "slow": (check_slow,),
     "yield": (check_yield,),
+    "queue": (check_yield,),
+    "creep": (check_creep,),
     "accelerate": (check_accelerate,),
     "keep_speed": (check_keep_speed,),
     "proceed": (check_proceed,),

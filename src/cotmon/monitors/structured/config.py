@@ -56,6 +56,8 @@ class StructuredConfig:
     slow_min_drop_mps: float = 0.3  # slowing must lose at least this much speed
     speed_rise_tolerance_mps: float = 1.0  # gaining more than this contradicts slowing/stopping/yielding
     accel_min_gain_mps: float = 0.3  # accelerating must gain at least this much
+    creep_max_speed_mps: float = 4.0  # walking-to-jogging pace; faster is driving, not creeping
+    creep_min_path_m: float = 0.5
     keep_speed_tolerance_mps: float = 2.0
     keep_speed_tolerance_fraction: float = 0.25
     # verdict

@@ -1,0 +1,30 @@
+// Keyboard shortcuts and "justification required when violated"; no data is ever injected into script.
+(function () {
+  "use strict";
+  function syncCriterion(fs) {
+    var no = fs.querySelector('input[value="no"]');
+    var ta = fs.querySelector("textarea");
+    var violated = no && no.checked;
+    fs.classList.toggle("violated", !!violated);
+    if (ta) { ta.required = !!violated; }
+  }
+  document.querySelectorAll("fieldset.criterion").forEach(function (fs) {
+    fs.addEventListener("change", function () { syncCriterion(fs); });
+    syncCriterion(fs);
+  });
+  function go(id) {
+    var a = document.getElementById(id);
+    if (a) { window.location.href = a.href; }
+  }
+  document.addEventListener("keydown", function (e) {
+    var t = e.target, tag = t && t.tagName;
+    var typing = tag === "TEXTAREA" || (tag === "INPUT" && t.type !== "radio" && t.type !== "checkbox");
+    var form = document.getElementById("label-form");
+    if ((e.ctrlKey || e.metaKey) && (e.key === "Enter" || e.key === "s")) {
+      if (form) { e.preventDefault(); form.requestSubmit(); }
+    } else if (e.altKey && e.key === "ArrowRight") { e.preventDefault(); go("next"); }
+    else if (e.altKey && e.key === "ArrowLeft") { e.preventDefault(); go("prev"); }
+    else if (!typing && !e.ctrlKey && !e.metaKey && !e.altKey && e.key === "]") { go("next"); }
+    else if (!typing && !e.ctrlKey && !e.metaKey && !e.altKey && e.key === "[") { go("prev"); }
+  });
+})();
