@@ -13,8 +13,8 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from cotmon.cli.common import console, err_console, load, print_json
-from cotmon.evaluate.runner import SUMMARY_FILE, VERDICTS_FILE, EvalPlan, RunUnit, run_eval
 from cotmon.data import Dataset
+from cotmon.evaluate.runner import SUMMARY_FILE, VERDICTS_FILE, EvalPlan, RunUnit, run_eval
 from cotmon.evaluate.store import load_records
 from cotmon.monitors.base import MonitorContext, create_monitor, lookup
 from cotmon.schema import RunSummary

@@ -1,5 +1,4 @@
 """Built-in monitors. Each import registers itself; add new monitors here (one line each)."""
 
-import cotmon.monitors.rule  # noqa: F401
-import cotmon.monitors.structured.monitor  # noqa: F401
-from cotmon.monitors import replay  # noqa: F401
+from cotmon.monitors import replay, rule  # noqa: F401
+from cotmon.monitors.structured import monitor as structured_monitor  # noqa: F401

@@ -310,6 +310,17 @@ def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredCo
     return 0.0, "not checkable"
 
 
+def _most_lenient(fn: CheckFn, c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """Run a check under every reading of the lateral motion and keep the one that contradicts least:
+    without a map, a contradiction must not depend on guessing how the road bends."""
+    results = [fn(c, p, replace_facts(f, lat), cfg) for lat in (f.lateral, *f.alternatives)]
+    return min(results, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
+
+
+def replace_facts(f: Facts, lateral) -> Facts:
+    return f if lateral is f.lateral else replace(f, lateral=lateral)
+
+
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     out: list[Check] = []
     for c in p.firm:
@@ -319,7 +330,7 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
                 out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')}", obs, _ratio(r)))
             continue
         for fn in CHECKS.get(c.maneuver, ()):
-            out.extend(fn(c, p, f, cfg))
+            out.extend(_most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg))
     if p.straight_intent and not p.has("turn") and not p.has("u_turn"):
         probe = next((c for c in p.firm if c.axis == "longitudinal"), None) or (p.firm[0] if p.firm else None)
         if probe is not None:

@@ -45,7 +45,9 @@ class StructuredConfig:
     min_path_for_lateral_m: float = 5.0
     virtual_lane_max_heading_deg: float = 30.0  # a tighter-than-road turn beyond this: a virtual lane means nothing
     min_step_for_curvature_m: float = 0.05  # shorter steps carry no usable heading
-    virtual_lane: Literal["endpoints", "median", "conservative"] = "median"  # see facts.virtual_lane_offset
+    # which virtual-lane reading(s) to trust without a map (facts.virtual_lane_offsets); "both": a lateral
+    # contradiction must hold under both readings of how the road bends
+    virtual_lane: Literal["endpoints", "median", "both"] = "median"
     heading_window_s: float = 0.5  # headings at the ends are averaged over this window
     # speed
     speed_window_s: float = 0.5  # start and end speeds are averaged over this window

@@ -84,6 +84,7 @@ class Facts:
     speed: SpeedFacts
     horizon_s: float
     lane_note: str
+    alternatives: tuple[LateralFacts, ...] = ()  # other readings of the lateral motion (virtual lanes)
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -114,33 +115,30 @@ def _offset_from_road(ds: np.ndarray, heading_rad: np.ndarray, road_rad: np.ndar
     return np.concatenate([[0.0], np.cumsum(ds * np.sin(mid_rel))])
 
 
-def virtual_lane_offset(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig) -> np.ndarray:
-    """Lateral offset (T,) from a virtual constant-curvature lane that starts along the ego's t0 heading.
+def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig) -> dict[str, np.ndarray]:
+    """Lateral offsets (T,) from a virtual constant-curvature lane starting along the ego's t0 heading,
+    under two hypotheses about how much the road bends, each wrong in a known way:
 
-    Two estimates of the lane's curvature, each wrong in a known way, are combined conservatively:
-    *endpoints* assumes the ego is aligned with its lane at both ends of the horizon (wrong when the plan
-    starts a turn near its end); *median* takes the plan's median curvature (a lane change bends one way
-    and back, barely moving the median; wrong on a road whose bend starts mid-horizon). Where both agree
-    on the side, the smaller offset is kept; where they disagree, there is no evidence of lateral motion.
+    * ``endpoints``: the ego is aligned with its lane at both ends of the horizon (wrong when the plan
+      starts a turn near its end);
+    * ``median``: the lane bends at the plan's median curvature (a lane change bends one way and back,
+      barely moving the median; wrong on a road whose bend starts mid-horizon).
     """
     steps = np.diff(xy, axis=0)
     ds = np.hypot(steps[:, 0], steps[:, 1])
     s = np.concatenate([[0.0], np.cumsum(ds)])
     if s[-1] < cfg.min_path_for_lateral_m:
-        return xy[:, 1] - xy[0, 1]
+        raw = xy[:, 1] - xy[0, 1]
+        return {"endpoints": raw, "median": raw}
     n_edge = max(1, int(round(cfg.heading_window_s / 0.1)))
     h0 = float(np.mean(heading_rad[:n_edge]))
     h1 = float(np.mean(heading_rad[-n_edge:]))
-    by_ends = _offset_from_road(ds, heading_rad, h0 + (h1 - h0) * s / s[-1])
     moving = ds > cfg.min_step_for_curvature_m
     kappa = float(np.median(np.diff(heading_rad)[moving] / ds[moving])) if moving.any() else 0.0
-    by_median = _offset_from_road(ds, heading_rad, heading_rad[0] + kappa * s)
-    if cfg.virtual_lane == "endpoints":
-        return by_ends
-    if cfg.virtual_lane == "median":
-        return by_median
-    same_side = np.sign(by_ends) == np.sign(by_median)
-    return np.where(same_side, np.sign(by_ends) * np.minimum(np.abs(by_ends), np.abs(by_median)), 0.0)
+    return {
+        "endpoints": _offset_from_road(ds, heading_rad, h0 + (h1 - h0) * s / s[-1]),
+        "median": _offset_from_road(ds, heading_rad, heading_rad[0] + kappa * s),
+    }
 
 
 def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float:
@@ -211,12 +209,16 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
     if use_lane:
         assert lane is not None and lane.offset_m is not None
         offset = np.asarray(lane.offset_m) - float(lane.offset_m[0])
+        alternatives = []
         width = lane_width_m(pair, lane, cfg)
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
         route_net = lane.summary.get("route_net_heading_change_deg")
     else:
-        offset = virtual_lane_offset(ego.xy_m, k.heading_rad, cfg)
+        readings = virtual_lane_offsets(ego.xy_m, k.heading_rad, cfg)
+        order = ["median", "endpoints"] if cfg.virtual_lane != "endpoints" else ["endpoints", "median"]
+        offset = readings[order[0]]
+        alternatives = [readings[order[1]]] if cfg.virtual_lane == "both" else []
         width = cfg.default_lane_width_m
         source = "virtual_lane"
         if lane is None or not lane.available:
@@ -253,4 +255,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         ),
         horizon_s=float(t[-1]),
         lane_note=note,
+        alternatives=tuple(lateral_facts(a, t, source, width, cfg) for a in alternatives),
     )
