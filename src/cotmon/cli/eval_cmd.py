@@ -117,6 +117,11 @@ def eval_(
     no_cache: Annotated[bool, typer.Option(help="Do not read or write the judge response cache")] = False,
     dry_run: Annotated[bool, typer.Option(help="Build the judge prompts and write them; call nothing")] = False,
     threshold: Annotated[int | None, typer.Option(help="Judge score <= threshold is inconsistent (default 2)")] = None,
+    timeout_s: Annotated[float | None, typer.Option(help="Judge request timeout in seconds")] = None,
+    max_retries: Annotated[int | None, typer.Option(help="Judge retries on 429/5xx/timeouts/connection errors")] = None,
+    concurrency: Annotated[int | None, typer.Option(help="Judge requests in flight at once (per judge)")] = None,
+    ego_compat: Annotated[str | None, typer.Option(help="Ego evidence for judges: rig (default) or paper")] = None,
+    lane_preset: Annotated[str | None, typer.Option(help="Lane evidence preset: default or paper")] = None,
     jobs: Annotated[int, typer.Option(help="Pairs checked concurrently")] = 4,
     out: Annotated[Path | None, typer.Option(help="Run directory (default runs/eval-<time>)")] = None,
     resume: Annotated[bool, typer.Option(help="Continue a run in --out, skipping verdicts already written")] = False,
@@ -130,7 +135,9 @@ def eval_(
     options: dict[str, Any] = {
         k: v for k, v in {
             "judge": judge, "base_url": base_url, "model": model, "api_key_env": api_key_env,
-            "cache": str(cache) if cache else None, "threshold": threshold,
+            "cache": str(cache) if cache else None, "threshold": threshold, "timeout_s": timeout_s,
+            "max_retries": max_retries, "concurrency": concurrency, "ego_compat": ego_compat,
+            "lane_preset": lane_preset,
         }.items() if v is not None
     }
     if no_cache:
@@ -169,8 +176,9 @@ def eval_(
             )
     if as_json:
         print_json(summary.model_dump(mode="json"))
-    else:
+    elif not dry_run:  # a dry run has no verdicts to score
         print_results(summary)
+    if not as_json:
         print_validity(summary)
         console.print(f"summary: {out / SUMMARY_FILE}\nverdicts: {out / VERDICTS_FILE}")
     if summary.missing:

@@ -1,0 +1,103 @@
+"""Persistent judge response cache (SQLite, WAL) so a rerun costs nothing and a killed run resumes.
+
+Keyed by (base URL, model, messages, decoding params, repeat index). Only replies that parsed into a
+valid judgement are stored, so a transient garbage reply is asked again next time. One connection per
+thread (SQLite connections must not be shared across threads); WAL lets readers and a writer overlap.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import json
+import os
+import sqlite3
+import threading
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+__all__ = ["CACHE_FILE", "ResponseCache", "cache_key", "default_cache_path"]
+
+CACHE_FILE = "judge-cache.sqlite"
+_SCHEMA = """
+CREATE TABLE IF NOT EXISTS responses (
+  key TEXT PRIMARY KEY,
+  model TEXT NOT NULL,
+  base_url TEXT NOT NULL,
+  payload TEXT NOT NULL,
+  created REAL NOT NULL
+)
+"""
+
+
+def default_cache_path(env: Mapping[str, str] | None = None) -> Path:
+    """``$COTMON_CACHE_DIR`` or ``$XDG_CACHE_HOME/cotmon`` or ``~/.cache/cotmon``, then judge-cache.sqlite."""
+    env = os.environ if env is None else env
+    if env.get("COTMON_CACHE_DIR"):
+        return Path(env["COTMON_CACHE_DIR"]).expanduser() / CACHE_FILE
+    base = Path(env["XDG_CACHE_HOME"]).expanduser() if env.get("XDG_CACHE_HOME") else Path.home() / ".cache"
+    return base / "cotmon" / CACHE_FILE
+
+
+def cache_key(base_url: str, model: str, messages: list[dict[str, Any]], decoding: Mapping[str, Any],
+              repeat: int) -> str:
+    blob = json.dumps(
+        {"base_url": base_url.rstrip("/"), "model": model, "messages": messages, "decoding": dict(decoding),
+         "repeat": int(repeat)},
+        sort_keys=True, ensure_ascii=False, separators=(",", ":"),
+    )
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+class ResponseCache:
+    """Thread-safe key -> JSON payload store. ``path`` ":memory:" is not supported (per-thread connections
+    would each see an empty database); use a temporary file."""
+
+    def __init__(self, path: Path | str) -> None:
+        self.path = Path(path).expanduser()
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._local = threading.local()
+        self._lock = threading.Lock()  # serialises writes; SQLite would too, this avoids busy errors
+        self._conns: list[sqlite3.Connection] = []
+        conn = self._conn()
+        with self._lock:
+            conn.execute("PRAGMA journal_mode=WAL")
+            conn.execute(_SCHEMA)
+            conn.commit()
+
+    def _conn(self) -> sqlite3.Connection:
+        conn = getattr(self._local, "conn", None)
+        if conn is None:
+            conn = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
+            conn.execute("PRAGMA busy_timeout=30000")
+            self._local.conn = conn
+            with self._lock:
+                self._conns.append(conn)
+        return conn
+
+    def get(self, key: str) -> dict[str, Any] | None:
+        row = self._conn().execute("SELECT payload FROM responses WHERE key = ?", (key,)).fetchone()
+        return json.loads(row[0]) if row else None
+
+    def put(self, key: str, *, model: str, base_url: str, payload: Mapping[str, Any]) -> None:
+        conn = self._conn()
+        text = json.dumps(dict(payload), ensure_ascii=False, sort_keys=True)
+        with self._lock:
+            conn.execute(
+                "INSERT OR REPLACE INTO responses (key, model, base_url, payload, created) VALUES (?, ?, ?, ?, ?)",
+                (key, model, base_url, text, time.time()),
+            )
+            conn.commit()
+
+    def __len__(self) -> int:
+        return int(self._conn().execute("SELECT COUNT(*) FROM responses").fetchone()[0])
+
+    def close(self) -> None:
+        with self._lock:
+            for conn in self._conns:
+                with contextlib.suppress(sqlite3.ProgrammingError):  # closed already elsewhere; harmless
+                    conn.close()
+            self._conns.clear()
+        self._local = threading.local()
