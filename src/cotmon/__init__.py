@@ -18,7 +18,17 @@ __all__ = [
     "MapError",
     "MonitorSpec",
     "Pair",
+    "RuntimeMonitor",
     "Trajectory",
     "Verdict",
     "__version__",
 ]
+
+
+def __getattr__(name: str):
+    # lazy, so `import cotmon` stays light: RuntimeMonitor pulls in the monitors and a thread pool
+    if name == "RuntimeMonitor":
+        from cotmon.serve.runtime import RuntimeMonitor
+
+        return RuntimeMonitor
+    raise AttributeError(f"module 'cotmon' has no attribute {name!r}")

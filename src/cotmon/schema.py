@@ -44,7 +44,10 @@ PAIR_SCHEMA_VERSION = "1.1"
 
 
 def _to_xy(value: Any) -> np.ndarray:
-    arr = np.asarray(value, dtype=np.float64)
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError("expected a list of [x, y] numbers") from None
     if arr.ndim != 2 or arr.shape[1] != 2:
         raise ValueError(f"expected a list of [x, y] points, got shape {arr.shape}")
     if not np.isfinite(arr).all():
@@ -54,15 +57,24 @@ def _to_xy(value: Any) -> np.ndarray:
     return arr
 
 
+_INT64_SAFE = 2**62
+
+
 def _to_int_vector(value: Any) -> np.ndarray:
-    arr = np.asarray(value)
+    try:
+        arr = np.asarray(value)
+    except (TypeError, ValueError):
+        raise ValueError("expected a flat list of integers") from None
     if arr.ndim != 1:
         raise ValueError(f"expected a flat list of integers, got shape {arr.shape}")
     if arr.dtype.kind not in "iu":
-        if arr.dtype.kind == "f" and np.all(np.isfinite(arr)) and np.all(arr == np.round(arr)):
+        if (arr.dtype.kind == "f" and np.all(np.isfinite(arr)) and np.all(arr == np.round(arr))
+                and np.all(np.abs(arr) < _INT64_SAFE)):
             arr = arr.astype(np.int64)
         else:
             raise ValueError("expected integer timestamps in microseconds")
+    if arr.dtype == object or (arr.size and np.abs(arr.astype(np.float64)).max() >= _INT64_SAFE):
+        raise ValueError("timestamps out of range for microseconds")
     arr = arr.astype(np.int64)
     arr.setflags(write=False)
     return arr

@@ -28,6 +28,8 @@ COMMAND_MODULES = [
     "cotmon.cli.analyze_cmd",
     "cotmon.cli.report_cmd",
     "cotmon.cli.plot_cmd",
+    "cotmon.cli.serve_cmd",
+    "cotmon.cli.stream_cmd",
 ]
 
 for _mod in COMMAND_MODULES:
@@ -37,7 +39,7 @@ for _mod in COMMAND_MODULES:
 def main(argv: list[str] | None = None) -> int:
     """Run the CLI; bad input exits 2 with a one-line reason on stderr."""
     try:
-        app(args=argv, standalone_mode=False)
+        rv = app(args=argv, standalone_mode=False)  # a command's typer.Exit(code) comes back as rv
     except CotmonError as exc:
         print(f"cotmon: error: {exc}", file=sys.stderr)
         return 2
@@ -52,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"cotmon: error: {exc.format_message()}", file=sys.stderr)
             return exc.exit_code
         raise
-    return 0
+    return rv if isinstance(rv, int) else 0
 
 
 if __name__ == "__main__":

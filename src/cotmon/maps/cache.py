@@ -21,7 +21,7 @@ __all__ = ["DEFAULT_GRAPH_CACHE", "LaneGraphCache"]
 class LaneGraphCache:
     """LRU of (MapGeometry, LaneGraph) per scene and graph config; thread safe."""
 
-    def __init__(self, maxsize: int = 32) -> None:
+    def __init__(self, maxsize: int = 128) -> None:
         self.maxsize = maxsize
         self._items: OrderedDict[tuple, tuple[MapData, MapGeometry, LaneGraph]] = OrderedDict()
         self._lock = threading.Lock()

@@ -1,0 +1,70 @@
+"""Simulator session mode: upload a scene once, then per-cycle requests carry the CoT, the plan and scene_id."""
+
+from __future__ import annotations
+
+import pytest
+
+from cotmon.client import Client, ServiceError, pair_payload
+from cotmon.data import with_scene
+from cotmon.monitors import create_monitor
+from cotmon.serve.models import CheckRequest
+
+pytestmark = pytest.mark.needs_dev_data
+
+
+def _scene_pair(dev_dataset):
+    pair = next(p for p in dev_dataset.pairs if p.scene_file)
+    return pair, with_scene(pair)
+
+
+def test_upload_once_then_check_by_scene_id_gives_the_same_verdict(rule_url, dev_dataset):
+    pair, loaded = _scene_pair(dev_dataset)
+    with Client(rule_url) as svc:
+        info = svc.upload_scene(loaded.map, loaded.actors)
+        again = svc.upload_scene(loaded.map, loaded.actors)
+        assert info.scene_id == again.scene_id and info.n_lanes == len(loaded.map.lanes) > 0
+        by_scene = svc.check(cot=pair.cot, trajectory=pair.trajectory, scene_id=info.scene_id)
+        inline = svc.check(pair)
+        assert by_scene.pair_id.startswith("req-")  # per-cycle requests need not name themselves
+        assert (by_scene.label, by_scene.rationale) == (inline.label, inline.rationale)
+        svc.delete_scene(info.scene_id)
+        with pytest.raises(ServiceError) as err:
+            svc.check(cot=pair.cot, trajectory=pair.trajectory, scene_id=info.scene_id)
+        assert err.value.status == 404
+
+
+def test_every_check_of_a_session_gets_the_one_stored_map_object(dev_dataset, dev_root):
+    from cotmon.serve import create_app
+
+    pair, loaded = _scene_pair(dev_dataset)
+    service = create_app("rule", dataset_root=dev_root).state.service
+    sid, stored, _ = service.scenes.put(loaded.map, loaded.actors)
+    monitor = service.monitor(None)
+    req = CheckRequest(cot=pair.cot, trajectory=pair.trajectory, scene_id=sid)
+    first, second = (service.prepare(req, monitor, sid) for _ in range(2))
+    assert first.map is stored and second.map is stored  # so the lane-graph cache keys on one object
+
+
+def test_a_session_request_must_not_also_carry_a_map(rule_url, dev_dataset):
+    _, loaded = _scene_pair(dev_dataset)
+    body = pair_payload(loaded)
+    body.pop("scene_file", None)
+    with Client(rule_url) as svc:
+        sid = svc.upload_scene(loaded.map).scene_id
+        with pytest.raises(ServiceError) as err:
+            svc.post_json("/v1/check", {**body, "scene_id": sid})
+    assert err.value.status == 422 and "scene_id must not also carry" in err.value.detail
+
+
+def test_select_over_http_prefers_the_consistent_candidate(rule_url, dev_dataset):
+    rule = create_monitor("rule")
+    wrong_cot = "Turn right at the intersection."
+    pair = next(p for p in dev_dataset.pairs if rule.check(p).label == "consistent"
+                and rule.check(p.model_copy(update={"cot": wrong_cot})).label == "inconsistent")
+    wrong = pair.model_copy(update={"pair_id": "wrong", "cot": wrong_cot})
+    with Client(rule_url) as svc:
+        first = svc.select([pair, wrong])
+        last = svc.select([wrong, pair])
+    assert (first.index, last.index) == (0, 1)
+    assert first.verdict.pair_id == last.verdict.pair_id == pair.pair_id
+    assert [v.label for v in last.verdicts] == ["inconsistent", "consistent"]
