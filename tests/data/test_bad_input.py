@@ -167,3 +167,19 @@ def test_jsonl_errors_name_line_and_field(tmp_path):
         open_dataset(path)
     assert info.value.entry.startswith("line 2") and info.value.field == "trajectory"
     assert "increase strictly" in info.value.reason
+
+
+def test_malformed_scene_geometry_names_file_and_element(dev_root, tmp_path):
+    from cotmon.data.scene import SceneCache
+    from cotmon.errors import MapError
+
+    src = next((dev_root / "data/media/scenes").glob("*/trajectory_plot_geometry.json"))
+    doc = json.loads(src.read_text())
+    doc["map_linestrings"][5]["coords"][2] = [1.0, "x"]
+    bad = tmp_path / "trajectory_plot_geometry.json"
+    bad.write_text(json.dumps(doc))
+    with pytest.raises(MapError) as info:
+        SceneCache().load(str(bad))
+    assert info.value.file == str(bad) and info.value.field.startswith("map_linestrings[5]")
+    good_map, _ = SceneCache().load(str(src))
+    assert len(good_map.lanes) > 0 and not good_map.lanes[0].center.flags.writeable

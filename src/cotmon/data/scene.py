@@ -35,6 +35,23 @@ def _polyline(coords: Any, file: str, element: str, min_points: int = 1) -> np.n
     return arr
 
 
+def _all_polylines(lines: list[dict], file: str) -> list[np.ndarray]:
+    """Every linestring as a read-only (N, 2) array, converted in one numpy call (a scene holds thousands;
+    one call each would dominate loading). Falls back to one at a time to name a malformed element."""
+    coords = [item["coords"] for item in lines]
+    try:
+        lengths = np.fromiter((len(c) for c in coords), dtype=np.int64, count=len(coords))
+        flat = np.array([pt for c in coords for pt in c], dtype=np.float64)
+        ok = flat.ndim == 2 and flat.shape[1] >= 2 and bool(np.isfinite(flat[:, :2]).all()) and lengths.min(initial=1) >= 1
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
+        return [_polyline(item["coords"], file, f"map_linestrings[{k}] ({item['type']})") for k, item in enumerate(lines)]
+    flat = np.ascontiguousarray(flat[:, :2])
+    flat.setflags(write=False)
+    return np.split(flat, np.cumsum(lengths)[:-1]) if len(lengths) else []
+
+
 def parse_artifact_geometry(doc: Any, file: str) -> tuple[MapData, tuple[Actor, ...]]:
     if not isinstance(doc, dict):
         raise MapError("expected an object with map_linestrings and actors", file=file)
@@ -45,9 +62,9 @@ def parse_artifact_geometry(doc: Any, file: str) -> tuple[MapData, tuple[Actor, 
     for k, item in enumerate(lines):
         if not isinstance(item, dict) or "coords" not in item or "type" not in item:
             raise MapError("expected an object with type and coords", file=file, field=f"map_linestrings[{k}]")
-        by_type.setdefault(str(item["type"]), []).append(
-            _polyline(item["coords"], file, f"map_linestrings[{k}] ({item['type']})")
-        )
+    polylines = _all_polylines(lines, file)
+    for item, poly in zip(lines, polylines, strict=True):
+        by_type.setdefault(str(item["type"]), []).append(poly)
     centers = by_type.get("road_lane_center", [])
     lefts = by_type.get("road_lane_left_edge", [])
     rights = by_type.get("road_lane_right_edge", [])
