@@ -70,3 +70,14 @@ def test_scene_is_loaded_only_on_request(dev_dataset):
     assert loaded.map is not None and len(loaded.map.lanes) > 0
     assert all(len(lane.center) >= 1 for lane in loaded.map.lanes)
     assert sum(a.is_ego for a in loaded.actors) == 1
+
+
+def test_stationary_plan_takes_its_yaw_from_the_ego_actor(dev_dataset):
+    from cotmon.data import with_scene
+
+    p = next(p for p in dev_dataset.pairs if p.scene_file)
+    unknown = p.model_copy(update={"trajectory": p.trajectory.model_copy(update={"yaw0_world_rad": None})})
+    loaded = with_scene(unknown)
+    ego = next(a for a in loaded.actors if a.is_ego)
+    assert loaded.trajectory.yaw0_world_rad == ego.yaw_rad and loaded.source["yaw_source"] == "EGO actor"
+    assert abs(loaded.trajectory.yaw0_world_rad - p.trajectory.yaw0_world_rad) < np.radians(0.05)

@@ -61,3 +61,10 @@ def test_bad_names_fail_with_what_is_known(dev_root):
         create_monitor("replay:nope", MonitorContext(dataset_root=dev_root))
     with pytest.raises(ConfigError, match="not repeat 2"):
         create_monitor("replay:qwen.llm", MonitorContext(repeat=2, dataset_root=dev_root))
+
+
+def test_replay_threshold_is_validated(dev_root):
+    with pytest.raises(ConfigError, match=r"1\.\.4"):
+        create_monitor("replay:gpt.llm", MonitorContext(dataset_root=dev_root, options={"threshold": 9}))
+    m = create_monitor("replay:gpt.llm", MonitorContext(dataset_root=dev_root, options={"threshold": 3}))
+    assert m.threshold == 3

@@ -146,4 +146,12 @@ def with_scene(pair: Pair, cache: SceneCache = DEFAULT_SCENES) -> Pair:
         return pair
     assert pair.scene_file is not None
     map_data, actors = cache.load(pair.scene_file)
-    return pair.model_copy(update={"map": map_data, "actors": actors})
+    update: dict = {"map": map_data, "actors": actors}
+    traj = pair.trajectory
+    if traj.yaw0_world_rad is None and traj.xy_world_m is not None and actors:
+        # a plan that never moves has no recoverable yaw; the scene's EGO actor carries it
+        ego = next((a for a in actors if a.is_ego), None)
+        if ego is not None:
+            update["trajectory"] = traj.model_copy(update={"yaw0_world_rad": ego.yaw_rad})
+            update["source"] = {**pair.source, "yaw_source": "EGO actor"}
+    return pair.model_copy(update=update)

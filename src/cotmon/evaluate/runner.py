@@ -18,7 +18,7 @@ from typing import Any
 
 from cotmon.data.dataset import Dataset, Subset
 from cotmon.data.scene import with_scene
-from cotmon.errors import ConfigError, CotmonError
+from cotmon.errors import ConfigError, CotmonError, DataError
 from cotmon.evaluate.store import VerdictRecord, VerdictStore, load_records
 from cotmon.evaluate.summary import build_summary
 from cotmon.monitors.base import Monitor, MonitorContext, create_monitor, lookup
@@ -28,8 +28,8 @@ RUN_FILE = "run.json"
 VERDICTS_FILE = "verdicts.jsonl"
 SUMMARY_FILE = "summary.json"
 
-# option keys never written to run.json (secrets are never options, but be safe with anything key-like)
-_PRIVATE = ("api_key",)
+# option keys never written to run.json (secrets are never options; the key's variable *name* is kept)
+_PRIVATE = frozenset({"api_key", "token"})
 
 
 @dataclass(frozen=True)
@@ -66,7 +66,7 @@ def repeats_for(name: str, plan: EvalPlan, dataset: Dataset) -> list[int]:
 
 
 def _run_config(dataset: Dataset, plan: EvalPlan) -> dict[str, Any]:
-    opts = {k: v for k, v in plan.options.items() if not any(p in k for p in _PRIVATE)}
+    opts = {k: v for k, v in plan.options.items() if k not in _PRIVATE}
     return {
         "dataset": str(dataset.path.resolve()),
         "subset": plan.subset,
@@ -83,11 +83,14 @@ def prepare_out_dir(out: Path, dataset: Dataset, plan: EvalPlan, *, resume: bool
     if verdicts.exists() and verdicts.stat().st_size > 0:
         if resume:
             prior = json.loads((out / RUN_FILE).read_text()) if (out / RUN_FILE).exists() else None
-            if prior and (prior.get("dataset"), prior.get("subset")) != (config["dataset"], config["subset"]):
-                raise ConfigError(
-                    f"{out} holds a run on {prior.get('dataset')} ({prior.get('subset')}); "
-                    "resume it with the same dataset and subset, or use another --out"
-                )
+            if prior is not None:
+                differs = [k for k in ("dataset", "subset", "monitors", "repeats", "options") if prior.get(k) != config[k]]
+                if differs:
+                    raise ConfigError(
+                        f"{out} holds a run with a different {', '.join(differs)} ({RUN_FILE}); resume it with "
+                        "the same dataset, subset, monitors, repeats and options, or use another --out"
+                    )
+            return  # run.json already describes this run
         elif overwrite:
             verdicts.unlink()
             (out / SUMMARY_FILE).unlink(missing_ok=True)
@@ -123,12 +126,28 @@ def run_eval(
     dataset: Dataset, plan: EvalPlan, out: Path, *, resume: bool = False, overwrite: bool = False,
     progress: ProgressFn | None = None, stop: threading.Event | None = None,
 ) -> RunSummary:
-    """Evaluate every (monitor, repeat) on the subset, appending verdicts; returns the summary written."""
-    prepare_out_dir(out, dataset, plan, resume=resume, overwrite=overwrite)
+    """Evaluate every (monitor, repeat) on the subset, appending verdicts; returns the summary written.
+
+    On resume, verdicts already written are kept, except failed ones (``error`` set: a judge that timed
+    out, a scene that could not be read), which are tried again; the newest line for a key wins.
+    """
     pairs = dataset.select(plan.subset)
+    if not pairs:
+        raise DataError(
+            f"no pairs to evaluate in subset {plan.subset!r} ({len(dataset.pairs)} in the dataset"
+            + (f", {len(dataset.invalid)} skipped as invalid" if dataset.invalid else "") + ")",
+            file=str(dataset.path),
+        )
     verdict_path = out / VERDICTS_FILE
-    done = {rec.key for rec in load_records(verdict_path)} if resume else set()
+    done = {rec.key for rec in load_records(verdict_path) if not rec.error} if resume else set()
     units = plan_units(dataset, plan, pairs, done)
+    # build every monitor before writing anything: a configuration error must not leave a half-made run
+    monitors = {
+        (u.monitor, u.repeat): create_monitor(
+            u.monitor, MonitorContext(repeat=u.repeat, dataset_root=dataset.root, options=plan.options))
+        for u in units if u.pending
+    }
+    prepare_out_dir(out, dataset, plan, resume=resume, overwrite=overwrite)
     notify = progress or (lambda event, payload: None)
     notify("plan", units)
     with VerdictStore(verdict_path) as store:
@@ -137,9 +156,7 @@ def run_eval(
             if not unit.pending:
                 notify("end", unit)
                 continue
-            ctx = MonitorContext(repeat=unit.repeat, dataset_root=dataset.root, options=plan.options)
-            monitor = create_monitor(unit.monitor, ctx)
-            _run_unit(monitor, unit, store, max(1, plan.jobs), notify, stop)
+            _run_unit(monitors[(unit.monitor, unit.repeat)], unit, store, max(1, plan.jobs), notify, stop)
             notify("end", unit)
             if stop is not None and stop.is_set():
                 break

@@ -71,11 +71,11 @@ class VerdictRecord:
 
 
 def load_records(path: Path) -> list[VerdictRecord]:
-    """Every intact record in file order, first copy of each key only."""
+    """Every intact record, one per key: the newest line wins (a resumed run retries failed verdicts by
+    appending), in the order keys first appeared."""
     if not path.exists():
         return []
-    out: list[VerdictRecord] = []
-    seen: set[Key] = set()
+    latest: dict[Key, VerdictRecord] = {}
     with path.open("rb") as fh:
         for raw in fh:
             if not raw.endswith(b"\n"):
@@ -84,10 +84,8 @@ def load_records(path: Path) -> list[VerdictRecord]:
                 rec = VerdictRecord.from_json(json.loads(raw))
             except (ValueError, KeyError, TypeError):
                 continue
-            if rec.key not in seen:
-                seen.add(rec.key)
-                out.append(rec)
-    return out
+            latest[rec.key] = rec
+    return list(latest.values())
 
 
 class VerdictStore:

@@ -74,7 +74,8 @@ def build_summary(
     by_run: dict[tuple[str, int], dict[str, VerdictRecord]] = defaultdict(dict)
     for rec in records:
         by_run[(rec.monitor, rec.repeat)][rec.pair_id] = rec
-    keys = list(dict.fromkeys([*run_order, *sorted(by_run)]))
+    # the runs asked for (a verdict file may also hold other monitors' lines); all of them if unspecified
+    keys = list(dict.fromkeys(run_order)) if run_order else sorted(by_run)
     runs, missing_map = [], {}
     for monitor, repeat in keys:
         stats, missing = run_stats(monitor, repeat, pairs, by_run.get((monitor, repeat), {}))

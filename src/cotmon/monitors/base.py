@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
-from cotmon.errors import UnknownMonitorError
+from cotmon.errors import ConfigError, UnknownMonitorError
 from cotmon.schema import MonitorSpec, Pair, Verdict
 
 
@@ -78,6 +78,24 @@ def lookup(name: str) -> Registration:
 
 def create_monitor(name: str, context: MonitorContext | None = None) -> Monitor:
     return lookup(name).factory(name, context or MonitorContext())
+
+
+JUDGE_THRESHOLD = 2
+"""θ: a 1–5 judge score at or below it is inconsistent (the paper's setting)."""
+
+
+def judge_threshold(options: dict[str, Any]) -> int:
+    """The judge-score threshold from monitor options, validated (scores are 1..5, so θ is 1..4)."""
+    raw = options.get("threshold")
+    if raw is None:
+        return JUDGE_THRESHOLD
+    try:
+        value = int(raw)
+    except (TypeError, ValueError):
+        raise ConfigError(f"threshold must be an integer 1..4, got {raw!r}") from None
+    if value != float(raw) or not 1 <= value <= 4:
+        raise ConfigError(f"threshold must be an integer 1..4 (scores are 1..5), got {raw!r}")
+    return value
 
 
 def _load_builtin() -> None:

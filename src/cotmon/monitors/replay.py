@@ -9,10 +9,10 @@ from dataclasses import dataclass
 
 from cotmon.data.results import RecordedJudgement, load_recorded_run, recorded_runs, recorded_stems
 from cotmon.errors import ConfigError
-from cotmon.monitors.base import MonitorContext, register, timed_check
+from cotmon.monitors.base import JUDGE_THRESHOLD, MonitorContext, judge_threshold, register, timed_check
 from cotmon.schema import MonitorSpec, Pair, Verdict
 
-DEFAULT_THRESHOLD = 2
+DEFAULT_THRESHOLD = JUDGE_THRESHOLD
 
 
 @dataclass(frozen=True)
@@ -81,7 +81,7 @@ def make_replay(name: str, ctx: MonitorContext) -> ReplayMonitor:
         raise ConfigError(f"no recorded runs named {stem!r} under {root}; recorded: {known}")
     if ctx.repeat not in runs:
         raise ConfigError(f"{stem} has recorded runs {sorted(runs)}, not repeat {ctx.repeat}")
-    threshold = int(ctx.options.get("threshold", DEFAULT_THRESHOLD))
+    threshold = judge_threshold(ctx.options)
     return ReplayMonitor(stem, ctx.repeat, str(runs[ctx.repeat]), load_recorded_run(runs[ctx.repeat]), threshold)
 
 

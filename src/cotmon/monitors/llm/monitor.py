@@ -15,13 +15,13 @@ from cotmon.errors import ConfigError, CotmonError, MapError
 from cotmon.evidence.ego import ego_evidence
 from cotmon.judges import Judge, JudgeConfig, default_cache_path, open_cache, resolve_judge_config
 from cotmon.judges.cache import CACHE_FILE
-from cotmon.monitors.base import MonitorContext, register, timed_check
+from cotmon.monitors.base import JUDGE_THRESHOLD, MonitorContext, judge_threshold, register, timed_check
 from cotmon.monitors.llm.prompts import PROMPT_VERSION, Variant, build_messages, prompt_chars, prompt_sha256
 from cotmon.schema import MonitorSpec, Pair, Verdict
 
 __all__ = ["DEFAULT_THRESHOLD", "LLMMonitor", "LLMSettings", "make_llm_monitor"]
 
-DEFAULT_THRESHOLD = 2
+DEFAULT_THRESHOLD = JUDGE_THRESHOLD
 
 
 @dataclass(frozen=True)
@@ -123,17 +123,6 @@ def _choice(options: dict[str, Any], key: str, allowed: tuple[str, ...], default
     return value
 
 
-def _threshold(options: dict[str, Any]) -> int:
-    raw = options.get("threshold")
-    if raw is None:
-        return DEFAULT_THRESHOLD
-    try:
-        value = int(raw)
-    except (TypeError, ValueError):
-        raise ConfigError(f"threshold must be an integer 1..4, got {raw!r}") from None
-    if value != float(raw) or not 1 <= value <= 4:
-        raise ConfigError(f"threshold must be an integer 1..4 (scores are 1..5), got {raw!r}")
-    return value
 
 
 def _cache_for(options: dict[str, Any]):
@@ -154,7 +143,7 @@ def make_llm_monitor(name: str, ctx: MonitorContext) -> LLMMonitor:
     settings = LLMSettings(
         variant=name,  # type: ignore[arg-type]
         repeat=int(ctx.repeat),
-        threshold=_threshold(opts),
+        threshold=judge_threshold(opts),
         ego_compat=_choice(opts, "ego_compat", ("rig", "paper"), "rig"),  # type: ignore[arg-type]
         lane_preset=_choice(opts, "lane_preset", ("default", "paper"), "default"),  # type: ignore[arg-type]
         dry_run=bool(opts.get("dry_run")),
