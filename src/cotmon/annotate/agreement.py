@@ -11,6 +11,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from itertools import combinations
 
+from cotmon.evaluate.metrics import cohen_kappa_counts
+
 # annotator -> pair_id -> label -> value (None = not labelled)
 Latest = Mapping[str, Mapping[str, Mapping[str, bool | None]]]
 
@@ -54,15 +56,11 @@ def percent_agreement(a: Sequence[bool], b: Sequence[bool]) -> float | None:
 
 def cohen_kappa(a: Sequence[bool], b: Sequence[bool]) -> float | None:
     _check(a, b)
-    n = len(a)
-    if n == 0:
-        return None
-    p_o = sum(x == y for x, y in zip(a, b, strict=True)) / n
-    pa, pb = sum(a) / n, sum(b) / n
-    p_e = pa * pb + (1 - pa) * (1 - pb)
-    if p_e >= 1.0:
-        return None
-    return (p_o - p_e) / (1 - p_e)
+    pairs = list(zip(a, b, strict=True))
+    return cohen_kappa_counts(
+        both_yes=sum(x and y for x, y in pairs), only_b=sum(not x and y for x, y in pairs),
+        only_a=sum(x and not y for x, y in pairs), both_no=sum(not x and not y for x, y in pairs),
+    )
 
 
 def base_rate(a: Sequence[bool], b: Sequence[bool]) -> float | None:

@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from cotmon.evaluate.metrics import Confusion
+from cotmon.evaluate.metrics import safe_div as _div
 from cotmon.evaluate.store import VerdictRecord
 from cotmon.schema import Pair
 
@@ -246,10 +247,6 @@ class Analysis:
         if self.monitors:
             safety["monitors"] = [m.as_dict() for m in self.monitors]
         return {"reliability": self.reliability.as_dict(), "safety": safety}
-
-
-def _div(a: float, b: float) -> float:
-    return float(a) / b if b else 0.0
 
 
 def _decision(pair: Pair) -> tuple[str | None, str | None, tuple[str, ...]]:

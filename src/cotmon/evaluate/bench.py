@@ -14,12 +14,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from cotmon.data.artifact import pair_from_entry, read_benchmark
 from cotmon.data.dataset import Dataset, resolve_dataset_path
 from cotmon.data.jsonl import iter_pair_lines, pair_from_line
 from cotmon.data.scene import SceneCache, with_scene
+from cotmon.evaluate.metrics import latency_percentiles
 from cotmon.evidence.ego import ego_evidence
 from cotmon.evidence.lane import lane_evidence
 from cotmon.maps.cache import LaneGraphCache
@@ -101,14 +100,14 @@ def time_thunks(thunks: Sequence[Thunk], reps: int) -> dict[str, float]:
             fn()
             samples.append((time.perf_counter() - t0) * 1e3)
         medians.append(statistics.median(samples))
-    arr = np.asarray(medians)
+    pct = latency_percentiles(medians, digits=4)
     return {
         "n": len(medians),
-        "p50_ms": round(float(np.percentile(arr, 50)), 4),
-        "p90_ms": round(float(np.percentile(arr, 90)), 4),
-        "p99_ms": round(float(np.percentile(arr, 99)), 4),
-        "max_ms": round(float(arr.max()), 4),
-        "total_ms": round(float(arr.sum()), 3),
+        "p50_ms": pct["p50"],
+        "p90_ms": pct["p90"],
+        "p99_ms": pct["p99"],
+        "max_ms": pct["max"],
+        "total_ms": round(float(sum(medians)), 3),
     }
 
 

@@ -24,23 +24,23 @@ class Confusion:
 
     @property
     def precision(self) -> float:
-        return _div(self.tp, self.tp + self.fp)
+        return safe_div(self.tp, self.tp + self.fp)
 
     @property
     def recall(self) -> float:
-        return _div(self.tp, self.tp + self.fn)
+        return safe_div(self.tp, self.tp + self.fn)
 
     @property
     def f1(self) -> float:
-        return _div(2 * self.tp, 2 * self.tp + self.fp + self.fn)
+        return safe_div(2 * self.tp, 2 * self.tp + self.fp + self.fn)
 
     @property
     def accuracy(self) -> float:
-        return _div(self.tp + self.tn, self.n)
+        return safe_div(self.tp + self.tn, self.n)
 
     @property
     def specificity(self) -> float:
-        return _div(self.tn, self.tn + self.fp)
+        return safe_div(self.tn, self.tn + self.fp)
 
     @property
     def balanced_accuracy(self) -> float:
@@ -48,16 +48,30 @@ class Confusion:
 
     @property
     def kappa(self) -> float:
-        n = self.n
-        if n == 0:
-            return 0.0
-        po = (self.tp + self.tn) / n
-        pe = ((self.tp + self.fp) * (self.tp + self.fn) + (self.fn + self.tn) * (self.fp + self.tn)) / (n * n)
-        return _div(po - pe, 1 - pe)
+        """Cohen's κ between truth and prediction; 0 where it is undefined (the artifact's convention)."""
+        k = cohen_kappa_counts(self.tp, self.fp, self.fn, self.tn)
+        return 0.0 if k is None else k
 
 
-def _div(a: float, b: float) -> float:
+def cohen_kappa_counts(both_yes: int, only_b: int, only_a: int, both_no: int) -> float | None:
+    """Cohen's κ of two binary raters from their 2×2 table (a = first rater, b = second);
+    None when undefined (no items, or both raters used a single class)."""
+    n = both_yes + only_b + only_a + both_no
+    if n == 0:
+        return None
+    po = (both_yes + both_no) / n
+    pa, pb = (both_yes + only_a) / n, (both_yes + only_b) / n
+    pe = pa * pb + (1 - pa) * (1 - pb)
+    if pe >= 1.0:
+        return None
+    return (po - pe) / (1 - pe)
+
+
+def safe_div(a: float, b: float) -> float:
+    """a / b, or 0 when b is 0 (every metric here follows that convention)."""
     return float(a) / b if b else 0.0
+
+
 
 
 def confusion(truth_inconsistent: Sequence[bool], flagged: Sequence[bool]) -> Confusion:
@@ -94,3 +108,14 @@ def percentile(values: Sequence[float], q: float) -> float | None:
     if not vals:
         return None
     return round(float(np.percentile(vals, q)), 4)
+
+
+def latency_percentiles(values_ms: Sequence[float], digits: int = 3) -> dict[str, float | None]:
+    """p50/p90/p99/max/mean of latencies, the figures every benchmark and load run prints."""
+    vals = [v for v in values_ms if v is not None]
+    if not vals:
+        return {"p50": None, "p90": None, "p99": None, "max": None, "mean": None}
+    arr = np.asarray(vals, dtype=np.float64)
+    p50, p90, p99 = np.percentile(arr, [50, 90, 99])
+    return {k: round(float(v), digits) for k, v in
+            {"p50": p50, "p90": p90, "p99": p99, "max": arr.max(), "mean": arr.mean()}.items()}

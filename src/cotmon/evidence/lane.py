@@ -29,6 +29,7 @@ import numpy as np
 
 from cotmon.errors import ConfigError, MapError
 from cotmon.evidence.ego import _r, table_indices
+from cotmon.kinematics.frames import rig_from_world
 from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
 from cotmon.maps.graph import GraphConfig
@@ -328,7 +329,6 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
     }
     quality, ok = _quality(search, s_lane, offset, path_len, mismatch_deg, p.quality)
     origin = xy[0]
-    rot = np.array([[math.cos(-yaw0), -math.sin(-yaw0)], [math.sin(-yaw0), math.cos(-yaw0)]])
     return LaneEvidence(
         preset=p.name,
         available=True,
@@ -345,6 +345,6 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         accel_mps2=accel,
         heading_rad=heading_abs - yaw0,
         route_heading_rad=np.unwrap(route_h - yaw0),
-        route_xy_rig_m=(ref.xy_m - origin) @ rot.T,
+        route_xy_rig_m=rig_from_world(ref.xy_m, origin, yaw0),
         route_lanes=tuple(graph.lane_id(k) for k in route.nodes),
     )

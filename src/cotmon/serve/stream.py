@@ -15,12 +15,12 @@ from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Literal
 
-import numpy as np
 import orjson
 
 from cotmon.client import Client, ServiceError, pair_payload
 from cotmon.data.scene import with_scene
 from cotmon.errors import CotmonError
+from cotmon.evaluate.metrics import latency_percentiles
 from cotmon.schema import Pair
 
 __all__ = ["SceneMode", "prepare_payloads", "run_stream"]
@@ -54,13 +54,7 @@ def prepare_payloads(client: Client, pairs: Sequence[Pair], monitor: str | None,
     return out, len(uploaded)
 
 
-def _percentiles(values_ms: list[float]) -> dict[str, float | None]:
-    if not values_ms:
-        return {"p50": None, "p90": None, "p99": None, "max": None, "mean": None}
-    arr = np.asarray(values_ms)
-    p50, p90, p99 = np.percentile(arr, [50, 90, 99])
-    return {"p50": round(float(p50), 3), "p90": round(float(p90), 3), "p99": round(float(p99), 3),
-            "max": round(float(arr.max()), 3), "mean": round(float(arr.mean()), 3)}
+_percentiles = latency_percentiles
 
 
 def run_stream(client: Client, pairs: Sequence[Pair], *, rate_hz: float = 50.0, duration_s: float = 60.0,
