@@ -90,3 +90,14 @@ def test_dev_split_f1_and_speed(monitor, dev_dataset):
     lo, hi = bootstrap_f1_ci(truth, flagged)
     assert lo < c.f1 < hi
     assert np.median([v.latency_ms for v in verdicts]) < 20  # bench target is 3 ms; loose under test load
+
+
+def test_a_later_sequence_step_may_lie_past_the_horizon_but_must_not_be_contradicted(monitor):
+    lane_change = by_id(demo_pairs(), "lane-change-left-match1")
+    later_turn = "Change lane to the left, then turn left at the next intersection."
+    assert monitor.check(lane_change.model_copy(update={"cot": later_turn})).label == "consistent"
+    wrong_first = "Change lane to the right, then turn left at the next intersection."
+    assert monitor.check(lane_change.model_copy(update={"cot": wrong_first})).label == "inconsistent"
+    turn = by_id(demo_pairs(), "turn-left-match1")
+    wrong_later = "Slow down for the crossing, then turn right."
+    assert monitor.check(turn.model_copy(update={"cot": wrong_later})).label == "inconsistent"

@@ -25,9 +25,15 @@ class Check:
     expected: str
     observed: str
     ratio: float
+    occurs: bool = False  # True: "the maneuver must happen"; False: "something it rules out must not"
 
     def passed(self, threshold: float) -> bool:
         return self.ratio < threshold
+
+
+def must_happen(claim: str, expected: str, observed: str, ratio: float) -> Check:
+    """A check that the claimed maneuver happens (dropped for sequence steps that may fall past the horizon)."""
+    return Check(claim, expected, observed, ratio, occurs=True)
 
 
 def _ratio(x: float) -> float:
@@ -109,7 +115,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     if c.direction is None:
         moved = max(lat.max_left_m, lat.max_right_m)
         need = cfg.nudge_min_m if c.maneuver != "lane_change" else cfg.lane_change_min_lane_fraction * lat.lane_width_m
-        out.append(Check(c.describe(), f"a lateral move of at least {_m(need)}", f"largest lateral excursion {_m(moved)}",
+        out.append(must_happen(c.describe(), f"a lateral move of at least {_m(need)}", f"largest lateral excursion {_m(moved)}",
                          _ratio(need / max(moved, 1e-3) if moved < need else 0.0)))
         return out
     d = c.direction
@@ -125,7 +131,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         gained = max(lat.final_toward(d), toward)
         moving = lat.end_lat_vel_mps if d == "left" else -lat.end_lat_vel_mps
         begun = gained >= need or moving >= cfg.lane_change_begun_mps
-        out.append(Check(c.describe(), f"at least begins a lane change {d} (≥ {_m(need)}, or moving {d} at the end)",
+        out.append(must_happen(c.describe(), f"at least begins a lane change {d} (≥ {_m(need)}, or moving {d} at the end)",
                          f"ends {_side(lat.final_m)}, peak {_m(toward)} {d}, {moving:+.1f} m/s {d}ward at the end",
                          0.0 if begun else _ratio(need / max(gained, 1e-3))))
         done = cfg.lane_change_done_lane_fraction * lat.lane_width_m
@@ -139,7 +145,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
                              f"turns {_turning(f):+.0f}°", _ratio(h / cfg.lane_change_max_heading_deg)))
     else:
         need = cfg.nudge_min_m
-        out.append(Check(c.describe(), f"moves at least {_m(need)} {d}", f"peak {_m(toward)} {d}",
+        out.append(must_happen(c.describe(), f"moves at least {_m(need)} {d}", f"peak {_m(toward)} {d}",
                          _ratio(need / max(toward, 1e-3) if toward < need else 0.0)))
         if c.maneuver == "nudge" and lat.source == "lane":  # the nudge/lane-change boundary needs the lane
             full = cfg.nudge_max_lane_fraction * lat.lane_width_m
@@ -154,17 +160,17 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
         return [Check(c.describe(), "a turn", f"moves only {_m(f.speed.path_m)}: too short to judge a turn", 0.0)]
     h = _turning(f)
     if c.maneuver == "u_turn":
-        return [Check(c.describe(), f"rotates ≥ {cfg.u_turn_min_deg:.0f}°", f"turns {h:+.0f}°",
+        return [must_happen(c.describe(), f"rotates ≥ {cfg.u_turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                       _ratio(cfg.u_turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.u_turn_min_deg else 0.0))]
     if c.direction is None:
-        return [Check(c.describe(), f"rotates ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
+        return [must_happen(c.describe(), f"rotates ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                       _ratio(cfg.turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.turn_min_deg else 0.0))]
     signed = h if c.direction == "left" else -h
     out = []
     if signed < 0:
         out.append(Check(c.describe(), f"turns {c.direction}", f"turns {abs(h):.0f}° {OTHER[c.direction]}",
                          _ratio(-signed / cfg.turn_opposite_deg)))
-    out.append(Check(c.describe(), f"turns {c.direction} by ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
+    out.append(must_happen(c.describe(), f"turns {c.direction} by ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                      _ratio(cfg.turn_min_deg / max(signed, 1.0) if signed < cfg.turn_min_deg else 0.0)))
     return out
 
@@ -188,31 +194,31 @@ def _speeds(f: Facts) -> str:
 def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     if s.v_min_mps <= cfg.stop_speed_mps:
-        return [Check(c.describe(), "reaches standstill", f"{_speeds(f)}: stops", 0.0)]
+        return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: stops", 0.0)]
     near = s.v_end_mps <= cfg.stop_near_speed_mps and s.change_mps < -cfg.slow_min_drop_mps
     feasible = s.v0_mps <= cfg.comfortable_decel_mps2 * f.horizon_s
     if near:
-        return [Check(c.describe(), "reaches standstill", f"{_speeds(f)}: about to stop at the horizon", 0.0)]
+        return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: about to stop at the horizon", 0.0)]
     if not feasible:
         r = -s.mean_accel_mps2 / cfg.strong_decel_mps2
-        return [Check(c.describe(), f"brakes ≥ {cfg.strong_decel_mps2:.1f} m/s² (too fast to stop within the horizon)",
+        return [must_happen(c.describe(), f"brakes ≥ {cfg.strong_decel_mps2:.1f} m/s² (too fast to stop within the horizon)",
                       f"{_speeds(f)}, mean accel {s.mean_accel_mps2:+.2f} m/s²", _ratio(1.0 / max(r, 0.2) if r < 1 else 0.0))]
-    return [Check(c.describe(), f"reaches standstill (≤ {cfg.stop_speed_mps} m/s) within {f.horizon_s:.1f} s",
+    return [must_happen(c.describe(), f"reaches standstill (≤ {cfg.stop_speed_mps} m/s) within {f.horizon_s:.1f} s",
                   _speeds(f), _ratio(1.0 + s.v_min_mps / max(s.v0_mps, 1.0)))]
 
 
 def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     if c.alternatives and any(a == "stop" for a in c.alternatives) and s.v_min_mps <= cfg.stop_speed_mps:
-        return [Check(c.describe(), "slows or stops", f"{_speeds(f)}: stops", 0.0)]
+        return [must_happen(c.describe(), "slows or stops", f"{_speeds(f)}: stops", 0.0)]
     drop = max(s.v0_mps - s.v_min_mps, s.v0_mps - s.v_end_mps)
     if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
-        return [Check(c.describe(), "slow or stopped", f"{_speeds(f)}: already crawling", 0.0)]
+        return [must_happen(c.describe(), "slow or stopped", f"{_speeds(f)}: already crawling", 0.0)]
     if drop >= cfg.slow_min_drop_mps:
-        return [Check(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", _speeds(f), 0.0)]
+        return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", _speeds(f), 0.0)]
     rise = s.change_mps
     r = 1.0 + max(0.0, rise) / cfg.speed_rise_tolerance_mps
-    return [Check(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", f"{_speeds(f)}: never slows", _ratio(r))]
+    return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", f"{_speeds(f)}: never slows", _ratio(r))]
 
 
 def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -233,9 +239,9 @@ def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
     s = f.speed
     gain = max(s.v_max_mps - s.v0_mps, s.change_mps)
     if gain >= cfg.accel_min_gain_mps:
-        return [Check(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", _speeds(f), 0.0)]
+        return [must_happen(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", _speeds(f), 0.0)]
     loss = max(0.0, -s.change_mps)
-    return [Check(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", f"{_speeds(f)}: never speeds up",
+    return [must_happen(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", f"{_speeds(f)}: never speeds up",
                   _ratio(1.0 + loss / cfg.speed_rise_tolerance_mps))]
 
 
@@ -257,14 +263,14 @@ def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
     """Creeping is moving, slowly: neither standing still nor driving off at speed."""
     s = f.speed
     if s.path_m < cfg.creep_min_path_m:
-        return [Check(c.describe(), f"moves at least {cfg.creep_min_path_m} m", f"moves {_m(s.path_m)}", 1.5)]
+        return [must_happen(c.describe(), f"moves at least {cfg.creep_min_path_m} m", f"moves {_m(s.path_m)}", 1.5)]
     return [Check(c.describe(), f"stays below {cfg.creep_max_speed_mps} m/s", _speeds(f),
                   _ratio(s.v_max_mps / cfg.creep_max_speed_mps))]
 
 
 def check_reverse(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     back = -f.speed.final_forward_m
-    return [Check(c.describe(), "moves backward", f"ends {f.speed.final_forward_m:+.1f} m forward",
+    return [must_happen(c.describe(), "moves backward", f"ends {f.speed.final_forward_m:+.1f} m forward",
                   _ratio(0.0 if back > 0.5 else 1.5))]
 
 
@@ -322,15 +328,20 @@ def replace_facts(f: Facts, lateral) -> Facts:
 
 
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """Every check of every firm claim. A step later in a sequence ("..., then turn left at the next
+    intersection") may lie past the 6.4 s horizon, so it is only checked for what it rules out."""
     out: list[Check] = []
+    first_segment = min((c.segment for c in p.firm if not c.negated), default=0)
     for c in p.firm:
         if c.negated:
             r, obs = occurrence(c.maneuver, c.direction, f, cfg)
             if obs != "not checkable":
                 out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')}", obs, _ratio(r)))
             continue
+        later = c.segment > first_segment
         for fn in CHECKS.get(c.maneuver, ()):
-            out.extend(_most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg))
+            found = _most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg)
+            out.extend(ch for ch in found if not (later and ch.occurs))
     if p.straight_intent and not p.has("turn") and not p.has("u_turn"):
         probe = next((c for c in p.firm if c.axis == "longitudinal"), None) or (p.firm[0] if p.firm else None)
         if probe is not None:
