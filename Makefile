@@ -39,7 +39,7 @@ clean:
 	rm -rf $(VENV) demo-out .pytest_cache build *.egg-info src/*.egg-info
 
 # A real local OpenAI-compatible judge (Gemma 3 270M GGUF on llama-cpp-python, loopback :8080). The first
-# run builds llama.cpp portable (~2-4 min; the wheel is kept in .cache/wheels), later runs take seconds.
+# run builds llama.cpp portable (~2-4 min; the wheel is kept in ~/.cache/cotmon/wheels), later runs take seconds.
 # Then: COTMON_LOCAL_JUDGE_URL=http://127.0.0.1:8080/v1 cotmon eval DATASET --monitor f-llm --judge local
 .PHONY: local-judge local-judge-stop
 local-judge: $(STAMP)

@@ -8,14 +8,14 @@
 #   scripts/local_judge.sh stop       stop the background server started by `start`
 #
 # Why portable flags: the native (-march=native, AVX512/AMX) build of llama.cpp segfaults on
-# generation on our machines, so we build a portable one and keep the wheel in .cache/wheels so
+# generation on our machines, so we build a portable one and keep the wheel in ~/.cache/cotmon/wheels so
 # a rerun installs in seconds instead of ~3.5 minutes.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="${VENV:-$ROOT/.venv}"
 PY="$VENV/bin/python"
-WHEELS="${COTMON_WHEEL_CACHE:-$ROOT/.cache/wheels}"
+WHEELS="${COTMON_WHEEL_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/cotmon/wheels}"  # outside the clone: CI reuses it
 HOST="${COTMON_LOCAL_JUDGE_HOST:-127.0.0.1}"
 PORT="${COTMON_LOCAL_JUDGE_PORT:-8080}"
 MODEL_ALIAS="${COTMON_LOCAL_JUDGE_MODEL:-gemma-3-270m}"
