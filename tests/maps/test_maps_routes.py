@@ -157,3 +157,16 @@ def test_graph_is_built_once_per_scene_and_cold_gives_the_same_answer():
     assert (cache.misses, cache.hits) == (1, 1)
     cold = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
     assert first.rows == second.rows == cold.rows
+
+
+def test_graph_cache_does_not_hand_an_inline_map_the_graph_of_its_scene_file():
+    from cotmon.demo import demo_pairs
+    from cotmon.maps.cache import LaneGraphCache
+    from cotmon.maps.graph import GraphConfig
+
+    a, b = demo_pairs()[0].map, next(p for p in demo_pairs() if "turn" in p.pair_id).map
+    cache = LaneGraphCache()
+    g1 = cache.get(a, GraphConfig(), scene_file="/scene.json")[1]
+    assert cache.get(a, GraphConfig(), scene_file="/scene.json")[1] is g1  # same map: cached
+    assert cache.get(b, GraphConfig(), scene_file="/scene.json")[1] is not g1  # different map, same name
+    assert (cache.hits, cache.misses) == (1, 2)

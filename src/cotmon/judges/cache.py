@@ -7,7 +7,6 @@ thread (SQLite connections must not be shared across threads); WAL lets readers 
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import json
 import os
@@ -52,39 +51,34 @@ def cache_key(base_url: str, model: str, messages: list[dict[str, Any]], decodin
 
 
 class ResponseCache:
-    """Thread-safe key -> JSON payload store. ``path`` ":memory:" is not supported (per-thread connections
-    would each see an empty database); use a temporary file."""
+    """Thread-safe key -> JSON payload store: one connection shared by every thread, serialised by a lock
+    (a cache lookup takes microseconds next to a judge call, and there is nothing to leak per thread)."""
 
     def __init__(self, path: Path | str) -> None:
         self.path = Path(path).expanduser()
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._local = threading.local()
-        self._lock = threading.Lock()  # serialises writes; SQLite would too, this avoids busy errors
-        self._conns: list[sqlite3.Connection] = []
-        conn = self._conn()
+        self._lock = threading.Lock()
+        self._db: sqlite3.Connection | None = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
         with self._lock:
-            conn.execute("PRAGMA journal_mode=WAL")
-            conn.execute(_SCHEMA)
-            conn.commit()
+            self._db.execute("PRAGMA busy_timeout=30000")
+            self._db.execute("PRAGMA journal_mode=WAL")
+            self._db.execute(_SCHEMA)
+            self._db.commit()
 
     def _conn(self) -> sqlite3.Connection:
-        conn = getattr(self._local, "conn", None)
-        if conn is None:
-            conn = sqlite3.connect(self.path, timeout=30.0, check_same_thread=False)
-            conn.execute("PRAGMA busy_timeout=30000")
-            self._local.conn = conn
-            with self._lock:
-                self._conns.append(conn)
-        return conn
+        if self._db is None:
+            raise sqlite3.ProgrammingError(f"the response cache {self.path} is closed")
+        return self._db
 
     def get(self, key: str) -> dict[str, Any] | None:
-        row = self._conn().execute("SELECT payload FROM responses WHERE key = ?", (key,)).fetchone()
+        with self._lock:
+            row = self._conn().execute("SELECT payload FROM responses WHERE key = ?", (key,)).fetchone()
         return json.loads(row[0]) if row else None
 
     def put(self, key: str, *, model: str, base_url: str, payload: Mapping[str, Any]) -> None:
-        conn = self._conn()
         text = json.dumps(dict(payload), ensure_ascii=False, sort_keys=True)
         with self._lock:
+            conn = self._conn()
             conn.execute(
                 "INSERT OR REPLACE INTO responses (key, model, base_url, payload, created) VALUES (?, ?, ?, ?, ?)",
                 (key, model, base_url, text, time.time()),
@@ -92,12 +86,11 @@ class ResponseCache:
             conn.commit()
 
     def __len__(self) -> int:
-        return int(self._conn().execute("SELECT COUNT(*) FROM responses").fetchone()[0])
+        with self._lock:
+            return int(self._conn().execute("SELECT COUNT(*) FROM responses").fetchone()[0])
 
     def close(self) -> None:
         with self._lock:
-            for conn in self._conns:
-                with contextlib.suppress(sqlite3.ProgrammingError):  # closed already elsewhere; harmless
-                    conn.close()
-            self._conns.clear()
-        self._local = threading.local()
+            if self._db is not None:
+                self._db.close()
+                self._db = None

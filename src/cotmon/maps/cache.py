@@ -11,11 +11,21 @@ import threading
 from collections import OrderedDict
 from collections.abc import Callable
 
+import numpy as np
+
 from cotmon.maps.graph import GraphConfig, LaneGraph
 from cotmon.maps.model import MapGeometry, map_geometry
 from cotmon.schema import MapData
 
 __all__ = ["DEFAULT_GRAPH_CACHE", "LaneGraphCache"]
+
+
+def _same_shape(a: MapData, b: MapData) -> bool:
+    """A cheap check that two map objects read from one scene file hold the same geometry (an inline map
+    that merely names the file must not inherit the file's graph)."""
+    if len(a.lanes) != len(b.lanes) or a.frame != b.frame:
+        return False
+    return not a.lanes or all(np.array_equal(a.lanes[i].center, b.lanes[i].center) for i in (0, -1))
 
 
 class LaneGraphCache:
@@ -33,7 +43,7 @@ class LaneGraphCache:
         key = (("file", scene_file) if scene_file else ("id", id(map_data)), cfg)
         with self._lock:
             hit = self._items.get(key)
-            if hit is not None and (scene_file or hit[0] is map_data):
+            if hit is not None and (hit[0] is map_data or (scene_file and _same_shape(hit[0], map_data))):
                 self._items.move_to_end(key)
                 self.hits += 1
                 return hit[1], hit[2]
