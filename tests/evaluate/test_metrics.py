@@ -46,3 +46,18 @@ def test_bootstrap_ci_brackets_the_point_estimate_and_is_reproducible():
 )
 def test_representative_is_the_median_f1_run(f1s, expected):
     assert representative_repeat(f1s) == expected
+
+
+def test_threshold_sweep_is_a_precision_recall_curve():
+    from cotmon.evaluate.metrics import threshold_sweep
+
+    truth = [True, True, False, False, True, False]
+    scores = [3.0, 1.2, 0.4, 1.0, None, 0.0]
+    curve = threshold_sweep(truth, scores)
+    assert [p["threshold"] for p in curve] == [0.0, 0.4, 1.0, 1.2, 3.0]
+    recalls = [p["recall"] for p in curve]
+    assert recalls == sorted(recalls, reverse=True)  # a higher threshold never flags more
+    at_one = next(p for p in curve if p["threshold"] == 1.0)
+    assert (at_one["tp"], at_one["fp"], at_one["fn"], at_one["tn"]) == (2, 1, 1, 2)
+    judge = threshold_sweep([True, False], [1, 5], higher_is_inconsistent=False)
+    assert judge[-1]["threshold"] == 1 and judge[-1]["tp"] == 1 and judge[-1]["fp"] == 0

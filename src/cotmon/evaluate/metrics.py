@@ -119,3 +119,19 @@ def latency_percentiles(values_ms: Sequence[float], digits: int = 3) -> dict[str
     p50, p90, p99 = np.percentile(arr, [50, 90, 99])
     return {k: round(float(v), digits) for k, v in
             {"p50": p50, "p90": p90, "p99": p99, "max": arr.max(), "mean": arr.mean()}.items()}
+
+
+def threshold_sweep(truth_inconsistent: Sequence[bool], scores: Sequence[float | None], *,
+                    higher_is_inconsistent: bool = True) -> list[dict[str, float]]:
+    """Precision/recall/F1 at every distinct score threshold: the precision–recall curve of a scored
+    monitor. ``higher_is_inconsistent`` is True for contradiction scores (structured) and False for judge
+    alignment scores (1–5). A pair without a score is never flagged."""
+    t = np.asarray(truth_inconsistent, dtype=bool)
+    sign = 1.0 if higher_is_inconsistent else -1.0
+    s = np.array([-np.inf if v is None else sign * float(v) for v in scores])
+    out = []
+    for th in np.unique(s[np.isfinite(s)]):
+        c = confusion(t, s >= th)
+        out.append({"threshold": float(sign * th), "tp": c.tp, "fp": c.fp, "fn": c.fn, "tn": c.tn,
+                    "precision": round(c.precision, 4), "recall": round(c.recall, 4), "f1": round(c.f1, 4)})
+    return out
