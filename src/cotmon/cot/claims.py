@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache
 from importlib import resources
 from typing import Literal
@@ -215,7 +215,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
     claims = _merge_alternatives(claims, text)
     ordered = sorted(claims, key=lambda c: (c.segment - (0.5 if c.modality == "earlier" else 0), c.span[0]))
     return ParsedCot(text=text, straight_intent=straight, claims=tuple(
-        Claim(**{**c.__dict__, "order": i}) for i, c in enumerate(ordered)
+        replace(c, order=i) for i, c in enumerate(ordered)
     ))
 
 
@@ -227,8 +227,8 @@ def _merge_alternatives(claims: list[Claim], text: str) -> list[Claim]:
             prev = out[-1]
             between = text[prev.span[1]:c.span[0]]
             if prev.axis == c.axis and prev.segment == c.segment and re.fullmatch(r"\s*(?:/|or)\s*", between):
-                out[-1] = Claim(**{**prev.__dict__, "alternatives": (*prev.alternatives, c.maneuver),
-                                   "text": text[prev.span[0]:c.span[1]], "span": (prev.span[0], c.span[1])})
+                out[-1] = replace(prev, alternatives=(*prev.alternatives, c.maneuver),
+                                  text=text[prev.span[0]:c.span[1]], span=(prev.span[0], c.span[1]))
                 continue
         out.append(c)
     return out

@@ -1,7 +1,8 @@
 """Append-only verdict store (``verdicts.jsonl``): one line per monitor, repeat and pair.
 
 Appending a line per verdict keeps the cost linear in pairs and means a killed run loses at most the
-verdicts still in flight; ``load`` drops a torn last line and keeps the first copy of any duplicate.
+verdicts still in flight; ``load_records`` drops a torn last line and keeps the newest line for a key (a resumed
+run retries failed verdicts by appending).
 """
 
 from __future__ import annotations

@@ -134,10 +134,8 @@ def _camera(pair: Pair) -> tuple[str | None, str | None]:
 
 def _bev(pair: Pair) -> tuple[str | None, str | None]:
     """BEV plot (cotmon.report.plots) of the pair with its map, or a reason there is none."""
-    try:
-        from cotmon.report import plots
-    except ImportError:
-        return None, "BEV plots are not available in this build"
+    from cotmon.report import plots  # matplotlib figures load only when a report draws them
+
     try:
         loaded = with_scene(pair)
         if loaded.map is None or not loaded.map.lanes:

@@ -319,12 +319,8 @@ def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredCo
 def _most_lenient(fn: CheckFn, c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Run a check under every reading of the lateral motion and keep the one that contradicts least:
     without a map, a contradiction must not depend on guessing how the road bends."""
-    results = [fn(c, p, replace_facts(f, lat), cfg) for lat in (f.lateral, *f.alternatives)]
+    results = [fn(c, p, replace(f, lateral=lat), cfg) for lat in (f.lateral, *f.alternatives)]
     return min(results, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
-
-
-def replace_facts(f: Facts, lateral) -> Facts:
-    return f if lateral is f.lateral else replace(f, lateral=lateral)
 
 
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:

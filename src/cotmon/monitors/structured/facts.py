@@ -48,13 +48,7 @@ class LateralFacts:
 class HeadingFacts:
     net_deg: float  # trajectory, relative to t0
     route_net_deg: float | None  # the lane route's own turning, when a lane reference exists
-    max_left_deg: float
-    max_right_deg: float
     turn_radius_m: float  # path length per radian over the middle 80 % of the net heading change
-
-    def junction_turn(self, cfg: StructuredConfig) -> bool:
-        """A turn at a junction rotates a lot on a tight radius; following a road curve rotates on a wide one."""
-        return abs(self.net_deg) >= cfg.keep_lane_max_turn_deg and self.turn_radius_m <= cfg.junction_turn_max_radius_m
 
     @property
     def relative_deg(self) -> float | None:
@@ -69,7 +63,6 @@ class SpeedFacts:
     v_max_mps: float
     mean_accel_mps2: float
     path_m: float
-    t_min_s: float
     final_forward_m: float
 
     @property
@@ -205,6 +198,7 @@ def turn_radius_m(heading_rad: np.ndarray, s_m: np.ndarray) -> float:
 def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig) -> Facts:
     k = ego.kinematics
     t = pair.trajectory.t_s
+    radius_m = turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)]))
     use_lane = lane_reference_usable(lane, cfg)
     if use_lane:
         assert lane is not None and lane.offset_m is not None
@@ -227,11 +221,9 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             why = "lane reference not trustworthy"
         note = f"ego frame with a constant-curvature virtual lane ({why})"
         route_net = None
-        s_path = np.concatenate([[0.0], np.cumsum(k.step_len_m)])
-        tight = turn_radius_m(k.heading_rad, s_path) <= cfg.junction_turn_max_radius_m
+        tight = radius_m <= cfg.junction_turn_max_radius_m
         if abs(math.degrees(k.net_heading_rad)) > cfg.virtual_lane_max_heading_deg and tight:
             source, note = "none", f"none: the plan turns too much for a virtual lane ({why})"
-    heading_deg = np.degrees(k.heading_rad)
     speed = k.speed_mps
     n_edge = max(1, int(round(cfg.speed_window_s / k.dt_s)))
     return Facts(
@@ -239,9 +231,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         heading=HeadingFacts(
             net_deg=float(math.degrees(k.net_heading_rad)),
             route_net_deg=None if route_net is None else float(route_net),
-            max_left_deg=max(0.0, float(heading_deg.max())),
-            max_right_deg=max(0.0, float(-heading_deg.min())),
-            turn_radius_m=turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)])),
+            turn_radius_m=radius_m,
         ),
         speed=SpeedFacts(
             v0_mps=float(np.mean(speed[:n_edge])),
@@ -250,7 +240,6 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             v_max_mps=float(speed.max()),
             mean_accel_mps2=float(k.accel_mps2.mean()) if k.accel_mps2.size else 0.0,
             path_m=float(k.step_len_m.sum()),
-            t_min_s=float(t[int(np.argmin(speed))]),
             final_forward_m=float(ego.xy_m[-1, 0]),
         ),
         horizon_s=float(t[-1]),
