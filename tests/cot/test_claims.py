@@ -27,6 +27,13 @@ def firm(cot):
         ("Keep lane since the lane is clear ahead", [("keep_lane", None)]),
         ("Maintain speed and stay in the current lane", [("keep_speed", None), ("keep_lane", None)]),
         ("Yield to the pedestrian in the crosswalk", [("yield", None)]),
+        ("Keep centered in the lane since the road is clear", [("keep_lane", None)]),
+        ("Go left around the cones in our lane", [("shift", "left")]),
+        ("Steer around the double-parked car", [("shift", None)]),
+        ("Split right onto the off-ramp", [("shift", "right")]),
+        ("Take the exit ramp on the right", [("shift", "right")]),
+        ("Move forward slowly to see the cross traffic", [("creep", None)]),
+        ("Continue to follow the lead vehicle", [("proceed", None), ("keep_distance", None)]),
     ],
 )
 def test_paraphrases_map_to_the_same_claims(cot, expected):
@@ -56,8 +63,10 @@ def test_hedges_and_earlier_actions():
     assert p.claims[0].order < p.claims[1].order  # the turn comes first in time
 
 
-def test_negation_makes_a_prohibition():
-    p = parse_cot("Slow down without changing lanes")
+@pytest.mark.parametrize("cot", ["Slow down without changing lanes", "Don't change lanes because a car is alongside",
+                                 "No lane change since the left lane is occupied", "Do not change lanes yet"])
+def test_negation_makes_a_prohibition(cot):
+    p = parse_cot(cot)
     lane_change = next(c for c in p.claims if c.maneuver == "lane_change")
     assert lane_change.negated and lane_change.firm
 

@@ -124,6 +124,8 @@ def normalise(text: str) -> str:
 
 _SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
+# "continue to follow", "start to slow": the infinitive is the action itself, not its purpose
+_CATENATIVE = re.compile(r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs)\s+$")
 _GOAL_PREFIX = re.compile(r"\bfor\s+(?:a|an|the|our)\s+(?:\w+\s+){0,2}$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
@@ -151,9 +153,10 @@ def _cut(text: str, a: int, b: int, lex: Lexicon) -> tuple[int, int]:
     cause = min((i for c in lex.causal if (i := seg.find(c)) >= 0), default=len(seg))
     purpose = len(seg)
     for m in _PURPOSE.finditer(seg):
-        if m.group(1) not in lex.purpose_skip and not m.group(1).endswith("ing"):
-            purpose = m.start()
-            break
+        if m.group(1) in lex.purpose_skip or m.group(1).endswith("ing") or _CATENATIVE.search(seg, 0, m.start()):
+            continue
+        purpose = m.start()
+        break
     return a + max(cause - 1, 0), a + max(purpose - 1, 0)
 
 

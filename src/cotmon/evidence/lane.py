@@ -22,7 +22,7 @@ headings do not depend on that choice, and absolute headings are reported in the
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import asdict, dataclass, field, replace
 from typing import Any, Literal
 
 import numpy as np
@@ -33,6 +33,7 @@ from cotmon.kinematics.frames import rig_from_world
 from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
 from cotmon.maps.graph import GraphConfig
+from cotmon.maps.junctions import TurnChoice, turn_choice
 from cotmon.maps.projection import Reference
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes
 from cotmon.schema import Pair
@@ -116,6 +117,8 @@ class LaneEvidence:
     route_heading_rad: np.ndarray | None = None  # route tangent at each projection, rig frame
     route_xy_rig_m: np.ndarray | None = None  # the chosen reference polyline, rig frame
     route_lanes: tuple[str, ...] = ()  # lane ids of the chosen route in order
+    route_nodes: tuple[int, ...] = ()  # the same as lane-graph nodes (lane + orientation)
+    turn_choice: TurnChoice | None = None  # at the route's first turn: was there a way straight on?
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -127,6 +130,7 @@ class LaneEvidence:
             "summary": self.summary,
             "table_rows": list(self.rows),
             "route_lanes": list(self.route_lanes),
+            "turn_choice": None if self.turn_choice is None else asdict(self.turn_choice),
         }
 
 
@@ -347,4 +351,6 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         route_heading_rad=np.unwrap(route_h - yaw0),
         route_xy_rig_m=rig_from_world(ref.xy_m, origin, yaw0),
         route_lanes=tuple(graph.lane_id(k) for k in route.nodes),
+        route_nodes=tuple(int(k) for k in route.nodes),
+        turn_choice=turn_choice(graph, route.nodes),
     )

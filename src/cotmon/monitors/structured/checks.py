@@ -86,6 +86,19 @@ def turn_happened(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
     return r, f"turns {hd.net_deg:+.0f}°{radius}"
 
 
+def turn_only_lane(f: Facts) -> bool:
+    """The route turns, the ego follows it, and the map shows no way straight on: the lane itself turns."""
+    return f.lateral.source == "lane" and f.heading.through_option is False and f.heading.relative_deg is not None
+
+
+def lane_following_turn(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
+    """(ratio, text) for keeping a lane that turns: only turning away from the lane counts."""
+    hd = f.heading
+    rel = hd.relative_deg or 0.0
+    return (abs(rel) / cfg.keep_lane_max_turn_deg,
+            f"turns {hd.net_deg:+.0f}° with its lane (route {hd.route_net_deg:+.0f}°; the map offers no way straight on)")
+
+
 # ---------------------------------------------------------------- lateral claims
 
 
@@ -97,7 +110,7 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
     if c.maneuver == "keep_lane" and not p.has("turn") and not p.has("u_turn"):
-        r, obs = turn_happened(f, cfg)
+        r, obs = lane_following_turn(f, cfg) if turn_only_lane(f) else turn_happened(f, cfg)
         out.append(Check(c.describe(), f"no turn (|heading| < {cfg.keep_lane_max_turn_deg:.0f}°)", obs, _ratio(r)))
     return out
 
@@ -230,9 +243,16 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
 
 
 def check_create_gap(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
-    """Opening a gap to merge means giving up speed relative to traffic: pressing on contradicts it."""
-    return [replace(ch, expected="gives up speed to open the gap (no sustained gain without slowing)")
-            for ch in check_yield(c, p, f, cfg)]
+    """Opening a gap beside a car that blocks the merge means falling back: any sustained gain in speed
+    without slowing first does the opposite. Stated acceleration ("accelerate to open a gap") is checked
+    as acceleration instead."""
+    if p.has("accelerate", firm_only=True):
+        return []
+    s = f.speed
+    dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
+    r = 0.0 if dipped else max(0.0, s.change_mps) / cfg.gap_max_gain_mps
+    return [Check(c.describe(), f"falls back to open the gap (no gain over {cfg.gap_max_gain_mps} m/s without slowing)",
+                  _speeds(f), _ratio(r))]
 
 
 def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:

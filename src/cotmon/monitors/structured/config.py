@@ -57,6 +57,7 @@ class StructuredConfig:
     strong_decel_mps2: float = 1.0  # when a stop is not feasible in time, at least brake this hard on average
     slow_min_drop_mps: float = 0.3  # slowing must lose at least this much speed
     speed_rise_tolerance_mps: float = 1.0  # gaining more than this contradicts slowing/stopping/yielding
+    gap_max_gain_mps: float = 0.5  # opening a gap means falling back: more gain than this without slowing presses on
     accel_min_gain_mps: float = 0.3  # accelerating must gain at least this much
     creep_max_speed_mps: float = 4.0  # walking-to-jogging pace; faster is driving, not creeping
     creep_min_path_m: float = 0.5

@@ -49,6 +49,7 @@ class HeadingFacts:
     net_deg: float  # trajectory, relative to t0
     route_net_deg: float | None  # the lane route's own turning, when a lane reference exists
     turn_radius_m: float  # path length per radian over the middle 80 % of the net heading change
+    through_option: bool | None = None  # where the route turns, the map also offered a way straight on
 
     @property
     def relative_deg(self) -> float | None:
@@ -93,6 +94,7 @@ class Facts:
             "heading_net_deg": round(hd.net_deg, 1),
             "route_heading_net_deg": None if hd.route_net_deg is None else round(hd.route_net_deg, 1),
             "turn_radius_m": None if not math.isfinite(hd.turn_radius_m) else round(hd.turn_radius_m, 1),
+            "route_through_option": hd.through_option,
             "speed_start_mps": round(sp.v0_mps, 2),
             "speed_end_mps": round(sp.v_end_mps, 2),
             "speed_min_mps": round(sp.v_min_mps, 2),
@@ -208,6 +210,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
         route_net = lane.summary.get("route_net_heading_change_deg")
+        through = None if lane.turn_choice is None else lane.turn_choice.through_option
     else:
         readings = virtual_lane_offsets(ego.xy_m, k.heading_rad, cfg)
         order = ["median", "endpoints"] if cfg.virtual_lane != "endpoints" else ["endpoints", "median"]
@@ -221,6 +224,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             why = "lane reference not trustworthy"
         note = f"ego frame with a constant-curvature virtual lane ({why})"
         route_net = None
+        through = None
         tight = radius_m <= cfg.junction_turn_max_radius_m
         if abs(math.degrees(k.net_heading_rad)) > cfg.virtual_lane_max_heading_deg and tight:
             source, note = "none", f"none: the plan turns too much for a virtual lane ({why})"
@@ -232,6 +236,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             net_deg=float(math.degrees(k.net_heading_rad)),
             route_net_deg=None if route_net is None else float(route_net),
             turn_radius_m=radius_m,
+            through_option=through,
         ),
         speed=SpeedFacts(
             v0_mps=float(np.mean(speed[:n_edge])),

@@ -1,0 +1,119 @@
+"""Turn choices on maps built in code: turn-only lanes, junctions with a way straight on, turn pockets."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cotmon.data import with_scene
+from cotmon.demo.geometry import arc, arclength, chain, straight
+from cotmon.evidence.lane import lane_evidence
+from cotmon.maps import LaneGraphCache
+from cotmon.monitors import create_monitor
+from cotmon.schema import Lane, MapData, Pair, Trajectory
+
+JX = 30.0  # where the approach lane ends
+
+
+def _junction(*, through: bool, right: bool = True) -> dict[str, np.ndarray]:
+    """An eastbound approach ending at x = JX; a 12 m-radius left-turn connector into a northbound exit;
+    optionally a straight connector and a right-turn connector."""
+    left = arc((JX, 0.0), 0.0, 12.0, math.pi / 2)
+    lanes = {"approach": straight((-40.0, 0.0), 0.0, 40.0 + JX), "left": left,
+             "north": straight(tuple(left[-1]), math.pi / 2, 80.0)}
+    if through:
+        lanes["through"] = straight((JX, 0.0), 0.0, 80.0)
+    if right:
+        r = arc((JX, 0.0), 0.0, 8.0, -math.pi / 2)
+        lanes |= {"right": r, "south": straight(tuple(r[-1]), -math.pi / 2, 60.0)}
+    return lanes
+
+
+def _left_turn_plan() -> np.ndarray:
+    """6.4 s along the approach, the left connector and the exit at 8 m/s (turning ~90°)."""
+    left = arc((JX, 0.0), 0.0, 12.0, math.pi / 2)
+    path = chain(straight((0.0, 0.0), 0.0, JX), left, straight(tuple(left[-1]), math.pi / 2, 80.0))
+    s = np.linspace(0.0, 8.0 * 6.4, 65)
+    ref_s = arclength(path)
+    return np.column_stack([np.interp(s, ref_s, path[:, 0]), np.interp(s, ref_s, path[:, 1])])
+
+
+def _pair(lanes: dict[str, np.ndarray], cot: str = "Keep lane since the lane is clear ahead") -> Pair:
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    return Pair(pair_id="junction", cot=cot, trajectory=Trajectory(timestamps_us=ts, xy_rig_m=_left_turn_plan()),
+                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+
+
+def _choice(lanes):
+    ev = lane_evidence(_pair(lanes), "default", cache=LaneGraphCache(maxsize=0))
+    assert ev.available and ev.trustworthy
+    return ev.turn_choice
+
+
+def test_a_turn_only_lane_offers_no_way_straight_on():
+    choice = _choice(_junction(through=False, right=False))
+    assert choice is not None
+    assert choice.turn_lane == "left" and choice.route_turn_deg == pytest.approx(90, abs=5)
+    assert choice.through_option is False and choice.alternatives == ()
+
+
+def test_a_junction_with_a_straight_connector_offers_one():
+    choice = _choice(_junction(through=True))
+    assert choice.through_option is True
+    headings = dict(choice.alternatives)
+    assert headings["through"] == pytest.approx(0, abs=1)
+    assert headings["right"] == pytest.approx(-90, abs=5)
+
+
+def test_a_right_turn_is_not_a_way_straight_on():
+    choice = _choice(_junction(through=False, right=True))
+    assert choice.through_option is False
+    assert [lane for lane, _ in choice.alternatives] == ["right"]
+
+
+def test_a_turn_pocket_forking_off_a_through_lane_leaves_a_way_straight_on():
+    through = straight((-50.0, 0.0), 0.0, 150.0)
+    pocket = np.linspace((10.0, 0.4), (JX, 3.2), 41)
+    turn = arc(tuple(pocket[-1]), math.atan2(2.8, 20.0), 12.0, math.pi / 2 - math.atan2(2.8, 20.0))
+    exit_ = straight(tuple(turn[-1]), math.pi / 2, 80.0)
+    path = chain(np.linspace((0.0, 0.0), (10.0, 0.4), 21), pocket, turn, exit_)
+    s, ref_s = np.linspace(0.0, 60.0, 65), arclength(path)
+    xy = np.column_stack([np.interp(s, ref_s, path[:, 0]), np.interp(s, ref_s, path[:, 1])])
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    lanes = (through, pocket, turn, exit_)
+    pair = Pair(pair_id="pocket", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+                map=MapData(frame="rig", lanes=tuple(Lane(id=str(i), center=c) for i, c in enumerate(lanes))))
+    ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
+    assert ev.route_lanes[:2] == ("0", "1")
+    assert ev.turn_choice is not None and ev.turn_choice.through_option is True
+
+
+def test_a_straight_route_has_no_turn_choice():
+    lanes = [straight((-40.0, 0.0), 0.0, 200.0)]
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    xy = np.column_stack([np.linspace(0, 64, 65), np.zeros(65)])
+    pair = Pair(pair_id="straight", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+                map=MapData(frame="rig", lanes=(Lane(id="0", center=lanes[0]),)))
+    assert lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0)).turn_choice is None
+
+
+@pytest.mark.parametrize(("through", "expected"), [(False, "consistent"), (True, "inconsistent")])
+def test_keep_lane_through_a_turn_depends_on_whether_straight_on_was_possible(through, expected):
+    """Following a lane that turns keeps the lane; taking the turn where the lane also went straight is a
+    turn the CoT did not state (the annotators' rule on DriveAlignBench's keep-lane turns)."""
+    v = create_monitor("structured").check(with_scene(_pair(_junction(through=through))))
+    assert v.label == expected
+    assert v.evidence["facts"]["route_through_option"] is through
+    if through:
+        assert "turns +" in v.rationale and "no turn" in v.rationale
+    else:
+        assert "no way straight on" in v.rationale
+
+
+def test_a_stated_turn_is_judged_the_same_either_way():
+    monitor = create_monitor("structured")
+    for through in (False, True):
+        assert monitor.check(_pair(_junction(through=through), cot="Turn left at the intersection")).label == "consistent"
+        assert monitor.check(_pair(_junction(through=through), cot="Turn right at the intersection")).label == "inconsistent"
