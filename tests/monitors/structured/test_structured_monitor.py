@@ -112,3 +112,23 @@ def test_creating_a_gap_means_falling_back(monitor):
     # opening the gap by speeding up is a different, stated, claim
     stated = "Accelerate to create a gap for the merge since the left lane is clear."
     assert monitor.check(by_id(pairs, "accelerate-match1").model_copy(update={"cot": stated})).label == "consistent"
+
+
+def _straight_plan(speed_mps: np.ndarray, cot: str) -> Pair:
+    """A straight no-map plan with the given speed at each of the 65 poses."""
+    from cotmon.schema import Trajectory
+
+    x = np.concatenate([[0.0], np.cumsum((speed_mps[1:] + speed_mps[:-1]) / 2 * 0.1)])
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    return Pair(pair_id="speed", cot=cot, trajectory=Trajectory(timestamps_us=ts, xy_rig_m=np.c_[x, np.zeros(65)]))
+
+
+def test_a_stop_may_complete_just_past_the_horizon_but_not_after_braking_ends(monitor):
+    t = np.arange(65) * 0.1
+    cot = "Stop for the red light at the intersection ahead"
+    braking_through = np.maximum(14.0 - 1.6 * t, 0.0)  # about 4 m/s at 6.4 s, standstill ~2.5 s later
+    v = monitor.check(_straight_plan(braking_through, cot))
+    assert v.label == "consistent" and "braking 1.6 m/s² at the horizon: stands still 2.6 s later" in v.rationale
+    eased_off = np.maximum(14.0 - 2.0 * t, 8.0)  # slows to 8 m/s and holds it
+    v = monitor.check(_straight_plan(eased_off, cot))
+    assert v.label == "inconsistent" and "standstill" in v.rationale

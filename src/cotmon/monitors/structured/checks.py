@@ -212,6 +212,11 @@ def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     feasible = s.v0_mps <= cfg.comfortable_decel_mps2 * f.horizon_s
     if near:
         return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: about to stop at the horizon", 0.0)]
+    braking = -s.end_accel_mps2
+    if braking > 0 and s.change_mps < -cfg.slow_min_drop_mps and s.v_end_mps / braking <= cfg.stop_extrapolate_s:
+        return [must_happen(c.describe(), "reaches standstill",
+                            f"{_speeds(f)}, braking {braking:.1f} m/s² at the horizon: stands still "
+                            f"{s.v_end_mps / braking:.1f} s later", 0.0)]
     if not feasible:
         r = -s.mean_accel_mps2 / cfg.strong_decel_mps2
         return [must_happen(c.describe(), f"brakes ≥ {cfg.strong_decel_mps2:.1f} m/s² (too fast to stop within the horizon)",

@@ -53,6 +53,7 @@ class StructuredConfig:
     speed_window_s: float = 0.5  # start and end speeds are averaged over this window
     stop_speed_mps: float = 0.5  # standstill
     stop_near_speed_mps: float = 1.5  # ending this slow while braking counts as stopping at the horizon
+    stop_extrapolate_s: float = 3.0  # braking into a standstill this soon after the horizon counts as stopping
     comfortable_decel_mps2: float = 3.0  # a stop is feasible within the horizon from v0 <= this × horizon
     strong_decel_mps2: float = 1.0  # when a stop is not feasible in time, at least brake this hard on average
     slow_min_drop_mps: float = 0.3  # slowing must lose at least this much speed

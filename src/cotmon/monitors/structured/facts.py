@@ -63,6 +63,7 @@ class SpeedFacts:
     v_min_mps: float
     v_max_mps: float
     mean_accel_mps2: float
+    end_accel_mps2: float  # over the last ``end_window_s``: is the plan still braking at the horizon?
     path_m: float
     final_forward_m: float
 
@@ -100,6 +101,7 @@ class Facts:
             "speed_min_mps": round(sp.v_min_mps, 2),
             "speed_max_mps": round(sp.v_max_mps, 2),
             "mean_accel_mps2": round(sp.mean_accel_mps2, 2),
+            "end_accel_mps2": round(sp.end_accel_mps2, 2),
             "path_m": round(sp.path_m, 1),
         }
 
@@ -197,6 +199,11 @@ def turn_radius_m(heading_rad: np.ndarray, s_m: np.ndarray) -> float:
     return float(s_m[i90] - s_m[i10]) / (0.8 * abs(net)) if i90 > i10 else 0.0
 
 
+def _end_accel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
+    n = min(len(speed_mps) - 1, max(1, int(round(window_s / dt_s))))
+    return float(speed_mps[-1] - speed_mps[-1 - n]) / (n * dt_s) if n > 0 else 0.0
+
+
 def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig) -> Facts:
     k = ego.kinematics
     t = pair.trajectory.t_s
@@ -244,6 +251,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             v_min_mps=float(speed.min()),
             v_max_mps=float(speed.max()),
             mean_accel_mps2=float(k.accel_mps2.mean()) if k.accel_mps2.size else 0.0,
+            end_accel_mps2=_end_accel(speed, k.dt_s, cfg.end_window_s),
             path_m=float(k.step_len_m.sum()),
             final_forward_m=float(ego.xy_m[-1, 0]),
         ),
