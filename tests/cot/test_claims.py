@@ -18,7 +18,7 @@ def firm(cot):
         ("Shift left slightly around the cyclist", [("shift", "left")]),
         ("Shift slightly to the left to pass the cyclist", [("nudge", "left")]),
         ("Nudge to the left to clear the cones", [("nudge", "left")]),
-        ("Pull ahead once the light turns green", [("accelerate", None)]),
+        ("Pull ahead since the light turned green", [("accelerate", None)]),
         ("Turn right because the one-way sign directs traffic to the right", [("turn", "right")]),
         ("Make a U-turn at the end of the street", [("u_turn", None)]),
         ("Keep distance to the lead vehicle since it is slowing ahead", [("keep_distance", None)]),
@@ -85,3 +85,24 @@ def test_straight_intent_comes_from_the_action_not_the_reason():
 
 def test_unicode_hyphens_are_folded():
     assert firm("Change to the right\u2011turn lane") == [("lane_change", "right")]
+
+
+def test_a_condition_after_the_maneuver_hedges_it():
+    p = parse_cot("Keep following the lead car and change to the left lane if the gap opens")
+    assert [(c.maneuver, c.modality) for c in p.claims] == [("keep_distance", "action"), ("lane_change", "hedged")]
+    assert firm("Accelerate once the light turns green") == []
+
+
+def test_a_maneuver_word_after_another_road_user_describes_that_user():
+    assert firm("Yield to the vehicle nudging into our lane from the left") == [("yield", None)]
+    assert firm("Keep distance to the truck that is merging from the right") == [("keep_distance", None)]
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Pull out to the left around the bus, then speed back up", [("shift", "left"), ("accelerate", None)]),
+    ("Leave room ahead for the bus pulling out from the stop", [("create_gap", None)]),
+    ("Change to the left lane due to the right lane ending into a bus stop bay", [("lane_change", "left")]),
+    ("Bring the car to a complete stop at the line", [("stop", None)]),
+])
+def test_noun_and_particle_uses_are_not_maneuvers(cot, expected):
+    assert firm(cot) == expected

@@ -129,6 +129,13 @@ _CATENATIVE = re.compile(r"\b(?:continue|continues|continuing|start|starts|start
 _GOAL_PREFIX = re.compile(r"\bfor\s+(?:a|an|the|our)\s+(?:\w+\s+){0,2}$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
+# "the truck merging from the right": a maneuver word right after another road user describes that user
+_OTHER_AGENT = re.compile(
+    r"\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|bikes?|"
+    r"bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|it|they)\s+(?:that\s+|which\s+)?(?:is\s+|are\s+)?$")
+# "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
+_CONDITION_AFTER = re.compile(r"^[^,;]*?\b(?:if|once|unless|as\s+soon\s+as|in\s+case)\b")
+_CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
 
@@ -163,6 +170,12 @@ def _cut(text: str, a: int, b: int, lex: Lexicon) -> tuple[int, int]:
 def _negated(prefix: str, lex: Lexicon) -> bool:
     window = " " + prefix[-28:]
     return any(re.search(rf"\b{re.escape(n)}\b", window) for n in lex.negators)
+
+
+def _conditional(text: str, end: int, seg_end: int) -> bool:
+    rest = text[end:seg_end]
+    stop = _CLAUSE_END.search(rest)
+    return bool(_CONDITION_AFTER.search(rest[: stop.start()] if stop else rest))
 
 
 def _hedged(prefix: str, lex: Lexicon) -> bool:
@@ -207,7 +220,9 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
-            elif _hedged(prefix, lex) or _WHILE.search(prefix):
+            elif _OTHER_AGENT.search(prefix):
+                modality = "reason"
+            elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, b):
                 modality = "hedged"
             else:
                 modality = "action"
