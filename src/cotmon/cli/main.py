@@ -21,6 +21,7 @@ app = typer.Typer(
 COMMAND_MODULES = [
     "cotmon.cli.data_cmds",
     "cotmon.cli.evidence_cmd",
+    "cotmon.cli.claims_cmd",
     "cotmon.cli.eval_cmd",
     "cotmon.cli.bench_cmd",
     "cotmon.cli.demo_cmd",

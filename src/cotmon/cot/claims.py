@@ -125,7 +125,8 @@ def normalise(text: str) -> str:
 _SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
 # "continue to follow", "start to slow": the infinitive is the action itself, not its purpose
-_CATENATIVE = re.compile(r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs)\s+$")
+_CATENATIVE = re.compile(
+    r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|going|about)\s+$")
 _GOAL_PREFIX = re.compile(r"\bfor\s+(?:a|an|the|our)\s+(?:\w+\s+){0,2}$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
@@ -154,17 +155,23 @@ def _segments(text: str, lex: Lexicon) -> list[tuple[int, int]]:
     return [(a, b) for a, b in spans if b > a]
 
 
-def _cut(text: str, a: int, b: int, lex: Lexicon) -> tuple[int, int]:
-    """Positions in [a, b) where the reason starts and where the purpose clause starts (b if none)."""
+def _cut(text: str, a: int, b: int, lex: Lexicon) -> tuple[tuple[int, int], int, tuple[int, int] | None]:
+    """Where, in [a, b), the action clause lies, where its purpose clause starts (the clause's end if
+    none), and the span of a leading reason ("Since the car ahead is braking, slow down"), if any."""
     seg = " " + text[a:b] + " "
-    cause = min((i for c in lex.causal if (i := seg.find(c)) >= 0), default=len(seg))
+    lead = None
+    head = 0
+    opener = next((c for c in lex.causal if seg.startswith(c)), None)
+    if opener is not None and (comma := seg.find(",", len(opener))) > 0:
+        lead, head = (a, a + comma - 1), comma + 1
+    cause = min((i for c in lex.causal if (i := seg.find(c, head)) >= 0), default=len(seg))
     purpose = len(seg)
-    for m in _PURPOSE.finditer(seg):
+    for m in _PURPOSE.finditer(seg, head):
         if m.group(1) in lex.purpose_skip or m.group(1).endswith("ing") or _CATENATIVE.search(seg, 0, m.start()):
             continue
         purpose = m.start()
         break
-    return a + max(cause - 1, 0), a + max(purpose - 1, 0)
+    return (a + max(head - 1, 0), a + max(cause - 1, 0)), a + max(purpose - 1, 0), lead
 
 
 def _negated(prefix: str, lex: Lexicon) -> bool:
@@ -207,14 +214,14 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
     claims: list[Claim] = []
     straight = False
     for seg_index, (a, b) in enumerate(segments):
-        cause_at, purpose_at = _cut(text, a, b, lex)
-        if _STRAIGHT.search(text, a, cause_at):
+        (act_at, cause_at), purpose_at, lead = _cut(text, a, b, lex)
+        if _STRAIGHT.search(text, act_at, cause_at):
             straight = True
         for start, end, pat, d in accepted:
             if not a <= start < b:
                 continue
-            prefix = text[a:start]
-            if start >= cause_at:
+            prefix = text[act_at:start] if start >= act_at else text[a:start]
+            if start >= cause_at or (lead is not None and lead[0] <= start < lead[1]):
                 modality: Modality = "reason"
             elif _GOAL_PREFIX.search(prefix) or start >= purpose_at:
                 modality = "goal"
