@@ -106,3 +106,18 @@ def test_a_maneuver_word_after_another_road_user_describes_that_user():
 ])
 def test_noun_and_particle_uses_are_not_maneuvers(cot, expected):
     assert firm(cot) == expected
+
+
+def test_an_action_after_the_reason_is_still_an_action():
+    p = parse_cot("Slow down due to the lane ending ahead because of construction, and keep our lane")
+    assert [(c.maneuver, c.modality) for c in p.claims] == [("slow", "action"), ("keep_lane", "action")]
+    # a participle after "and" still describes the reason
+    p = parse_cot("Keep distance since the lead car is slowing and turning right")
+    assert [(c.maneuver, c.modality) for c in p.claims] == [
+        ("keep_distance", "action"), ("slow", "reason"), ("turn", "reason")]
+
+
+def test_a_reason_stated_first():
+    assert firm("Since the cones block the right side, nudge left") == [("nudge", "left")]
+    assert firm("Because the bus is pulling out, ease off the throttle") == [("slow", None)]
+    assert firm("Due to the red light stop at the line") == []  # no telling where the reason ends

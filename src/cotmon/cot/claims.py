@@ -134,6 +134,11 @@ _WHILE = re.compile(r"\bwhile\s+$")
 _OTHER_AGENT = re.compile(
     r"\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|bikes?|"
     r"bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|it|they)\s+(?:that\s+|which\s+)?(?:is\s+|are\s+)?$")
+# inside a reason, "(,) and" + an imperative ego verb starts a new action clause
+_RESUME = re.compile(
+    r"(?:,\s*|\s)(?:and|while\s+we)\s+(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
+    r"accelerate|decelerate|continue|proceed|wait|follow|create|open|leave|move|shift|go|brake|reduce|speed|let|give|"
+    r"come|creep|inch|pull|reverse|back|remain|match|prepare)\b)")
 # "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
 _CONDITION_AFTER = re.compile(r"^[^,;]*?\b(?:if|once|unless|as\s+soon\s+as|in\s+case)\b")
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
@@ -155,23 +160,56 @@ def _segments(text: str, lex: Lexicon) -> list[tuple[int, int]]:
     return [(a, b) for a, b in spans if b > a]
 
 
-def _cut(text: str, a: int, b: int, lex: Lexicon) -> tuple[tuple[int, int], int, tuple[int, int] | None]:
-    """Where, in [a, b), the action clause lies, where its purpose clause starts (the clause's end if
-    none), and the span of a leading reason ("Since the car ahead is braking, slow down"), if any."""
-    seg = " " + text[a:b] + " "
-    lead = None
+@dataclass(frozen=True)
+class _Clause:
+    start: int
+    end: int
+    reason: bool
+    purpose_at: int  # where an infinitive purpose clause starts inside an action clause (``end`` if none)
+
+
+def _clauses(text: str, a: int, b: int, lex: Lexicon) -> list[_Clause]:
+    """Split the segment [a, b) into action and reason clauses. A reason runs from a causal connective
+    ("since", "due to", ...) to the segment's end, unless the CoT goes on with another ego action
+    ("..., due to the works, and keep our lane"); a reason may also come first ("Since X, slow down")."""
+    seg = text[a:b]
+    cuts: list[tuple[int, int]] = []  # reason spans, segment-relative
     head = 0
-    opener = next((c for c in lex.causal if seg.startswith(c)), None)
-    if opener is not None and (comma := seg.find(",", len(opener))) > 0:
-        lead, head = (a, a + comma - 1), comma + 1
-    cause = min((i for c in lex.causal if (i := seg.find(c, head)) >= 0), default=len(seg))
-    purpose = len(seg)
-    for m in _PURPOSE.finditer(seg, head):
+    padded = " " + seg
+    opener = next((c for c in lex.causal if padded.startswith(c)), None)
+    if opener is not None:
+        comma = seg.find(",", len(opener) - 1)
+        if comma < 0:  # no telling where the reason ends: all of it is
+            return [_Clause(a, b, True, b)]
+        cuts.append((0, comma + 1))
+        head = comma + 1
+    pos = head
+    while True:
+        at = min((i - 1 for c in lex.causal if (i := padded.find(c, pos + 1)) > 0), default=None)
+        if at is None:
+            break
+        resume = _RESUME.search(seg, at + 1)
+        cuts.append((max(at, pos), resume.end() - len(resume.group("verb")) if resume else len(seg)))
+        if resume is None:
+            break
+        pos = cuts[-1][1]
+    out: list[_Clause] = []
+    cur = 0
+    for r0, r1 in cuts + [(len(seg), len(seg))]:
+        if r0 > cur:
+            out.append(_Clause(a + cur, a + r0, False, a + _purpose_at(seg, cur, r0, lex)))
+        if r1 > r0:
+            out.append(_Clause(a + r0, a + r1, True, a + r1))
+        cur = max(cur, r1)
+    return out
+
+
+def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
+    for m in _PURPOSE.finditer(seg, start, end):
         if m.group(1) in lex.purpose_skip or m.group(1).endswith("ing") or _CATENATIVE.search(seg, 0, m.start()):
             continue
-        purpose = m.start()
-        break
-    return (a + max(head - 1, 0), a + max(cause - 1, 0)), a + max(purpose - 1, 0), lead
+        return m.start()
+    return end
 
 
 def _negated(prefix: str, lex: Lexicon) -> bool:
@@ -214,16 +252,17 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
     claims: list[Claim] = []
     straight = False
     for seg_index, (a, b) in enumerate(segments):
-        (act_at, cause_at), purpose_at, lead = _cut(text, a, b, lex)
-        if _STRAIGHT.search(text, act_at, cause_at):
+        clauses = _clauses(text, a, b, lex)
+        if any(not c.reason and _STRAIGHT.search(text, c.start, c.end) for c in clauses):
             straight = True
         for start, end, pat, d in accepted:
             if not a <= start < b:
                 continue
-            prefix = text[act_at:start] if start >= act_at else text[a:start]
-            if start >= cause_at or (lead is not None and lead[0] <= start < lead[1]):
+            clause = next(c for c in clauses if c.start <= start < c.end)
+            prefix = text[clause.start:start]
+            if clause.reason:
                 modality: Modality = "reason"
-            elif _GOAL_PREFIX.search(prefix) or start >= purpose_at:
+            elif _GOAL_PREFIX.search(prefix) or start >= clause.purpose_at:
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
