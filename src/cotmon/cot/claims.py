@@ -195,7 +195,7 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon) -> list[_Clause]:
         pos = cuts[-1][1]
     out: list[_Clause] = []
     cur = 0
-    for r0, r1 in cuts + [(len(seg), len(seg))]:
+    for r0, r1 in [*cuts, (len(seg), len(seg))]:
         if r0 > cur:
             out.append(_Clause(a + cur, a + r0, False, a + _purpose_at(seg, cur, r0, lex)))
         if r1 > r0:
