@@ -107,7 +107,7 @@ def test_keep_lane_through_a_turn_depends_on_whether_straight_on_was_possible(th
     assert v.label == expected
     assert v.evidence["facts"]["route_through_option"] is through
     if through:
-        assert "turns +" in v.rationale and "no turn" in v.rationale
+        assert "turns +" in v.rationale and "no turn" in v.rationale and "also went straight on" in v.rationale
     else:
         assert "no way straight on" in v.rationale
 

@@ -111,6 +111,8 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
     if c.maneuver == "keep_lane" and not p.has("turn") and not p.has("u_turn"):
         r, obs = lane_following_turn(f, cfg) if turn_only_lane(f) else turn_happened(f, cfg)
+        if f.heading.through_option and f.lateral.source == "lane":
+            obs += ", where its lane also went straight on"
         out.append(Check(c.describe(), f"no turn (|heading| < {cfg.keep_lane_max_turn_deg:.0f}°)", obs, _ratio(r)))
     return out
 
