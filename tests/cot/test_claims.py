@@ -121,3 +121,32 @@ def test_a_reason_stated_first():
     assert firm("Since the cones block the right side, nudge left") == [("nudge", "left")]
     assert firm("Because the bus is pulling out, ease off the throttle") == [("slow", None)]
     assert firm("Due to the red light stop at the line") == []  # no telling where the reason ends
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Slow down. Since the light is red, stop.", [("slow", None), ("stop", None)]),
+    ("Stop because we cannot tell if the pedestrian will cross.", [("stop", None)]),
+    ("Keep lane as the truck will merge once there is room.", [("keep_lane", None)]),
+    ("Slow down because the car ahead is going to stop, and turn right.", [("slow", None)]),
+    ("Keep distance as the bus may pull out, and merge left.", [("keep_distance", None)]),
+    ("The ego vehicle slows down for the pedestrian.", [("slow", None)]),
+    ("Pass the cyclist and then stay in lane.", [("shift", None), ("keep_lane", None)]),
+    ("Pass the parked car and slow down.", [("shift", None), ("slow", None)]),
+    ("Go around the stalled car on the right shoulder", [("shift", None)]),
+    ("Overtake the slow tractor on the left since the oncoming lane is clear", [("shift", "left")]),
+    ("Brake to a stop.", [("stop", None)]),
+    ("Slow down to a stop.", [("stop", None)]),
+    ("Drop back to make room for the merging car.", [("create_gap", None)]),
+    ("The road splits left ahead; keep lane.", [("keep_lane", None)]),
+    ("Keep lane, going around the curve.", [("keep_lane", None)]),
+    ("The light is red, so stop.", [("stop", None)]),
+    ("Keep lane, so the car behind can pass.", [("keep_lane", None)]),
+    ("Do not change lanes; keep going in the current lane at the same speed", [("keep_lane", None), ("keep_speed", None)]),
+])
+def test_clause_roles_in_harder_sentences(cot, expected):
+    assert firm(cot) == expected
+
+
+def test_curly_apostrophes_negate():
+    assert firm("Don\u2019t change lanes.") == []
+    assert parse_cot("We shouldn\u2019t stop here.").claims[0].negated

@@ -13,7 +13,7 @@ DATA = Path(__file__).parent / "data"
 
 
 @pytest.mark.parametrize(("name", "min_recall", "min_precision"), [
-    # measured: A 0.899 / 0.951, B 1.000 / 0.991, C 0.955 / 0.964 (all since used to extend the lexicon)
+    # measured: A 0.922 / 0.952, B 1.000 / 0.991, C 0.973 / 0.973 (all since used to extend the lexicon)
     ("paraphrases_a.jsonl", 0.88, 0.94),
     ("paraphrases_b.jsonl", 0.97, 0.97),
     ("paraphrases_c.jsonl", 0.93, 0.94),
@@ -37,7 +37,7 @@ def test_coverage_counts_misses_and_wrong_claims():
 
 def test_a_bad_line_names_the_file_and_line(tmp_path):
     f = tmp_path / "bad.jsonl"
-    f.write_text('{"cot": "Stop", "firm": [["stop", null]]}\n{"cot": "Go"}\n')
+    f.write_text('{"cot": "Stop", "firm": [["stop", null]]}\n{"cot": "Go", "firm": "x"}\n')
     with pytest.raises(DataError, match=r"bad.jsonl.*line 2"):
         load_labelled(f)
 
@@ -50,3 +50,20 @@ def test_claims_command_parses_texts_and_scores_files(capsys):
     scored = json.loads(capsys.readouterr().out)[0]
     assert scored["sentences"] == 100 and scored["recall"] >= 0.97
     assert main(["claims"]) == 2
+
+
+@pytest.mark.parametrize(("line", "field"), [
+    ('{"firm": []}', "cot"), ('{"cot": 3, "firm": []}', "cot"),
+    ('{"cot": "Stop", "firm": [["stop", ["left"]]]}', "firm"), ('{"cot": "Stop", "prohibited": "stop"}', "prohibited"),
+])
+def test_a_malformed_entry_names_its_field(tmp_path, line, field):
+    f = tmp_path / "bad.jsonl"
+    f.write_text(line + "\n")
+    with pytest.raises(DataError, match=field):
+        load_labelled(f)
+
+
+def test_claims_command_prints_brackets_literally(capsys):
+    assert main(["claims", "Stop [/red] now", "Keep lane [bold]here"]) == 0
+    out = capsys.readouterr().out
+    assert "[/red]" in out and "[bold]" in out

@@ -117,3 +117,26 @@ def test_a_stated_turn_is_judged_the_same_either_way():
     for through in (False, True):
         assert monitor.check(_pair(_junction(through=through), cot="Turn left at the intersection")).label == "consistent"
         assert monitor.check(_pair(_junction(through=through), cot="Turn right at the intersection")).label == "inconsistent"
+
+
+def test_straight_on_is_judged_against_the_lane_at_the_junction_not_the_route_start():
+    """An approach that bends 25° before the junction: its straight connector leaves at 25°."""
+    bend = math.radians(25)
+    approach = chain(straight((-40.0, 0.0), 0.0, 40.0), arc((0.0, 0.0), 0.0, 50.0, bend))
+    jx = tuple(approach[-1])
+    left = arc(jx, bend, 12.0, math.pi / 2)
+    lanes = {"approach": approach, "through": straight(jx, bend, 80.0), "left": left,
+             "exit": straight(tuple(left[-1]), bend + math.pi / 2, 80.0)}
+    path = chain(approach[40:], left, lanes["exit"])
+    s, ref_s = np.linspace(0.0, 60.0, 65), arclength(path)
+    xy = np.column_stack([np.interp(s, ref_s, path[:, 0]), np.interp(s, ref_s, path[:, 1])])
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    pair = Pair(pair_id="bent", cot="Keep lane since the lane is clear ahead",
+                trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
+    choice = ev.turn_choice
+    assert choice is not None and choice.turn_lane == "left"
+    assert choice.route_turn_deg == pytest.approx(90, abs=5)
+    assert choice.through_option is True and dict(choice.alternatives)["through"] == pytest.approx(0, abs=2)
+    assert create_monitor("structured").check(pair).label == "inconsistent"

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from cotmon.cli.common import console
@@ -31,13 +32,13 @@ def claims(
                  "step": c.segment, "text": c.text, "alternatives": list(c.alternatives)} for c in p.claims]
         out.append({"cot": text, "straight_intent": p.straight_intent, "claims": rows})
         if not as_json:
-            t = Table(title=text, title_justify="left")
+            t = Table(title=escape(text), title_justify="left")
             for col in ("step", "maneuver", "direction", "modality", "negated", "text"):
                 t.add_column(col)
             for r in rows:
                 t.add_row(str(r["step"]), " / ".join([r["maneuver"], *r["alternatives"]]), r["direction"] or "",
-                          r["modality"], "yes" if r["negated"] else "", r["text"])
-            console.print(t if rows else f"{text}\n  (no maneuver found)")
+                          r["modality"], "yes" if r["negated"] else "", escape(r["text"]))
+            console.print(t if rows else f"{escape(text)}\n  (no maneuver found)")
     for path in labelled or ():
         cov = coverage(load_labelled(path))
         row = {"file": str(path), "sentences": cov.sentences, "labelled_claims": cov.labelled,
@@ -47,7 +48,7 @@ def claims(
             row |= {"missed": list(cov.missed), "wrong": list(cov.wrong)}
         out.append(row)
         if not as_json:
-            console.print(f"{path}: {cov.sentences} CoTs, {cov.labelled} labelled firm claims; recall {cov.recall:.3f} "
+            console.print(f"{escape(str(path))}: {cov.sentences} CoTs, {cov.labelled} labelled firm claims; recall {cov.recall:.3f} "
                           f"({cov.recall_with_direction:.3f} with direction), precision {cov.precision:.3f}, "
                           f"prohibitions {cov.prohibitions_found}/{cov.prohibitions}")
             for m in cov.missed if verbose else ():

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from functools import cache
 from importlib import resources
@@ -116,8 +117,11 @@ def lexicon_from_dict(raw: dict) -> Lexicon:
     )
 
 
+_APOSTROPHES = str.maketrans({c: "'" for c in "\u2018\u2019\u02bc\u2032"})
+
+
 def normalise(text: str) -> str:
-    text = text.translate(_HYPHENS).lower()
+    text = text.translate(_HYPHENS).translate(_APOSTROPHES).lower()
     text = re.sub(r"[\"'`\[\]]", " ", text)
     return " ".join(text.split())
 
@@ -131,14 +135,21 @@ _GOAL_PREFIX = re.compile(r"\bfor\s+(?:a|an|the|our)\s+(?:\w+\s+){0,2}$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
 # "the truck merging from the right": a maneuver word right after another road user describes that user
+# (or the road: "the road splits left", "our lane merges right"), unless it is the ego ("the ego vehicle slows")
 _OTHER_AGENT = re.compile(
-    r"\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|bikes?|"
-    r"bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|it|they)\s+(?:that\s+|which\s+)?(?:is\s+|are\s+)?$")
+    r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
+    r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|road|"
+    r"roads|highway|street|carriageway|freeway|motorway|lanes?)\s+(?:that\s+|which\s+)?(?:is\s+|are\s+)?$")
 # inside a reason, "(,) and" + an imperative ego verb starts a new action clause
 _RESUME = re.compile(
-    r"(?:,\s*|\s)(?:and|while\s+we)\s+(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
+    r",\s*(?:and|while\s+we)\s+(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
     r"accelerate|decelerate|continue|proceed|wait|follow|create|open|leave|move|shift|go|brake|reduce|speed|let|give|"
     r"come|creep|inch|pull|reverse|back|remain|match|prepare)\b)")
+_PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the same speed" is no road's maneuver
+_MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:going|about|is|are|wants?|tends?|"
+                    r"has|have|needs?|trying|tries)\s+to)\b")
+# "the light is red, so stop": with no maneuver before it, what precedes ", so" is the reason
+_SO = re.compile(r",\s*so\s+(?!that\b)")
 # "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
 _CONDITION_AFTER = re.compile(r"^[^,;]*?\b(?:if|once|unless|as\s+soon\s+as|in\s+case)\b")
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
@@ -168,27 +179,36 @@ class _Clause:
     purpose_at: int  # where an infinitive purpose clause starts inside an action clause (``end`` if none)
 
 
-def _clauses(text: str, a: int, b: int, lex: Lexicon) -> list[_Clause]:
+def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()) -> list[_Clause]:
     """Split the segment [a, b) into action and reason clauses. A reason runs from a causal connective
     ("since", "due to", ...) to the segment's end, unless the CoT goes on with another ego action
-    ("..., due to the works, and keep our lane"); a reason may also come first ("Since X, slow down")."""
+    ("..., due to the works, and keep our lane"); a reason may also come first ("Since X, slow down";
+    "The light is red, so stop"). ``starts`` are the maneuver matches' positions in ``text``."""
     seg = text[a:b]
-    cuts: list[tuple[int, int]] = []  # reason spans, segment-relative
-    head = 0
+    lead = len(seg) - len(seg.lstrip())
     padded = " " + seg
-    opener = next((c for c in lex.causal if padded.startswith(c)), None)
+    cuts: list[tuple[int, int]] = []  # reason spans, segment-relative
+    head = lead
+    opener = next((c for c in lex.causal if c != " so " and (" " + seg[lead:]).startswith(c)), None)
+    so = _SO.search(seg, lead)
     if opener is not None:
-        comma = seg.find(",", len(opener) - 1)
+        comma = seg.find(",", lead + len(opener) - 1)
         if comma < 0:  # no telling where the reason ends: all of it is
             return [_Clause(a, b, True, b)]
         cuts.append((0, comma + 1))
         head = comma + 1
+    elif so is not None and not any(a <= x < a + so.start() for x in starts) and not any(
+            0 < padded.find(c, 1) <= so.start() for c in lex.causal):
+        cuts.append((0, so.end()))
+        head = so.end()
     pos = head
     while True:
         at = min((i - 1 for c in lex.causal if (i := padded.find(c, pos + 1)) > 0), default=None)
         if at is None:
             break
         resume = _RESUME.search(seg, at + 1)
+        if resume is not None and _MODAL.search(seg, at, resume.start()):
+            resume = None  # "because the bus will pull out, and merge left": still the bus
         cuts.append((max(at, pos), resume.end() - len(resume.group("verb")) if resume else len(seg)))
         if resume is None:
             break
@@ -252,7 +272,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
     claims: list[Claim] = []
     straight = False
     for seg_index, (a, b) in enumerate(segments):
-        clauses = _clauses(text, a, b, lex)
+        clauses = _clauses(text, a, b, lex, [f[0] for f in accepted])
         if any(not c.reason and _STRAIGHT.search(text, c.start, c.end) for c in clauses):
             straight = True
         for start, end, pat, d in accepted:
@@ -266,9 +286,9 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
-            elif _OTHER_AGENT.search(prefix):
+            elif _OTHER_AGENT.search(prefix) and not _PREPOSITION.match(text, start):
                 modality = "reason"
-            elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, b):
+            elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end):
                 modality = "hedged"
             else:
                 modality = "action"

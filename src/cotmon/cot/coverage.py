@@ -50,10 +50,18 @@ def load_labelled(path: str | Path) -> list[dict]:
             continue
         try:
             row = json.loads(line)
-            row["firm"] = [(str(m), d) for m, d in row["firm"]]
-            row["prohibited"] = [(str(m), d) for m, d in row.get("prohibited", [])]
-        except (ValueError, KeyError, TypeError) as exc:
-            raise DataError(f"not a labelled CoT line ({exc})", file=str(path), entry=f"line {i}") from None
+        except ValueError as exc:
+            raise DataError(f"not JSON ({exc})", file=str(path), entry=f"line {i}") from None
+        if not isinstance(row, dict) or not isinstance(row.get("cot"), str):
+            raise DataError("needs a string 'cot'", file=str(path), entry=f"line {i}", field="cot")
+        for key in ("firm", "prohibited"):
+            items = row.get(key, [])
+            if not isinstance(items, list) or not all(
+                    isinstance(x, list) and len(x) == 2 and isinstance(x[0], str) and x[1] in (None, "left", "right")
+                    for x in items):
+                raise DataError("must be a list of [maneuver, 'left'|'right'|null]", file=str(path),
+                                entry=f"line {i}", field=key)
+            row[key] = [(m, d) for m, d in items]
         rows.append(row)
     return rows
 

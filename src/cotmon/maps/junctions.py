@@ -2,9 +2,9 @@
 
 "Keep lane" through a 60° turn means two different things. In a turn-only lane the lane itself turns and
 the ego that follows it keeps its lane; in a lane that also continues straight, turning is a choice the
-CoT did not state. The lane graph tells them apart: at the lane where the route's heading leaves its
-approach direction, look at the other continuations of the lane before it (successors, and lanes that
-fork off it) and ask whether one of them heads on in the approach direction.
+CoT did not state. The lane graph tells them apart: find the route lane where the heading leaves the
+direction of the lane before it, and ask whether any lane before that turn had another continuation
+(a successor, or a lane forking off it) that heads on straight.
 """
 
 from __future__ import annotations
@@ -23,9 +23,9 @@ __all__ = ["TurnChoice", "turn_choice"]
 @dataclass(frozen=True)
 class TurnChoice:
     turn_lane: str  # the route lane in which the heading leaves the approach direction
-    route_turn_deg: float  # heading of that lane's end relative to the approach, + left
-    through_option: bool  # another continuation of the lane before it keeps the approach direction
-    alternatives: tuple[tuple[str, float], ...]  # (lane id, end heading relative to the approach, deg)
+    route_turn_deg: float  # heading of that lane's end relative to the lane before it, + left
+    through_option: bool  # a lane before the turn also went on straight
+    alternatives: tuple[tuple[str, float], ...]  # (lane id, end heading relative to the lane it leaves, deg)
 
 
 def _deg(t: np.ndarray) -> float:
@@ -43,16 +43,22 @@ def _length(graph: LaneGraph, node: int) -> float:
 
 def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0,
                 straight_deg: float = 20.0, min_alternative_m: float = 3.0) -> TurnChoice | None:
-    """The choice at the route's first turn; None when the route does not turn by ``turn_deg`` or the
-    graph shows nothing before the turn (the route starts inside it with no known approach)."""
+    """The choice at the route's first turn: the first route lane whose end leaves, by ``turn_deg``, the
+    direction of the lane before it (or its own start, for the first lane). Every lane before it is a
+    place where the ego could have gone on straight: a successor or fork of it that ends within
+    ``straight_deg`` of that lane's own end direction, or the lane itself going on past the fork the
+    route takes. None when no lane turns that much, or the route starts in the turn with nothing known
+    before it."""
     if not route_nodes:
         return None
-    approach = _deg(graph.start_tan[route_nodes[0]])
-    j = next((i for i, n in enumerate(route_nodes) if abs(_wrap(_deg(graph.end_tan[n]) - approach)) >= turn_deg), None)
+
+    def before(i: int) -> float:
+        return _deg(graph.end_tan[route_nodes[i - 1]]) if i > 0 else _deg(graph.start_tan[route_nodes[0]])
+
+    j = next((i for i, n in enumerate(route_nodes) if abs(_wrap(_deg(graph.end_tan[n]) - before(i))) >= turn_deg), None)
     if j is None:
         return None
     turn_node = route_nodes[j]
-    # (lane, the route's next lane after it) for every lane before the turn: each is a place to go straight on
     if j > 0:
         steps = [(route_nodes[i], route_nodes[i + 1]) for i in range(j)]
     else:  # the ego starts in the turning lane: the other ways out of its predecessors
@@ -63,18 +69,21 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
     alternatives: dict[int, float] = {}
     through = False
     for b, nxt in steps:
-        forks = [f[0] for f in graph.forks(b)]
-        if nxt in forks and abs(_wrap(_deg(graph.end_tan[b]) - approach)) <= straight_deg:
-            through = True  # the route leaves, through a pocket or split, a lane that itself goes on straight
-        for a in (*graph.successors(b), *forks):
+        b_dir = _deg(graph.end_tan[b])
+        forks = graph.forks(b)
+        for other, segment, _ in forks:
+            if other == nxt:  # the route leaves b through a pocket or split: does b itself go on straight?
+                at_fork = _deg(graph.reference(b).seg_unit[segment])
+                through |= abs(_wrap(b_dir - at_fork)) <= straight_deg
+        for a in (*graph.successors(b), *(f[0] for f in forks)):
             if a in on_route or a in alternatives or _length(graph, a) < min_alternative_m:
                 continue
-            rel = _wrap(_deg(graph.end_tan[a]) - approach)
+            rel = _wrap(_deg(graph.end_tan[a]) - b_dir)
             alternatives[a] = rel
             through |= abs(rel) <= straight_deg
     return TurnChoice(
         turn_lane=graph.lane_id(turn_node),
-        route_turn_deg=round(_wrap(_deg(graph.end_tan[turn_node]) - approach), 1),
+        route_turn_deg=round(_wrap(_deg(graph.end_tan[turn_node]) - before(j)), 1),
         through_option=through,
         alternatives=tuple((graph.lane_id(a), round(r, 1)) for a, r in alternatives.items()),
     )

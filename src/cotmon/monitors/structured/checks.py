@@ -94,6 +94,8 @@ def turn_only_lane(f: Facts) -> bool:
 def lane_following_turn(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
     """(ratio, text) for keeping a lane that turns: only turning away from the lane counts."""
     hd = f.heading
+    if f.speed.path_m < cfg.min_path_for_heading_m:
+        return 0.0, f"moves only {_m(f.speed.path_m)}"
     rel = hd.relative_deg or 0.0
     return (abs(rel) / cfg.keep_lane_max_turn_deg,
             f"turns {hd.net_deg:+.0f}° with its lane (route {hd.route_net_deg:+.0f}°; the map offers no way straight on)")
