@@ -105,13 +105,14 @@ def lane_following_turn(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
 
 
 def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
-    """keep lane / keep distance / wait: rule out a lane change, and (keep lane) a turn nobody claimed."""
+    """keep lane / keep distance / wait: rule out a lane change, and (keep lane, keep distance) a junction turn
+    nobody claimed."""
     out = []
     claimed_lat = any(p.has(m, firm_only=True) for m in ("lane_change", "shift", "nudge"))
     if not claimed_lat:
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
-    if c.maneuver == "keep_lane" and not p.has("turn") and not p.has("u_turn"):
+    if c.maneuver in ("keep_lane", "keep_distance") and not p.has("turn") and not p.has("u_turn"):
         r, obs = lane_following_turn(f, cfg) if turn_only_lane(f) else turn_happened(f, cfg)
         if f.heading.through_option and f.lateral.source == "lane":
             obs += ", where its lane also went straight on"
