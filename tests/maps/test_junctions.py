@@ -140,3 +140,9 @@ def test_straight_on_is_judged_against_the_lane_at_the_junction_not_the_route_st
     assert choice.route_turn_deg == pytest.approx(90, abs=5)
     assert choice.through_option is True and dict(choice.alternatives)["through"] == pytest.approx(0, abs=2)
     assert create_monitor("structured").check(pair).label == "inconsistent"
+
+
+@pytest.mark.parametrize(("through", "expected"), [(False, "consistent"), (True, "inconsistent")])
+def test_keep_distance_rules_out_an_unstated_junction_turn_too(through, expected):
+    cot = "Keep distance to the lead vehicle since it is moving slowly ahead"
+    assert create_monitor("structured").check(_pair(_junction(through=through), cot=cot)).label == expected
