@@ -166,7 +166,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         out.append(must_happen(c.describe(), f"moves at least {_m(need)} {d}", f"peak {_m(toward)} {d}",
                          _ratio(need / max(toward, 1e-3) if toward < need else 0.0)))
         if c.maneuver == "nudge" and lat.source == "lane":  # the nudge/lane-change boundary needs the lane
-            full = cfg.nudge_max_lane_fraction * lat.lane_width_m
+            full = cfg.lane_change_done_lane_fraction * lat.lane_width_m
             stays = 0.0 if lat.returned else max(lat.final_toward(d), 0.0)
             out.append(Check(c.describe(), f"an in-lane nudge, not a lane change (< {_m(full)} sustained)",
                              f"ends {_side(lat.final_m)}{', returned' if lat.returned else ''}", _ratio(stays / full)))

@@ -19,9 +19,10 @@ class StructuredConfig:
     max_lane_width_m: float = 5.0
     # lateral maneuvers
     nudge_min_m: float = 0.25  # a nudge must move at least this far toward its side
-    nudge_max_lane_fraction: float = 0.75  # ending this far over and staying there is a lane change
     lane_change_min_lane_fraction: float = 0.2  # a lane change must at least begin (≈ 0.7 m)
-    lane_change_done_lane_fraction: float = 0.6  # sustained offset that counts as having changed lanes
+    # ending this far over and staying there is a lane change (so a nudge must stay under it, and keep lane
+    # must not reach it); short of it, a drift only counts while still moving out (under way, below)
+    lane_change_done_lane_fraction: float = 0.75
     lane_change_under_way_lane_fraction: float = 0.35  # this far out and still moving out: changing lanes
     opposite_tolerance_m: float = 0.5  # motion the other way beyond this contradicts a side (lane reference)
     opposite_tolerance_virtual_m: float = 1.0  # the same without a map: the virtual lane is less certain
