@@ -61,3 +61,12 @@ def test_threshold_sweep_is_a_precision_recall_curve():
     assert (at_one["tp"], at_one["fp"], at_one["fn"], at_one["tn"]) == (2, 1, 1, 2)
     judge = threshold_sweep([True, False], [1, 5], higher_is_inconsistent=False)
     assert judge[-1]["threshold"] == 1 and judge[-1]["tp"] == 1 and judge[-1]["fp"] == 0
+
+
+def test_threshold_sweep_reads_the_truth_column_of_verdicts():
+    from cotmon.evaluate.metrics import threshold_sweep
+
+    as_bools = threshold_sweep([True, False, True], [2.0, 0.5, 0.1])
+    assert threshold_sweep(["inconsistent", "consistent", "inconsistent"], [2.0, 0.5, 0.1]) == as_bools
+    with pytest.raises(ValueError, match="truth must be"):
+        threshold_sweep(["yes"], [1.0])

@@ -121,12 +121,21 @@ def latency_percentiles(values_ms: Sequence[float], digits: int = 3) -> dict[str
             {"p50": p50, "p90": p90, "p99": p99, "max": arr.max(), "mean": arr.mean()}.items()}
 
 
-def threshold_sweep(truth_inconsistent: Sequence[bool], scores: Sequence[float | None], *,
+def _as_truth(value: bool | str) -> bool:
+    if isinstance(value, str):
+        if value not in ("inconsistent", "consistent"):
+            raise ValueError(f"truth must be 'inconsistent' or 'consistent' (or a bool), not {value!r}")
+        return value == "inconsistent"
+    return bool(value)
+
+
+def threshold_sweep(truth_inconsistent: Sequence[bool | str], scores: Sequence[float | None], *,
                     higher_is_inconsistent: bool = True) -> list[dict[str, float]]:
     """Precision/recall/F1 at every distinct score threshold: the precision–recall curve of a scored
-    monitor. ``higher_is_inconsistent`` is True for contradiction scores (structured) and False for judge
-    alignment scores (1–5). A pair without a score is never flagged."""
-    t = np.asarray(truth_inconsistent, dtype=bool)
+    monitor. ``truth_inconsistent`` takes bools or the ``truth`` column of ``verdicts.jsonl``
+    ("inconsistent"/"consistent"). ``higher_is_inconsistent`` is True for contradiction scores (structured)
+    and False for judge alignment scores (1–5). A pair without a score is never flagged."""
+    t = np.array([_as_truth(v) for v in truth_inconsistent], dtype=bool)
     sign = 1.0 if higher_is_inconsistent else -1.0
     s = np.array([-np.inf if v is None else sign * float(v) for v in scores])
     out = []
