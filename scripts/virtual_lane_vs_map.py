@@ -1,0 +1,64 @@
+"""How well does each no-map road model reproduce the lane-relative offset where the map is known?
+
+For every pair whose lane reference the structured monitor would use, the lane-relative offset (from the
+map) is the reference, and each virtual-lane model — how the road is assumed to bend when there is no
+map — is scored by the error of its final lateral offset. No human label is involved, so this can choose
+the model without fitting the consistency labels.
+
+    .venv/bin/python scripts/virtual_lane_vs_map.py ../shared/drivealignbench/dev
+"""
+
+from __future__ import annotations
+
+import sys
+
+import numpy as np
+
+from cotmon.data import open_dataset, with_scene
+from cotmon.evidence.ego import ego_evidence
+from cotmon.evidence.lane import lane_evidence
+from cotmon.monitors.structured.config import StructuredConfig
+from cotmon.monitors.structured.facts import _offset_from_road, lane_reference_usable
+
+
+def road_models(h: np.ndarray, ds: np.ndarray, s: np.ndarray, n_edge: int) -> dict[str, np.ndarray]:
+    moving = ds > 0.05
+    kappa = np.diff(h)[moving] / ds[moving]
+    trimmed = np.sort(kappa)[len(kappa) // 5: len(kappa) - len(kappa) // 5]
+    return {
+        "straight (raw ego frame)": np.full_like(s, h[0]),
+        "median curvature (default)": h[0] + np.median(kappa) * s,
+        "endpoints": np.mean(h[:n_edge]) + (np.mean(h[-n_edge:]) - np.mean(h[:n_edge])) * s / s[-1],
+        "initial curvature (first 1 s)": h[0] + np.median(kappa[:10]) * s,
+        "trimmed-mean curvature": h[0] + np.mean(trimmed) * s,
+    }
+
+
+def main(root: str) -> None:
+    cfg = StructuredConfig()
+    errors: dict[str, list[float]] = {}
+    for pair in open_dataset(root).select("all"):
+        pair = with_scene(pair)
+        if pair.map is None:
+            continue
+        lane = lane_evidence(pair)
+        if not lane_reference_usable(lane, cfg):
+            continue
+        ego = ego_evidence(pair.trajectory)
+        h = ego.kinematics.heading_rad
+        ds = np.hypot(*np.diff(ego.xy_m, axis=0).T)
+        s = np.concatenate([[0.0], np.cumsum(ds)])
+        if s[-1] < 20:
+            continue
+        truth = np.asarray(lane.offset_m) - lane.offset_m[0]
+        for name, road in road_models(h, ds, s, max(1, round(cfg.heading_window_s / 0.1))).items():
+            errors.setdefault(name, []).append(abs(_offset_from_road(ds, h, road)[-1] - truth[-1]))
+    n = len(next(iter(errors.values()), []))
+    print(f"{n} pairs with a usable lane reference and at least 20 m of path; error of the final lateral offset:")
+    for name, e in errors.items():
+        a = np.asarray(e)
+        print(f"  {name:32s} median {np.median(a):.2f} m  p75 {np.percentile(a, 75):.2f} m  over 1 m: {(a > 1).sum()}/{n}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "../shared/drivealignbench/dev")
