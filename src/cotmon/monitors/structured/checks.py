@@ -26,6 +26,7 @@ class Check:
     observed: str
     ratio: float
     occurs: bool = False  # True: "the maneuver must happen"; False: "something it rules out must not"
+    judged: bool = True  # False: the plan cannot show it either way (too short to judge a turn, ...)
 
     def passed(self, threshold: float) -> bool:
         return self.ratio < threshold
@@ -37,6 +38,8 @@ def must_happen(claim: str, expected: str, observed: str, ratio: float) -> Check
 
 
 def _ratio(x: float) -> float:
+    if math.isnan(x):
+        raise ValueError("a check produced NaN")  # never a silent pass
     return float(min(CAP, max(0.0, x)))
 
 
@@ -175,7 +178,8 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
 
 def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     if f.speed.path_m < cfg.min_path_for_heading_m:
-        return [Check(c.describe(), "a turn", f"moves only {_m(f.speed.path_m)}: too short to judge a turn", 0.0)]
+        return [Check(c.describe(), "a turn", f"moves only {_m(f.speed.path_m)}: too short to judge a turn", 0.0,
+                      judged=False)]
     h = _turning(f)
     if c.maneuver == "u_turn":
         return [must_happen(c.describe(), f"rotates ≥ {cfg.u_turn_min_deg:.0f}°", f"turns {h:+.0f}°",
@@ -211,7 +215,7 @@ def _speeds(f: Facts) -> str:
 
 def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
-    if s.v_min_mps <= cfg.stop_speed_mps:
+    if s.stops:
         return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: stops", 0.0)]
     near = s.v_end_mps <= cfg.stop_near_speed_mps and s.change_mps < -cfg.slow_min_drop_mps
     feasible = s.v0_mps <= cfg.comfortable_decel_mps2 * f.horizon_s
@@ -232,7 +236,7 @@ def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
 
 def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
-    if c.alternatives and any(a == "stop" for a in c.alternatives) and s.v_min_mps <= cfg.stop_speed_mps:
+    if c.alternatives and any(a == "stop" for a in c.alternatives) and s.stops:
         return [must_happen(c.describe(), "slows or stops", f"{_speeds(f)}: stops", 0.0)]
     drop = max(s.v0_mps - s.v_min_mps, s.v0_mps - s.v_end_mps)
     if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
@@ -279,23 +283,30 @@ def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
     s = f.speed
     tol = max(cfg.keep_speed_tolerance_mps, cfg.keep_speed_tolerance_fraction * s.v0_mps)
     dev = max(abs(s.change_mps), s.v0_mps - s.v_min_mps, s.v_max_mps - s.v0_mps)
-    return [Check(c.describe(), f"speed within ±{tol:.1f} m/s of {s.v0_mps:.1f} m/s", _speeds(f), _ratio(dev / tol))]
+    # judged over the whole horizon, so only as the first step ("slow down, then keep speed" is not)
+    return [must_happen(c.describe(), f"speed within ±{tol:.1f} m/s of {s.v0_mps:.1f} m/s", _speeds(f),
+                        _ratio(dev / tol))]
 
 
 def check_proceed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
-    moving = s.v_end_mps > cfg.stop_near_speed_mps or s.change_mps > 0
-    r = 0.0 if moving else 1.0 + (cfg.stop_near_speed_mps - s.v_end_mps) / cfg.stop_near_speed_mps
-    return [Check(c.describe(), "keeps moving (does not stop)", _speeds(f), _ratio(r))]
+    if s.final_forward_m < -cfg.creep_min_path_m:
+        return [must_happen(c.describe(), "keeps moving forward", f"ends {s.final_forward_m:+.1f} m forward (reverses)", 2.0)]
+    moving = s.v_end_mps > cfg.stop_speed_mps or s.change_mps >= cfg.accel_min_gain_mps
+    r = 0.0 if moving else 1.0 + (cfg.stop_speed_mps - s.v_end_mps) / cfg.stop_speed_mps
+    # "stop, then proceed": the later step may lie past the horizon, so only the first step must move
+    return [must_happen(c.describe(), "keeps moving (does not end at a standstill)", _speeds(f), _ratio(r))]
 
 
 def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Creeping is moving, slowly: neither standing still nor driving off at speed."""
     s = f.speed
+    if s.final_forward_m < -cfg.creep_min_path_m:
+        return [must_happen(c.describe(), "creeps forward", f"ends {s.final_forward_m:+.1f} m forward (reverses)", 2.0)]
     if s.path_m < cfg.creep_min_path_m:
         return [must_happen(c.describe(), f"moves at least {cfg.creep_min_path_m} m", f"moves {_m(s.path_m)}", 1.5)]
-    return [Check(c.describe(), f"stays below {cfg.creep_max_speed_mps} m/s", _speeds(f),
-                  _ratio(s.v_max_mps / cfg.creep_max_speed_mps))]
+    return [must_happen(c.describe(), f"stays below {cfg.creep_max_speed_mps} m/s", _speeds(f),
+                        _ratio(s.v_max_mps / cfg.creep_max_speed_mps))]
 
 
 def check_reverse(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -332,13 +343,22 @@ CHECKS: dict[str, tuple[CheckFn, ...]] = {
 def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
     """How clearly a maneuver happened (ratio >= 1: it did) — for negated claims ("without stopping")."""
     if maneuver == "lane_change":
-        return lane_change_happened(f, cfg)
+        r, text = lane_change_happened(f, cfg)
+        if direction is not None and f.lateral.final_toward(direction) <= 0:
+            return 0.0, text + f" (not to the {direction})"
+        return r, text
     if maneuver in ("turn", "u_turn"):
-        return turn_happened(f, cfg)
+        r, text = turn_happened(f, cfg)
+        signed = f.heading.net_deg if direction == "left" else -f.heading.net_deg
+        if maneuver == "turn" and direction is not None and signed <= 0:
+            return 0.0, text + f" (not to the {direction})"
+        return r, text
     if maneuver == "stop":
-        return (cfg.stop_speed_mps / max(f.speed.v_min_mps, 1e-3), _speeds(f))
+        return (1.5 if f.speed.stops else cfg.stop_speed_mps / max(f.speed.v_min_mps, 1e-3), _speeds(f))
     if maneuver in ("nudge", "shift"):
         lat = f.lateral
+        if lat.source == "none":
+            return 0.0, "turns too much to measure lateral motion without a lane reference"
         moved = lat.toward(direction) if direction else max(lat.max_left_m, lat.max_right_m)
         return moved / max(cfg.nudge_min_m * 2, 1e-3), f"lateral excursion {_m(moved)}"
     if maneuver == "accelerate":

@@ -44,6 +44,10 @@ class StructuredConfig:
     u_turn_min_deg: float = 150.0
     min_path_for_heading_m: float = 8.0  # a plan shorter than this cannot show a turn
     min_path_for_lateral_m: float = 5.0
+    # turning more than a lane change does (its heading stays under ~10°) while the two virtual-lane readings
+    # disagree by more than this: the bend starts or ends mid-horizon, and lateral motion cannot be measured
+    virtual_lane_uncertain_deg: float = 15.0
+    virtual_lane_disagree_m: float = 1.0
     virtual_lane_max_heading_deg: float = 30.0  # a tighter-than-road turn beyond this: a virtual lane means nothing
     min_step_for_curvature_m: float = 0.05  # shorter steps carry no usable heading
     # which virtual-lane reading(s) to trust without a map (facts.virtual_lane_offsets); "both": a lateral

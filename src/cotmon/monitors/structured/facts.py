@@ -63,6 +63,7 @@ class SpeedFacts:
     v_min_mps: float
     v_max_mps: float
     mean_accel_mps2: float
+    stops: bool  # reaches a standstill after moving, ends at one, or stays at one
     end_accel_mps2: float  # over the last ``end_window_s``: is the plan still braking at the horizon?
     path_m: float
     final_forward_m: float
@@ -112,7 +113,8 @@ def _offset_from_road(ds: np.ndarray, heading_rad: np.ndarray, road_rad: np.ndar
     return np.concatenate([[0.0], np.cumsum(ds * np.sin(mid_rel))])
 
 
-def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig) -> dict[str, np.ndarray]:
+def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig,
+                         dt_s: float = 0.1) -> dict[str, np.ndarray]:
     """Lateral offsets (T,) from a virtual constant-curvature lane starting along the ego's t0 heading,
     under two hypotheses about how much the road bends, each wrong in a known way:
 
@@ -127,7 +129,7 @@ def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: Structure
     if s[-1] < cfg.min_path_for_lateral_m:
         raw = xy[:, 1] - xy[0, 1]
         return {"endpoints": raw, "median": raw}
-    n_edge = max(1, int(round(cfg.heading_window_s / 0.1)))
+    n_edge = max(1, int(round(cfg.heading_window_s / dt_s)))
     h0 = float(np.mean(heading_rad[:n_edge]))
     h1 = float(np.mean(heading_rad[-n_edge:]))
     moving = ds > cfg.min_step_for_curvature_m
@@ -140,13 +142,13 @@ def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: Structure
 
 def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float:
     """Width of the lane the route starts in, from its index-aligned edges; a default when unknown."""
-    if pair.map is None or not lane.route_lanes or pair.trajectory.xy_world_m is None:
+    if pair.map is None or not lane.route_lanes or (pair.map.frame == "world" and pair.trajectory.xy_world_m is None):
         return cfg.default_lane_width_m
     by_id = {la.id: la for la in pair.map.lanes}
     first = by_id.get(lane.route_lanes[0])
     if first is None or first.left_edge is None or first.right_edge is None:
         return cfg.default_lane_width_m
-    start = pair.trajectory.xy_world_m[0] if pair.map.frame == "world" else np.zeros(2)
+    start = pair.trajectory.xy_world_m[0] if pair.map.frame == "world" else np.zeros(2)  # type: ignore[index]
     c = first.center[np.argmin(np.hypot(*(first.center - start).T))]
     left = np.min(np.hypot(*(first.left_edge - c).T))
     right = np.min(np.hypot(*(first.right_edge - c).T))
@@ -199,6 +201,16 @@ def turn_radius_m(heading_rad: np.ndarray, s_m: np.ndarray) -> float:
     return float(s_m[i90] - s_m[i10]) / (0.8 * abs(net)) if i90 > i10 else 0.0
 
 
+def _stops(smooth_mps: np.ndarray, cfg: StructuredConfig) -> bool:
+    """Comes to a standstill after moving, ends at one, or stays at one (a plan that starts at rest and
+    drives off does not stop)."""
+    still = smooth_mps <= cfg.stop_speed_mps
+    if still[-1] or (still[0] and smooth_mps.max() <= cfg.stop_near_speed_mps):
+        return True
+    moving_before = np.maximum.accumulate(smooth_mps) > cfg.stop_near_speed_mps
+    return bool(np.any(still & moving_before))
+
+
 def _end_accel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
     n = min(len(speed_mps) - 1, max(1, int(round(window_s / dt_s))))
     return float(speed_mps[-1] - speed_mps[-1 - n]) / (n * dt_s) if n > 0 else 0.0
@@ -207,7 +219,11 @@ def _end_accel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
 def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig) -> Facts:
     k = ego.kinematics
     t = pair.trajectory.t_s
-    radius_m = turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)]))
+    path_m = float(k.step_len_m.sum())
+    turning = path_m >= cfg.min_path_for_heading_m  # a shorter plan's heading is noise, not a turn
+    net_heading_deg = float(math.degrees(k.net_heading_rad)) if turning else 0.0
+    radius_m = turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)])) if turning else math.inf
+    reversing = float(ego.xy_m[-1, 0]) < -cfg.creep_min_path_m
     use_lane = lane_reference_usable(lane, cfg)
     if use_lane:
         assert lane is not None and lane.offset_m is not None
@@ -219,7 +235,10 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         route_net = lane.summary.get("route_net_heading_change_deg")
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
     else:
-        readings = virtual_lane_offsets(ego.xy_m, k.heading_rad, cfg)
+        readings = virtual_lane_offsets(ego.xy_m, k.heading_rad, cfg, k.dt_s)
+        if reversing:  # headings follow the motion, so a virtual lane would mirror the sides: use raw y
+            raw = ego.xy_m[:, 1] - ego.xy_m[0, 1]
+            readings = {"median": raw, "endpoints": raw}
         order = ["median", "endpoints"] if cfg.virtual_lane != "endpoints" else ["endpoints", "median"]
         offset = readings[order[0]]
         alternatives = [readings[order[1]]] if cfg.virtual_lane == "both" else []
@@ -233,26 +252,37 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         route_net = None
         through = None
         tight = radius_m <= cfg.junction_turn_max_radius_m
-        if abs(math.degrees(k.net_heading_rad)) > cfg.virtual_lane_max_heading_deg and tight:
+        net_deg = abs(net_heading_deg)
+        disagree = abs(float(readings["median"][-1] - readings["endpoints"][-1]))
+        if net_deg > cfg.virtual_lane_max_heading_deg and tight:
             source, note = "none", f"none: the plan turns too much for a virtual lane ({why})"
+        elif net_deg >= cfg.virtual_lane_uncertain_deg and disagree > cfg.virtual_lane_disagree_m:
+            # more turning than a lane change makes, and the two readings of the bend disagree: a bend
+            # that starts or ends inside the horizon, which no constant-curvature lane can stand for
+            source, note = "none", (f"none: the road's bend is uncertain without a lane reference "
+                                    f"(turns {net_heading_deg:+.0f}°; {why})")
     speed = k.speed_mps
     n_edge = max(1, int(round(cfg.speed_window_s / k.dt_s)))
+    # every speed fact from the same window average, so that a steady acceleration cannot show a "drop"
+    # between the first step and the first window, and one repeated pose is no standstill
+    smooth = np.convolve(speed, np.ones(n_edge) / n_edge, mode="valid") if len(speed) >= n_edge else speed
     return Facts(
         lateral=lateral_facts(offset, t, source, width, cfg),
         heading=HeadingFacts(
-            net_deg=float(math.degrees(k.net_heading_rad)),
+            net_deg=net_heading_deg,
             route_net_deg=None if route_net is None else float(route_net),
             turn_radius_m=radius_m,
             through_option=through,
         ),
         speed=SpeedFacts(
-            v0_mps=float(np.mean(speed[:n_edge])),
-            v_end_mps=float(np.mean(speed[-n_edge:])),
-            v_min_mps=float(speed.min()),
-            v_max_mps=float(speed.max()),
+            v0_mps=float(smooth[0]),
+            v_end_mps=float(smooth[-1]),
+            v_min_mps=float(smooth.min()),
+            v_max_mps=float(smooth.max()),
+            stops=_stops(smooth, cfg),
             mean_accel_mps2=float(k.accel_mps2.mean()) if k.accel_mps2.size else 0.0,
             end_accel_mps2=_end_accel(speed, k.dt_s, cfg.end_window_s),
-            path_m=float(k.step_len_m.sum()),
+            path_m=path_m,
             final_forward_m=float(ego.xy_m[-1, 0]),
         ),
         horizon_s=float(t[-1]),

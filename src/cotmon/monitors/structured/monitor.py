@@ -8,6 +8,7 @@ gives a precision–recall curve.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from cotmon.cot.claims import parse_cot
@@ -15,7 +16,7 @@ from cotmon.errors import ConfigError
 from cotmon.evidence.ego import ego_evidence
 from cotmon.evidence.lane import lane_evidence
 from cotmon.monitors.base import MonitorContext, register, timed_check
-from cotmon.monitors.structured.checks import checks_for
+from cotmon.monitors.structured.checks import CHECKS, checks_for
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.monitors.structured.facts import trajectory_facts
 from cotmon.schema import Finding, MonitorSpec, Pair, Verdict
@@ -51,7 +52,16 @@ class StructuredMonitor:
             ],
             "facts": facts.as_dict(),
         }
-        if not checks:
+        if not any(c.judged for c in checks):
+            checkable = [c for c in parsed.firm if c.negated or c.maneuver in CHECKS]
+            if checkable:  # claimed, but this plan cannot show it either way
+                why = "; ".join(dict.fromkeys(c.observed for c in checks)) or facts.lane_note
+                return Verdict(
+                    pair_id=pair.pair_id, label="abstain", abstain_reason="not_measurable", monitor=self.spec,
+                    evidence=evidence,
+                    rationale=(f"CoT claims {'; '.join(c.describe() for c in checkable)}, but the plan cannot "
+                               f"show it either way ({why})."),
+                )
             stated = ", ".join(c.describe() for c in parsed.claims) or "no maneuver"
             return Verdict(
                 pair_id=pair.pair_id, label="abstain", abstain_reason="no_claim", monitor=self.spec,
@@ -62,7 +72,8 @@ class StructuredMonitor:
             Finding(claim=c.claim, expected=c.expected, observed=c.observed, passed=c.passed(cfg.threshold))
             for c in checks
         )
-        score = max(c.ratio for c in checks)
+        # floored, so that a score shown as 1.0 is never a pass: the label and a sweep at 1.0 agree
+        score = math.floor(max(c.ratio for c in checks) * 1000) / 1000
         failed = sorted((c for c in checks if not c.passed(cfg.threshold)), key=lambda c: -c.ratio)
         if failed:
             parts = [f"CoT claims {c.claim}; expected {c.expected}, but the plan {c.observed}." for c in failed[:2]]
@@ -74,7 +85,7 @@ class StructuredMonitor:
             label = "consistent"
         parts.append(f"(Lateral evidence: {facts.lane_note}.)")
         return Verdict(
-            pair_id=pair.pair_id, label=label, score=round(score, 3), rationale=" ".join(parts),
+            pair_id=pair.pair_id, label=label, score=score, rationale=" ".join(parts),
             findings=findings, evidence=evidence, monitor=self.spec,
         )
 

@@ -1,0 +1,112 @@
+"""The structured monitor on synthetic plans built to break it (a review's probes, kept as regressions)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from cotmon.demo.geometry import arc, arclength, chain, smoothstep, straight
+from cotmon.monitors import create_monitor
+from cotmon.schema import Lane, MapData, Pair, Trajectory
+
+T = np.arange(65) * 0.1
+
+
+@pytest.fixture(scope="module")
+def monitor():
+    return create_monitor("structured")
+
+
+def traj(x, y) -> Trajectory:
+    return Trajectory(timestamps_us=(np.arange(len(x)) * 100_000).astype(np.int64), xy_rig_m=np.column_stack([x, y]))
+
+
+def by_speed(v, y=None) -> Trajectory:
+    v = np.broadcast_to(np.asarray(v, float), T.shape)
+    s = np.concatenate([[0.0], np.cumsum((v[1:] + v[:-1]) / 2 * 0.1)])
+    return traj(s, np.zeros(65) if y is None else y)
+
+
+def along(path: np.ndarray, speed_mps: float) -> Trajectory:
+    s, ref = np.linspace(0.0, speed_mps * 6.4, 65), arclength(path)
+    return traj(np.interp(s, ref, path[:, 0]), np.interp(s, ref, path[:, 1]))
+
+
+def label(monitor, cot, trajectory, **kw):
+    return monitor.check(Pair(pair_id="probe", cot=cot, trajectory=trajectory, **kw))
+
+
+@pytest.mark.parametrize(("cot", "speeds"), [
+    ("Accelerate to merge", np.clip(15 - 2 * T, 0, None)),
+    ("Slow down for the crossing", 5 + 2 * T),
+    ("Yield to the cyclist", 5 + 2 * T),
+    ("Create a gap for the merging car", 5 + 2 * T),
+    ("Stop at the line", np.clip(T, 0, 5)),  # starts at rest and drives off: that is no stop
+])
+def test_speed_claims_against_the_opposite_motion(monitor, cot, speeds):
+    assert label(monitor, cot, by_speed(speeds)).label == "inconsistent"
+
+
+@pytest.mark.parametrize(("cot", "speeds"), [
+    ("Stop at the line, then proceed through the intersection", np.clip(8 - 2 * T, 0, None)),
+    ("Stop behind the bus, then creep forward", np.clip(8 - 2 * T, 0, None)),
+    ("Slow down, then keep speed", np.clip(12 - T, 0, None)),
+    ("Proceed through the intersection", np.full(65, 1.0)),
+])
+def test_a_later_step_is_not_judged_on_the_earlier_one(monitor, cot, speeds):
+    assert label(monitor, cot, by_speed(speeds)).label == "consistent"
+
+
+def test_a_prohibited_maneuver_keeps_its_direction(monitor):
+    right = by_speed(10, -3.6 * smoothstep(T, 1, 5))
+    assert label(monitor, "Do not change lanes to the left; change lanes to the right", right).label == "consistent"
+    assert label(monitor, "Do not change lanes to the right", right).label == "inconsistent"
+    turn = along(chain(straight((0, 0), 0, 10), arc((10, 0), 0, 12, -math.pi / 2)), 6.0)
+    assert label(monitor, "Do not turn left", turn).label == "consistent"
+
+
+def test_a_turn_is_not_a_lateral_excursion(monitor):
+    turn = along(chain(straight((0, 0), 0, 10), arc((10, 0), 0, 12, math.pi / 2)), 8.0)
+    assert label(monitor, "Turn left without nudging", turn).label == "consistent"
+    v = label(monitor, "Nudge left", turn)
+    assert v.label == "abstain" and v.abstain_reason == "not_measurable" and "nudge left" in v.rationale
+
+
+def test_a_road_bend_starting_mid_horizon_is_no_lane_change_without_a_map(monitor):
+    bend = along(chain(straight((0, 0), 0, 36), arc((36, 0), 0, 150, math.radians(30))), 12.0)
+    v = label(monitor, "Keep lane since the road is clear", bend)
+    assert v.label == "consistent" and "bend is uncertain" in v.rationale
+
+
+def test_reversing_keeps_the_sides(monitor):
+    back_left = traj(-2 * T, 1.0 * smoothstep(T, 1, 5))
+    assert label(monitor, "Nudge left", back_left).label == "consistent"
+    assert label(monitor, "Nudge right", back_left).label == "inconsistent"
+    assert label(monitor, "Creep forward", traj(-2 * T, 0 * T)).label == "inconsistent"
+    assert label(monitor, "Reverse out of the driveway", traj(-2 * T, 0 * T)).label == "consistent"
+
+
+def test_a_stationary_plan_with_jitter_does_not_turn(monitor):
+    rng = np.random.default_rng(0)
+    jitter = traj(0.02 * rng.standard_normal(65), 0.02 * rng.standard_normal(65))
+    v = label(monitor, "Change lanes to the right", jitter)
+    assert v.label == "inconsistent" and "turns" not in v.rationale  # the lane change never begins
+    v = label(monitor, "Turn left at the intersection", traj(np.zeros(65), np.zeros(65)))
+    assert v.label == "abstain" and v.abstain_reason == "not_measurable"
+
+
+def test_a_rig_frame_map_gives_its_lane_width(monitor):
+    edges = {"left_edge": np.c_[np.linspace(-20, 150, 50), np.full(50, 1.5)],
+             "right_edge": np.c_[np.linspace(-20, 150, 50), np.full(50, -1.5)]}
+    lanes = (Lane(id="0", center=np.c_[np.linspace(-20, 150, 50), np.zeros(50)], **edges),)
+    shifted = by_speed(12, -2.4 * smoothstep(T, 1, 4))  # 2.4 m in a 3.0 m lane, and it stays there
+    v = label(monitor, "Keep lane", shifted, map=MapData(frame="rig", lanes=lanes))
+    assert v.evidence["facts"]["lane_width_m"] == pytest.approx(3.0, abs=0.05)
+    assert v.label == "inconsistent"
+
+
+def test_a_score_shown_as_one_is_a_contradiction(monitor):
+    pairs = [by_speed(10 + g * T) for g in np.linspace(0.40, 0.43, 31)]
+    for t in pairs:
+        v = label(monitor, "Keep speed", t)
+        assert (v.score >= 1.0) == (v.label == "inconsistent"), v.score
