@@ -110,3 +110,13 @@ def test_a_score_shown_as_one_is_a_contradiction(monitor):
     for t in pairs:
         v = label(monitor, "Keep speed", t)
         assert (v.score >= 1.0) == (v.label == "inconsistent"), v.score
+
+
+def test_on_an_uncertain_bend_a_side_both_readings_agree_on_is_still_judged(monitor):
+    bend = along(chain(straight((0, 0), 0, 36), arc((36, 0), 0, 150, math.radians(30))), 12.0)
+    v = label(monitor, "Keep lane since the road is clear", bend)
+    assert v.evidence["facts"]["lateral_source"] == "none"
+    hint = monitor.check(Pair(pair_id="b", cot="Nudge left", trajectory=bend))
+    other = monitor.check(Pair(pair_id="b", cot="Nudge right", trajectory=bend))
+    assert {hint.label, other.label} == {"consistent", "inconsistent"}  # one side is ruled out
+    assert "under either reading of its bend" in (hint.rationale + other.rationale)

@@ -132,6 +132,12 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
             h = abs(_turning(f))
             out.append(Check(c.describe(), f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
                              f"turns {_turning(f):+.0f}°", _ratio(h / cfg.lane_change_max_heading_deg)))
+        if c.direction is not None and lat.side_hint_m is not None:  # the side, where both readings agree
+            hint = lat.side_hint_m
+            wrong = hint < 0 if c.direction == "left" else hint > 0
+            out.append(Check(c.describe(), f"moves {c.direction}",
+                             f"ends {_side(hint)} of the road under either reading of its bend",
+                             _ratio(abs(hint) / cfg.opposite_tolerance_virtual_m) if wrong else 0.0))
         return out
     if c.direction is None:
         moved = max(lat.max_left_m, lat.max_right_m)

@@ -12,7 +12,7 @@ that returns — still shows as a sustained offset.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
@@ -35,6 +35,9 @@ class LateralFacts:
     returned: bool  # reached an excursion and came back near the start
     first_side: str | None  # side of the first excursion beyond the nudge threshold
     end_lat_vel_mps: float  # lateral velocity over the last second (+ left): a maneuver still under way
+    # source "none" on an uncertain bend: the final offset both readings agree on (the smaller, signed), if
+    # they agree on the side; sizes cannot be judged then, but a side can
+    side_hint_m: float | None = None
 
     def toward(self, direction: str) -> float:
         """Excursion in ``direction`` (left/right), metres, >= 0."""
@@ -225,6 +228,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
     radius_m = turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)])) if turning else math.inf
     reversing = float(ego.xy_m[-1, 0]) < -cfg.creep_min_path_m
     use_lane = lane_reference_usable(lane, cfg)
+    side_hint = None
     if use_lane:
         assert lane is not None and lane.offset_m is not None
         offset = np.asarray(lane.offset_m) - float(lane.offset_m[0])
@@ -251,6 +255,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         note = f"ego frame with a constant-curvature virtual lane ({why})"
         route_net = None
         through = None
+        side_hint: float | None = None
         tight = radius_m <= cfg.junction_turn_max_radius_m
         net_deg = abs(net_heading_deg)
         disagree = abs(float(readings["median"][-1] - readings["endpoints"][-1]))
@@ -261,13 +266,16 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             # that starts or ends inside the horizon, which no constant-curvature lane can stand for
             source, note = "none", (f"none: the road's bend is uncertain without a lane reference "
                                     f"(turns {net_heading_deg:+.0f}°; {why})")
+            a, b = float(readings["median"][-1]), float(readings["endpoints"][-1])
+            if a * b > 0 and min(abs(a), abs(b)) > cfg.opposite_tolerance_virtual_m:
+                side_hint = a if abs(a) < abs(b) else b
     speed = k.speed_mps
     n_edge = max(1, int(round(cfg.speed_window_s / k.dt_s)))
     # every speed fact from the same window average, so that a steady acceleration cannot show a "drop"
     # between the first step and the first window, and one repeated pose is no standstill
     smooth = np.convolve(speed, np.ones(n_edge) / n_edge, mode="valid") if len(speed) >= n_edge else speed
     return Facts(
-        lateral=lateral_facts(offset, t, source, width, cfg),
+        lateral=replace(lateral_facts(offset, t, source, width, cfg), side_hint_m=side_hint),
         heading=HeadingFacts(
             net_deg=net_heading_deg,
             route_net_deg=None if route_net is None else float(route_net),
