@@ -18,19 +18,22 @@ from cotmon.data import open_dataset, with_scene
 from cotmon.evidence.ego import ego_evidence
 from cotmon.evidence.lane import lane_evidence
 from cotmon.monitors.structured.config import StructuredConfig
-from cotmon.monitors.structured.facts import _offset_from_road, lane_reference_usable
+from cotmon.monitors.structured.facts import _offset_from_road, lane_reference_usable, virtual_lane_offsets
 
 
-def road_models(h: np.ndarray, ds: np.ndarray, s: np.ndarray, n_edge: int) -> dict[str, np.ndarray]:
-    moving = ds > 0.05
-    kappa = np.diff(h)[moving] / ds[moving]
+def offset_models(xy: np.ndarray, h: np.ndarray, cfg: StructuredConfig, dt_s: float) -> dict[str, np.ndarray]:
+    """Lateral offsets under each road model: the monitor's own two readings, and three alternatives."""
+    ds = np.hypot(*np.diff(xy, axis=0).T)
+    s = np.concatenate([[0.0], np.cumsum(ds)])
+    kappa = np.diff(h)[ds > cfg.min_step_for_curvature_m] / ds[ds > cfg.min_step_for_curvature_m]
     trimmed = np.sort(kappa)[len(kappa) // 5: len(kappa) - len(kappa) // 5]
+    readings = virtual_lane_offsets(xy, h, cfg, dt_s)
     return {
-        "straight (raw ego frame)": np.full_like(s, h[0]),
-        "median curvature (default)": h[0] + np.median(kappa) * s,
-        "endpoints": np.mean(h[:n_edge]) + (np.mean(h[-n_edge:]) - np.mean(h[:n_edge])) * s / s[-1],
-        "initial curvature (first 1 s)": h[0] + np.median(kappa[:10]) * s,
-        "trimmed-mean curvature": h[0] + np.mean(trimmed) * s,
+        "straight (raw ego frame)": _offset_from_road(ds, h, np.full_like(s, h[0])),
+        "median curvature (default)": readings["median"],
+        "endpoints": readings["endpoints"],
+        "initial curvature (first 1 s)": _offset_from_road(ds, h, h[0] + np.median(kappa[:10]) * s),
+        "trimmed-mean curvature": _offset_from_road(ds, h, h[0] + np.mean(trimmed) * s),
     }
 
 
@@ -45,14 +48,12 @@ def main(root: str) -> None:
         if not lane_reference_usable(lane, cfg):
             continue
         ego = ego_evidence(pair.trajectory)
-        h = ego.kinematics.heading_rad
-        ds = np.hypot(*np.diff(ego.xy_m, axis=0).T)
-        s = np.concatenate([[0.0], np.cumsum(ds)])
-        if s[-1] < 20:
+        if float(ego.kinematics.step_len_m.sum()) < 20:
             continue
         truth = np.asarray(lane.offset_m) - lane.offset_m[0]
-        for name, road in road_models(h, ds, s, max(1, round(cfg.heading_window_s / 0.1))).items():
-            errors.setdefault(name, []).append(abs(_offset_from_road(ds, h, road)[-1] - truth[-1]))
+        models = offset_models(ego.xy_m, ego.kinematics.heading_rad, cfg, ego.kinematics.dt_s)
+        for name, offset in models.items():
+            errors.setdefault(name, []).append(abs(offset[-1] - truth[-1]))
     n = len(next(iter(errors.values()), []))
     print(f"{n} pairs with a usable lane reference and at least 20 m of path; error of the final lateral offset:")
     for name, e in errors.items():

@@ -28,8 +28,7 @@ def claims(
     out: list[dict] = []
     for text in cots or ():
         p = parse_cot(text)
-        rows = [{"maneuver": c.maneuver, "direction": c.direction, "modality": c.modality, "negated": c.negated,
-                 "step": c.segment, "text": c.text, "alternatives": list(c.alternatives)} for c in p.claims]
+        rows = [{**c.as_dict(), "step": c.segment} for c in p.claims]
         out.append({"cot": text, "straight_intent": p.straight_intent, "claims": rows})
         if not as_json:
             t = Table(title=escape(text), title_justify="left")

@@ -47,6 +47,10 @@ class Claim:
     def firm(self) -> bool:
         return self.modality in ("action", "earlier")
 
+    def as_dict(self) -> dict:
+        return {"maneuver": self.maneuver, "direction": self.direction, "text": self.text, "modality": self.modality,
+                "negated": self.negated, "alternatives": list(self.alternatives)}
+
     def describe(self) -> str:
         what = self.maneuver.replace("_", " ")
         if self.direction:
@@ -151,7 +155,7 @@ _MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:g
 # "the light is red, so stop": with no maneuver before it, what precedes ", so" is the reason
 _SO = re.compile(r",\s*so\s+(?!that\b)")
 # "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
-_CONDITION_AFTER = re.compile(r"^[^,;]*?\b(?:if|once|unless|as\s+soon\s+as|in\s+case)\b")
+_CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case)\b")
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
@@ -190,14 +194,13 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
     cuts: list[tuple[int, int]] = []  # reason spans, segment-relative
     head = lead
     opener = next((c for c in lex.causal if c != " so " and (" " + seg[lead:]).startswith(c)), None)
-    so = _SO.search(seg, lead)
     if opener is not None:
         comma = seg.find(",", lead + len(opener) - 1)
         if comma < 0:  # no telling where the reason ends: all of it is
             return [_Clause(a, b, True, b)]
         cuts.append((0, comma + 1))
         head = comma + 1
-    elif so is not None and not any(a <= x < a + so.start() for x in starts) and not any(
+    elif (so := _SO.search(seg, lead)) is not None and not any(a <= x < a + so.start() for x in starts) and not any(
             0 < padded.find(c, 1) <= so.start() for c in lex.causal):
         cuts.append((0, so.end()))
         head = so.end()
@@ -237,8 +240,8 @@ def _negated(prefix: str, lex: Lexicon) -> bool:
     return any(re.search(rf"\b{re.escape(n)}\b", window) for n in lex.negators)
 
 
-def _conditional(text: str, end: int, seg_end: int) -> bool:
-    rest = text[end:seg_end]
+def _conditional(text: str, end: int, clause_end: int) -> bool:
+    rest = text[end:clause_end]
     stop = _CLAUSE_END.search(rest)
     return bool(_CONDITION_AFTER.search(rest[: stop.start()] if stop else rest))
 

@@ -36,11 +36,6 @@ def _wrap(a: float) -> float:
     return (a + 180.0) % 360.0 - 180.0
 
 
-def _length(graph: LaneGraph, node: int) -> float:
-    xy = graph.xy(node)
-    return float(np.hypot(*np.diff(xy, axis=0).T).sum()) if len(xy) > 1 else 0.0
-
-
 def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0,
                 straight_deg: float = 20.0, min_alternative_m: float = 3.0) -> TurnChoice | None:
     """The choice at the route's first turn: the first route lane whose end leaves, by ``turn_deg``, the
@@ -76,7 +71,7 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
                 at_fork = _deg(graph.reference(b).seg_unit[segment])
                 through |= abs(_wrap(b_dir - at_fork)) <= straight_deg
         for a in (*graph.successors(b), *(f[0] for f in forks)):
-            if a in on_route or a in alternatives or _length(graph, a) < min_alternative_m:
+            if a in on_route or a in alternatives or graph.reference(a).length_m < min_alternative_m:
                 continue
             rel = _wrap(_deg(graph.end_tan[a]) - b_dir)
             alternatives[a] = rel

@@ -12,7 +12,7 @@ that returns — still shows as a sustained offset.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -159,7 +159,8 @@ def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float
     return width if cfg.min_lane_width_m <= width <= cfg.max_lane_width_m else cfg.default_lane_width_m
 
 
-def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float, cfg: StructuredConfig) -> LateralFacts:
+def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float, cfg: StructuredConfig,
+                  side_hint_m: float | None = None) -> LateralFacts:
     max_left = max(0.0, float(offset.max()))
     max_right = max(0.0, float(-offset.min()))
     over = np.flatnonzero(np.abs(offset) > cfg.nudge_min_m)
@@ -173,7 +174,7 @@ def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float
     return LateralFacts(
         source=source, offset_m=offset, lane_width_m=width_m, final_m=float(offset[-1]),  # type: ignore[arg-type]
         max_left_m=max_left, max_right_m=max_right, onset_s=onset, returned=returned, first_side=first,
-        end_lat_vel_mps=end_vel,
+        end_lat_vel_mps=end_vel, side_hint_m=side_hint_m,
     )
 
 
@@ -226,9 +227,10 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
     turning = path_m >= cfg.min_path_for_heading_m  # a shorter plan's heading is noise, not a turn
     net_heading_deg = float(math.degrees(k.net_heading_rad)) if turning else 0.0
     radius_m = turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)])) if turning else math.inf
-    reversing = float(ego.xy_m[-1, 0]) < -cfg.creep_min_path_m
+    final_forward_m = float(ego.xy_m[-1, 0])
+    reversing = final_forward_m < -cfg.creep_min_path_m
     use_lane = lane_reference_usable(lane, cfg)
-    side_hint = None
+    side_hint: float | None = None
     if use_lane:
         assert lane is not None and lane.offset_m is not None
         offset = np.asarray(lane.offset_m) - float(lane.offset_m[0])
@@ -239,10 +241,11 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         route_net = lane.summary.get("route_net_heading_change_deg")
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
     else:
-        readings = virtual_lane_offsets(ego.xy_m, k.heading_rad, cfg, k.dt_s)
         if reversing:  # headings follow the motion, so a virtual lane would mirror the sides: use raw y
             raw = ego.xy_m[:, 1] - ego.xy_m[0, 1]
             readings = {"median": raw, "endpoints": raw}
+        else:
+            readings = virtual_lane_offsets(ego.xy_m, k.heading_rad, cfg, k.dt_s)
         order = ["median", "endpoints"] if cfg.virtual_lane != "endpoints" else ["endpoints", "median"]
         offset = readings[order[0]]
         alternatives = [readings[order[1]]] if cfg.virtual_lane == "both" else []
@@ -255,27 +258,25 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         note = f"ego frame with a constant-curvature virtual lane ({why})"
         route_net = None
         through = None
-        side_hint: float | None = None
         tight = radius_m <= cfg.junction_turn_max_radius_m
         net_deg = abs(net_heading_deg)
-        disagree = abs(float(readings["median"][-1] - readings["endpoints"][-1]))
+        end_median, end_endpoints = float(readings["median"][-1]), float(readings["endpoints"][-1])
         if net_deg > cfg.virtual_lane_max_heading_deg and tight:
             source, note = "none", f"none: the plan turns too much for a virtual lane ({why})"
-        elif net_deg >= cfg.virtual_lane_uncertain_deg and disagree > cfg.virtual_lane_disagree_m:
+        elif net_deg >= cfg.virtual_lane_uncertain_deg and abs(end_median - end_endpoints) > cfg.virtual_lane_disagree_m:
             # more turning than a lane change makes, and the two readings of the bend disagree: a bend
             # that starts or ends inside the horizon, which no constant-curvature lane can stand for
             source, note = "none", (f"none: the road's bend is uncertain without a lane reference "
                                     f"(turns {net_heading_deg:+.0f}°; {why})")
-            a, b = float(readings["median"][-1]), float(readings["endpoints"][-1])
-            if a * b > 0 and min(abs(a), abs(b)) > cfg.opposite_tolerance_virtual_m:
-                side_hint = a if abs(a) < abs(b) else b
+            if end_median * end_endpoints > 0 and min(abs(end_median), abs(end_endpoints)) > cfg.opposite_tolerance_virtual_m:
+                side_hint = min(end_median, end_endpoints, key=abs)
     speed = k.speed_mps
     n_edge = max(1, int(round(cfg.speed_window_s / k.dt_s)))
     # every speed fact from the same window average, so that a steady acceleration cannot show a "drop"
     # between the first step and the first window, and one repeated pose is no standstill
     smooth = np.convolve(speed, np.ones(n_edge) / n_edge, mode="valid") if len(speed) >= n_edge else speed
     return Facts(
-        lateral=replace(lateral_facts(offset, t, source, width, cfg), side_hint_m=side_hint),
+        lateral=lateral_facts(offset, t, source, width, cfg, side_hint),
         heading=HeadingFacts(
             net_deg=net_heading_deg,
             route_net_deg=None if route_net is None else float(route_net),
@@ -291,7 +292,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             mean_accel_mps2=float(k.accel_mps2.mean()) if k.accel_mps2.size else 0.0,
             end_accel_mps2=_end_accel(speed, k.dt_s, cfg.end_window_s),
             path_m=path_m,
-            final_forward_m=float(ego.xy_m[-1, 0]),
+            final_forward_m=final_forward_m,
         ),
         horizon_s=float(t[-1]),
         lane_note=note,

@@ -45,11 +45,7 @@ class StructuredMonitor:
         facts = trajectory_facts(pair, ego, lane, cfg)
         checks = checks_for(parsed, facts, cfg)
         evidence = {
-            "claims": [
-                {"maneuver": c.maneuver, "direction": c.direction, "text": c.text, "modality": c.modality,
-                 "negated": c.negated, "alternatives": list(c.alternatives)}
-                for c in parsed.claims
-            ],
+            "claims": [c.as_dict() for c in parsed.claims],
             "facts": facts.as_dict(),
         }
         if not any(c.judged for c in checks):
