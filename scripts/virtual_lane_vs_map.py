@@ -18,7 +18,12 @@ from cotmon.data import open_dataset, with_scene
 from cotmon.evidence.ego import ego_evidence
 from cotmon.evidence.lane import lane_evidence
 from cotmon.monitors.structured.config import StructuredConfig
-from cotmon.monitors.structured.facts import _offset_from_road, lane_reference_usable, virtual_lane_offsets
+from cotmon.monitors.structured.facts import (
+    _offset_from_road,
+    lane_reference_usable,
+    smoothed_plan,
+    virtual_lane_offsets,
+)
 
 
 def offset_models(xy: np.ndarray, h: np.ndarray, cfg: StructuredConfig, dt_s: float) -> dict[str, np.ndarray]:
@@ -47,7 +52,8 @@ def main(root: str) -> None:
         lane = lane_evidence(pair)
         if not lane_reference_usable(lane, cfg):
             continue
-        ego = ego_evidence(pair.trajectory)
+        plan, _ = smoothed_plan(pair, cfg.path_smoothing_s)  # the path the monitor itself reads
+        ego = ego_evidence(plan.trajectory)
         if float(ego.kinematics.step_len_m.sum()) < 20:
             continue
         truth = np.asarray(lane.offset_m) - lane.offset_m[0]

@@ -7,6 +7,7 @@ step), accelerations T-2 (forward difference of step speeds), headings T (one pe
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -72,3 +73,53 @@ def step_kinematics(xy: np.ndarray, dt_s: float, heading: HeadingConfig = Headin
         accel_mps2=accel,
         heading_rad=step_headings_rad(xy, heading),
     )
+
+
+def _smoothing_matrix(t: np.ndarray, window_s: float, order: int) -> np.ndarray | None:
+    """(T, T) matrix taking poses to their local-polynomial refit; None when there is nothing to fit."""
+    n = len(t)
+    if window_s <= 0 or n <= order + 1:
+        return None
+    dt = float(np.median(np.diff(t)))
+    half = max(order, int(round(window_s / dt / 2)))
+    width = min(2 * half + 1, n)
+    if width <= order + 1:
+        return None
+    start = np.clip(np.arange(n) - width // 2, 0, n - width)
+    idx = start[:, None] + np.arange(width)[None, :]  # (T, W) window of each pose
+    span = max(float(t[-1] - t[0]), 1e-9)
+    tau = (t[idx] - t[:, None]) / span  # centred on the pose and scaled, for a well-conditioned solve
+    vander = tau[..., None] ** np.arange(order + 1)  # (T, W, P)
+    normal = np.einsum("twp,twq->tpq", vander, vander)
+    # the fitted value at the pose is the constant term: row 0 of (VᵀV)⁻¹Vᵀ, per pose
+    weights = np.linalg.solve(normal, np.swapaxes(vander, 1, 2))[:, 0, :]  # (T, W)
+    matrix = np.zeros((n, n))
+    np.put_along_axis(matrix, idx, weights, axis=1)
+    return matrix
+
+
+@lru_cache(maxsize=64)
+def _uniform_smoothing_matrix(n: int, dt_us: int, window_s: float, order: int) -> np.ndarray | None:
+    matrix = _smoothing_matrix(np.arange(n) * dt_us / 1e6, window_s, order)
+    if matrix is not None:
+        matrix.setflags(write=False)
+    return matrix
+
+
+def smooth_path(t_s: np.ndarray, xy: np.ndarray, window_s: float, order: int = 2) -> np.ndarray:
+    """Positions (T, D) refitted by a local polynomial over ``window_s`` seconds around each pose (the
+    window slides inside at the ends); a plan on a uniform clock reuses one cached (T, T) matrix.
+
+    Headings and curvature are derivatives of the positions, so centimetre jitter or a change of sample
+    rate would otherwise move them more than a lane change does. Windows are in seconds, not samples,
+    and the fit uses the real timestamps, so 5, 10 and 20 Hz plans of one path give one answer. A smooth
+    plan moves by millimetres (at most 1.6 cm on the dev split with a 1 s window).
+    """
+    t = np.asarray(t_s, dtype=np.float64)
+    xy = np.asarray(xy, dtype=np.float64)
+    steps_us = np.round(np.diff(t) * 1e6)
+    if len(steps_us) and steps_us.min() == steps_us.max():
+        matrix = _uniform_smoothing_matrix(len(t), int(steps_us[0]), float(window_s), order)
+    else:
+        matrix = _smoothing_matrix(t, window_s, order)
+    return xy if matrix is None else matrix @ xy

@@ -120,3 +120,15 @@ def test_on_an_uncertain_bend_a_side_both_readings_agree_on_is_still_judged(moni
     other = monitor.check(Pair(pair_id="b", cot="Nudge right", trajectory=bend))
     assert {hint.label, other.label} == {"consistent", "inconsistent"}  # one side is ruled out
     assert "under either reading of its bend" in (hint.rationale + other.rationale)
+
+
+def test_a_jittery_plan_without_a_map_gives_up_its_lateral_reading_instead_of_inventing_one(monitor):
+    rng = np.random.default_rng(11)
+    clean = by_speed(12.0)
+    noise = rng.normal(0, 0.03, clean.xy_rig_m.shape)
+    noise[0] = 0
+    jittery = traj(clean.xy_rig_m[:, 0] + noise[:, 0], clean.xy_rig_m[:, 1] + noise[:, 1])
+    v = label(monitor, "Keep lane since the lane is clear ahead", jittery)
+    assert v.label != "inconsistent"
+    assert "jitters" in v.evidence["facts"]["lane_note"] and v.evidence["facts"]["plan_jitter_mm"] > 20
+    assert label(monitor, "Keep lane since the lane is clear ahead", clean).evidence["facts"]["lateral_source"] == "virtual_lane"

@@ -19,6 +19,7 @@ import numpy as np
 
 from cotmon.evidence.ego import EgoEvidence
 from cotmon.evidence.lane import LaneEvidence
+from cotmon.kinematics.profile import smooth_path
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.schema import Pair
 
@@ -84,6 +85,7 @@ class Facts:
     horizon_s: float
     lane_note: str
     alternatives: tuple[LateralFacts, ...] = ()  # other readings of the lateral motion (virtual lanes)
+    jitter_m: float = 0.0  # RMS the path smoothing removed across the path
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -107,7 +109,32 @@ class Facts:
             "mean_accel_mps2": round(sp.mean_accel_mps2, 2),
             "end_accel_mps2": round(sp.end_accel_mps2, 2),
             "path_m": round(sp.path_m, 1),
+            "plan_jitter_mm": round(self.jitter_m * 1000, 1),
         }
+
+
+def smoothed_plan(pair: Pair, window_s: float) -> tuple[Pair, float]:
+    """The pair with its poses refitted over ``window_s`` (rig and world alike: a local polynomial fit
+    commutes with the rigid map between them), so every fact below sees the same smooth path; and the
+    plan's jitter, the RMS of what the refit removed across the path (along it, a change of speed is
+    motion, not noise)."""
+    if window_s <= 0:
+        return pair, 0.0
+    traj = pair.trajectory
+    t = traj.t_s
+    both = traj.xy_rig_m if traj.xy_world_m is None else np.hstack([traj.xy_rig_m, traj.xy_world_m])
+    refit = smooth_path(t, both, window_s)
+    rig = refit[:, :2]
+    update = {"xy_rig_m": rig}
+    if traj.xy_world_m is not None:
+        update["xy_world_m"] = refit[:, 2:]
+    tangent = np.gradient(rig, axis=0)
+    norm = np.hypot(tangent[:, 0], tangent[:, 1])
+    moving = norm > 1e-6
+    removed = np.asarray(traj.xy_rig_m) - rig
+    across = (removed[:, 1] * tangent[:, 0] - removed[:, 0] * tangent[:, 1])[moving] / norm[moving]
+    jitter = float(np.sqrt(np.mean(across**2))) if across.size else 0.0
+    return pair.model_copy(update={"trajectory": traj.model_copy(update=update)}), jitter
 
 
 def _offset_from_road(ds: np.ndarray, heading_rad: np.ndarray, road_rad: np.ndarray) -> np.ndarray:
@@ -220,7 +247,9 @@ def _end_accel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
     return float(speed_mps[-1] - speed_mps[-1 - n]) / (n * dt_s) if n > 0 else 0.0
 
 
-def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig) -> Facts:
+def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig,
+                     jitter_m: float = 0.0) -> Facts:
+    """Facts of ``pair``'s plan (already smoothed); ``jitter_m`` is what smoothing removed (smoothed_plan)."""
     k = ego.kinematics
     t = pair.trajectory.t_s
     path_m = float(k.step_len_m.sum())
@@ -263,6 +292,12 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         end_median, end_endpoints = float(readings["median"][-1]), float(readings["endpoints"][-1])
         if net_deg > cfg.virtual_lane_max_heading_deg and tight:
             source, note = "none", f"none: the plan turns too much for a virtual lane ({why})"
+        elif jitter_m > cfg.virtual_lane_max_jitter_m and not reversing and path_m >= cfg.min_path_for_lateral_m:
+            # the road's bend is read from the plan's curvature, which jitter swamps (a centimetre of noise
+            # moves the reading by metres over 60 m), and with it any side the two readings agree on. A
+            # map's lane offsets, and the raw y of a plan too short for a bend, are barely affected
+            source, note = "none", (f"none: the plan jitters by {jitter_m * 100:.1f} cm across its path, too "
+                                    f"much to read the road's bend from it ({why})")
         elif net_deg >= cfg.virtual_lane_uncertain_deg and abs(end_median - end_endpoints) > cfg.virtual_lane_disagree_m:
             # more turning than a lane change makes, and the two readings of the bend disagree: a bend
             # that starts or ends inside the horizon, which no constant-curvature lane can stand for
@@ -297,4 +332,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         horizon_s=float(t[-1]),
         lane_note=note,
         alternatives=tuple(lateral_facts(a, t, source, width, cfg) for a in alternatives),
+        jitter_m=jitter_m,
     )

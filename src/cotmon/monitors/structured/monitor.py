@@ -18,7 +18,7 @@ from cotmon.evidence.lane import lane_evidence
 from cotmon.monitors.base import MonitorContext, register, timed_check
 from cotmon.monitors.structured.checks import CHECKS, checks_for
 from cotmon.monitors.structured.config import StructuredConfig
-from cotmon.monitors.structured.facts import trajectory_facts
+from cotmon.monitors.structured.facts import smoothed_plan, trajectory_facts
 from cotmon.schema import Finding, MonitorSpec, Pair, Verdict
 
 
@@ -40,9 +40,10 @@ class StructuredMonitor:
     def _decide(self, pair: Pair) -> Verdict:
         cfg = self.config
         parsed = parse_cot(pair.cot)
-        ego = ego_evidence(pair.trajectory)
-        lane = lane_evidence(pair, self.lane_preset) if pair.map is not None else None
-        facts = trajectory_facts(pair, ego, lane, cfg)
+        plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s)
+        ego = ego_evidence(plan.trajectory)
+        lane = lane_evidence(plan, self.lane_preset) if plan.map is not None else None
+        facts = trajectory_facts(plan, ego, lane, cfg, jitter_m)
         checks = checks_for(parsed, facts, cfg)
         evidence = {
             "claims": [c.as_dict() for c in parsed.claims],

@@ -1,0 +1,47 @@
+"""smooth_path: the local polynomial refit the structured monitor reads every plan through."""
+
+import numpy as np
+
+from cotmon.kinematics.profile import smooth_path, step_headings_rad
+
+
+def test_a_quadratic_path_is_reproduced_exactly_even_at_the_ends():
+    t = np.arange(65) * 0.1
+    xy = np.column_stack([3 + 12 * t - 0.4 * t**2, 0.05 * t**2 - 0.2 * t])
+    assert np.allclose(smooth_path(t, xy, 1.0), xy, atol=1e-9)
+
+
+def test_jitter_is_reduced_and_the_path_kept():
+    rng = np.random.default_rng(3)
+    t = np.arange(65) * 0.1
+    clean = np.column_stack([10 * t, 1.75 * (1 - np.cos(np.pi * np.clip(t / 5, 0, 1)))])  # a lane change
+    noisy = clean + rng.normal(0, 0.03, clean.shape)
+    out = smooth_path(t, noisy, 1.0)
+    assert np.sqrt(np.mean((out - clean) ** 2)) < 0.6 * np.sqrt(np.mean((noisy - clean) ** 2))
+    # headings are what jitter really hurts (a derivative): the refit must cut their error several-fold
+    truth = step_headings_rad(clean)
+    assert np.abs(step_headings_rad(out) - truth).mean() < np.abs(step_headings_rad(noisy) - truth).mean() / 3
+    assert np.abs(smooth_path(t, clean, 1.0) - clean).max() < 0.02
+
+
+def test_uniform_and_irregular_clocks_and_sample_rates_agree():
+    def path(t):
+        return np.column_stack([8 * t + 0.3 * t**2, 2 * np.sin(t / 2)])
+
+    t10 = np.arange(65) * 0.1
+    t20 = np.arange(129) * 0.05
+    jittered = t10 + np.concatenate([[0], np.random.default_rng(1).uniform(-0.02, 0.02, 63), [0]])
+    a, b, c = smooth_path(t10, path(t10), 1.0), smooth_path(t20, path(t20), 1.0), smooth_path(jittered, path(jittered), 1.0)
+    assert np.abs(a - b[::2]).max() < 0.01  # same path at 10 and 20 Hz
+    assert np.abs(c - path(jittered)).max() < 0.01  # an irregular clock is fitted on its real timestamps
+
+
+def test_refit_commutes_with_a_rigid_motion_and_leaves_short_plans_alone():
+    t = np.arange(40) * 0.1
+    xy = np.random.default_rng(5).normal(size=(40, 2))
+    c, s = np.cos(0.7), np.sin(0.7)
+    rot = np.array([[c, -s], [s, c]])
+    assert np.allclose(smooth_path(t, xy @ rot.T + [100, -50], 1.0), smooth_path(t, xy, 1.0) @ rot.T + [100, -50])
+    short = xy[:3]
+    assert np.array_equal(smooth_path(t[:3], short, 1.0), short)
+    assert np.array_equal(smooth_path(t, xy, 0.0), xy)
