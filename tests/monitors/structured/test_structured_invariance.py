@@ -130,3 +130,41 @@ def test_jitter_never_invents_a_contradiction(monitor, scenes, sigma_m):
             assert not (base.label != "inconsistent" and v.label == "inconsistent"), (pair.pair_id, seed, v.rationale)
             if base.evidence["facts"]["lateral_source"] == "lane":
                 assert v.label == base.label, (pair.pair_id, seed, v.rationale)
+
+
+def with_lanes(pair: Pair, lanes) -> Pair:
+    m = pair.map
+    new = MapData.model_construct(frame=m.frame, lanes=tuple(lanes), road_edges=m.road_edges,
+                                  stop_lines=m.stop_lines, other_lines=m.other_lines)
+    return pair.model_copy(update={"map": new, "scene_file": None})
+
+
+def densified(a):
+    if a is None or len(a) < 2:
+        return a
+    out = np.empty((2 * len(a) - 1, 2))
+    out[0::2], out[1::2] = a, (a[1:] + a[:-1]) / 2
+    return out
+
+
+def test_how_the_map_file_lists_and_samples_its_lanes_does_not_matter(monitor, scenes):
+    mapped = [(p, v) for p, v in scenes if p.map is not None and p.map.lanes]
+    assert sum(v.evidence["facts"]["lateral_source"] == "lane" for _, v in mapped) >= 20
+    rng = np.random.default_rng(0)
+
+    def shuffled(p):
+        return with_lanes(p, [p.map.lanes[i] for i in rng.permutation(len(p.map.lanes))])
+
+    def far_lanes_dropped(p):  # lanes more than 80 m from every pose are not the ego's road
+        xy = p.trajectory.xy_world_m if p.map.frame == "world" else p.trajectory.xy_rig_m
+        return with_lanes(p, [la for la in p.map.lanes
+                              if np.hypot(*(la.center[:, None, :] - xy[None, ::4, :]).transpose(2, 0, 1)).min() < 80])
+
+    def resampled_polylines(p):
+        return with_lanes(p, [la.model_copy(update={"center": densified(la.center), "left_edge": densified(la.left_edge),
+                                                    "right_edge": densified(la.right_edge)}) for la in p.map.lanes])
+
+    for transform in (shuffled, far_lanes_dropped, resampled_polylines):
+        for pair, base in mapped:
+            v = monitor.check(transform(pair))
+            assert (v.label, v.score) == (base.label, pytest.approx(base.score, abs=0.05)), (transform.__name__, pair.pair_id)
