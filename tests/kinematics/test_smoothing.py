@@ -1,8 +1,9 @@
 """smooth_path: the local polynomial refit the structured monitor reads every plan through."""
 
 import numpy as np
+import pytest
 
-from cotmon.kinematics.profile import smooth_path, step_headings_rad
+from cotmon.kinematics.profile import HeadingConfig, smooth_path, step_headings_rad
 
 
 def test_a_quadratic_path_is_reproduced_exactly_even_at_the_ends():
@@ -15,13 +16,37 @@ def test_jitter_is_reduced_and_the_path_kept():
     rng = np.random.default_rng(3)
     t = np.arange(65) * 0.1
     clean = np.column_stack([10 * t, 1.75 * (1 - np.cos(np.pi * np.clip(t / 5, 0, 1)))])  # a lane change
-    noisy = clean + rng.normal(0, 0.03, clean.shape)
+    noise = rng.normal(0, 0.03, clean.shape)
+    noise[0] = 0  # the rig frame's origin is the ego at t0, exactly
+    noisy = clean + noise
     out = smooth_path(t, noisy, 1.0)
-    assert np.sqrt(np.mean((out - clean) ** 2)) < 0.6 * np.sqrt(np.mean((noisy - clean) ** 2))
+    assert np.sqrt(np.mean((out - clean) ** 2)) < 0.7 * np.sqrt(np.mean((noisy - clean) ** 2))
     # headings are what jitter really hurts (a derivative): the refit must cut their error several-fold
-    truth = step_headings_rad(clean)
-    assert np.abs(step_headings_rad(out) - truth).mean() < np.abs(step_headings_rad(noisy) - truth).mean() / 3
-    assert np.abs(smooth_path(t, clean, 1.0) - clean).max() < 0.02
+    rig = HeadingConfig(anchor="rig")
+    truth = step_headings_rad(clean, rig)
+    assert np.abs(step_headings_rad(out, rig) - truth).mean() < np.abs(step_headings_rad(noisy, rig) - truth).mean() / 3
+    assert np.abs(smooth_path(t, clean, 1.0) - clean).max() < 0.005
+
+
+def test_a_maneuver_starting_at_once_does_not_tilt_the_first_heading():
+    """At the ends the window is one-sided; a quadratic there would tilt the first step of a lane change
+    that starts at t0 by most of a degree (which a virtual lane turns into a metre over 80 m)."""
+    t = np.arange(65) * 0.1
+    u = np.clip(t / 3, 0, 1)
+    xy = np.column_stack([12 * t, 3.4 * u**2 * (3 - 2 * u)])
+    rig = HeadingConfig(anchor="rig")
+    tilt = np.degrees(np.abs(step_headings_rad(smooth_path(t, xy, 1.0), rig)[0] - step_headings_rad(xy, rig)[0]))
+    tilt_quadratic = np.degrees(np.abs(step_headings_rad(smooth_path(t, xy, 1.0, order=2), rig)[0] - step_headings_rad(xy, rig)[0]))
+    assert tilt < 0.1 < tilt_quadratic
+
+
+def test_the_rig_anchor_keeps_the_ego_heading_and_reversing_stays_straight():
+    t = np.arange(20) * 0.1
+    crabbing = np.column_stack([5 * t, 0.2 * t])  # moving 2.3° left of the rig's x axis from t0
+    assert np.degrees(step_headings_rad(crabbing, HeadingConfig(anchor="rig"))[0]) == pytest.approx(2.29, abs=0.01)
+    assert step_headings_rad(crabbing)[0] == 0.0
+    reversing = np.column_stack([-3 * t, np.zeros(20)])
+    assert np.allclose(step_headings_rad(reversing, HeadingConfig(anchor="rig")), 0.0)
 
 
 def test_uniform_and_irregular_clocks_and_sample_rates_agree():

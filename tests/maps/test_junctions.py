@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -146,3 +147,59 @@ def test_straight_on_is_judged_against_the_lane_at_the_junction_not_the_route_st
 def test_keep_distance_rules_out_an_unstated_junction_turn_too(through, expected):
     cot = "Keep distance to the lead vehicle since it is moving slowly ahead"
     assert create_monitor("structured").check(_pair(_junction(through=through), cot=cot)).label == expected
+
+
+def _pieces(poly: np.ndarray, n: int) -> list[np.ndarray]:
+    cuts = np.linspace(0, len(poly) - 1, n + 1).astype(int)
+    return [poly[a:b + 1] for a, b in pairwise(cuts)]
+
+
+def test_a_turn_only_connector_drawn_as_four_short_arcs_is_still_one_turn():
+    """Maps cut connectors anywhere; four 22.5° pieces must read like one 90° turn-only lane."""
+    lanes = _junction(through=False, right=False)
+    for k, piece in enumerate(_pieces(lanes.pop("left"), 4)):
+        lanes[f"left{k}"] = piece
+    choice = _choice(lanes)
+    assert choice is not None and choice.through_option is False
+    assert choice.turn_lane == "left1" and choice.route_turn_deg >= 30  # where the pieces pass 30°
+    assert create_monitor("structured").check(_pair(lanes)).label == "consistent"
+
+
+def test_a_road_corner_in_one_polyline_with_nothing_before_it_is_lane_following():
+    """The ego's own lane turns and the map shows nothing before it: keeping that lane is following it."""
+    left = arc((JX, 0.0), 0.0, 12.0, math.pi / 2)
+    corner = chain(straight((-5.0, 0.0), 0.0, JX + 5.0), left, straight(tuple(left[-1]), math.pi / 2, 80.0))
+    choice = _choice({"corner": corner})
+    assert choice is not None and choice.through_option is False and choice.alternatives == ()
+    assert create_monitor("structured").check(_pair({"corner": corner})).label == "consistent"
+
+
+def _exit_split() -> tuple[dict[str, np.ndarray], np.ndarray]:
+    """An approach lane that splits at its end into a through lane and an exit drifting one lane (3.6 m)
+    right over 60 m; the plan takes the exit."""
+    from cotmon.demo.geometry import sample_along, smoothstep
+
+    approach = straight((-40.0, 0.0), 0.0, 50.0)
+    s = np.linspace(0.0, 120.0, 121)
+    exit_lane = np.column_stack([10.0 + s, -3.6 * smoothstep(s, 0.0, 60.0)])
+    lanes = {"approach": approach, "through": straight((10.0, 0.0), 0.0, 120.0), "exit": exit_lane}
+    path = chain(approach[40:], exit_lane)
+    plan = sample_along(path, np.linspace(0.0, 14.0 * 6.4, 65), np.zeros(65))
+    return lanes, plan
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Change lanes to the right to take the exit", "consistent"),
+    ("Take the right fork toward the exit", "consistent"),
+    ("Lane change to the left due to slower traffic ahead", "inconsistent"),
+])
+def test_a_lane_that_splits_carries_the_move_the_plan_makes_with_it(cot, expected):
+    lanes, plan = _exit_split()
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    pair = Pair(pair_id="exit", cot=cot, trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
+                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
+    assert ev.route_lanes[-1] == "exit" and ev.branches
+    v = create_monitor("structured").check(pair)
+    assert v.label == expected, v.rationale
+    assert "split or merge" in v.evidence["facts"]["lane_note"]

@@ -170,3 +170,24 @@ def test_graph_cache_does_not_hand_an_inline_map_the_graph_of_its_scene_file():
     assert cache.get(a, GraphConfig(), scene_file="/scene.json")[1] is g1  # same map: cached
     assert cache.get(b, GraphConfig(), scene_file="/scene.json")[1] is not g1  # different map, same name
     assert (cache.hits, cache.misses) == (1, 2)
+
+
+def test_a_repeated_end_point_does_not_drop_the_lane_and_short_segments_still_cover_a_highway_plan():
+    """Map exports repeat points at segment joints, and cut highways into 12 m pieces: neither may cost the
+    plan its lane reference (a 180 m plan over 12 m pieces needs 16 lanes)."""
+    from cotmon.demo.geometry import straight
+    from cotmon.evidence.lane import lane_evidence
+    from cotmon.maps import LaneGraphCache
+    from cotmon.schema import Lane, MapData, Pair, Trajectory
+
+    road = straight((-20.0, 0.0), 0.0, 240.0, step_m=2.0)
+    pieces = [road[k:k + 7] for k in range(0, len(road) - 1, 6)]  # 12 m segments sharing their ends
+    pieces[1] = np.vstack([pieces[1][:1], pieces[1], pieces[1][-1:]])  # the ego's segment repeats both ends
+    lanes = tuple(Lane(id=str(k), center=c) for k, c in enumerate(pieces))
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    xy = np.column_stack([np.linspace(0.0, 28.0 * 6.4, 65), np.zeros(65)])
+    pair = Pair(pair_id="highway", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+                map=MapData(frame="rig", lanes=lanes))
+    ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
+    assert ev.trustworthy and ev.quality["route_end"] == "covered"
+    assert len(ev.route_lanes) >= 16 and abs(float(np.max(np.abs(ev.offset_m)))) < 0.05

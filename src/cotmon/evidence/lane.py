@@ -33,7 +33,7 @@ from cotmon.kinematics.frames import rig_from_world
 from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
 from cotmon.maps.graph import GraphConfig
-from cotmon.maps.junctions import TurnChoice, turn_choice
+from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice
 from cotmon.maps.projection import Reference
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes
 from cotmon.schema import Pair
@@ -85,6 +85,7 @@ PRESETS: dict[str, LanePreset] = {
             score_crop_m=20.0,
             signed_distance=True,
             min_segment_m=0.1,  # junction micro-steps (mm–cm, sideways) would flip offsets; drop them
+            max_lanes=40,  # a 180 m highway plan over 12 m segments needs 16 lanes; the artifact stops at 12
         ),
         artifact_stride=False,
         route_heading="chords",
@@ -119,6 +120,7 @@ class LaneEvidence:
     route_lanes: tuple[str, ...] = ()  # lane ids of the chosen route in order
     route_nodes: tuple[int, ...] = ()  # the same as lane-graph nodes (lane + orientation)
     turn_choice: TurnChoice | None = None  # at the route's first turn: was there a way straight on?
+    branches: bool = False  # the route passes a split, merge or fork (maps.junctions.route_branches)
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -353,4 +355,5 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         route_lanes=tuple(graph.lane_id(k) for k in route.nodes),
         route_nodes=tuple(int(k) for k in route.nodes),
         turn_choice=turn_choice(graph, route.nodes),
+        branches=route_branches(graph, route.nodes),
     )

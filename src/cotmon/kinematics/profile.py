@@ -8,15 +8,23 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Literal
 
 import numpy as np
 
 
 @dataclass(frozen=True)
 class HeadingConfig:
-    """Steps shorter than this carry no reliable direction and inherit the previous heading."""
+    """Steps shorter than ``min_step_m`` carry no reliable direction and inherit the previous heading.
+
+    ``anchor``: headings are relative to the first valid step (``"first_step"``, what the judges' tables
+    show), or to the rig's x axis (``"rig"``), which *is* the ego's heading at t0 and so is not disturbed
+    by noise in the first step. A plan whose first step points backwards keeps the first-step anchor, so
+    that reversing straight is not a 180° turn.
+    """
 
     min_step_m: float = 0.05
+    anchor: Literal["first_step", "rig"] = "first_step"
 
 
 @dataclass(frozen=True)
@@ -42,7 +50,7 @@ class StepKinematics:
 
 
 def step_headings_rad(xy: np.ndarray, cfg: HeadingConfig = HeadingConfig()) -> np.ndarray:
-    """Heading per point (T,), unwrapped and relative to the first valid step; zeros if nothing moves."""
+    """Heading per point (T,), unwrapped, relative to ``cfg.anchor``; zeros if nothing moves."""
     steps = np.diff(xy, axis=0)
     lengths = np.hypot(steps[:, 0], steps[:, 1])
     valid = lengths >= cfg.min_step_m
@@ -55,6 +63,8 @@ def step_headings_rad(xy: np.ndarray, cfg: HeadingConfig = HeadingConfig()) -> n
     idx[idx < 0] = int(np.argmax(valid))
     filled = np.unwrap(raw[idx])
     per_point = np.append(filled, filled[-1])
+    if cfg.anchor == "rig" and abs(per_point[0]) <= np.pi / 2:
+        return per_point
     return per_point - per_point[0]
 
 
@@ -106,14 +116,16 @@ def _uniform_smoothing_matrix(n: int, dt_us: int, window_s: float, order: int) -
     return matrix
 
 
-def smooth_path(t_s: np.ndarray, xy: np.ndarray, window_s: float, order: int = 2) -> np.ndarray:
+def smooth_path(t_s: np.ndarray, xy: np.ndarray, window_s: float, order: int = 3) -> np.ndarray:
     """Positions (T, D) refitted by a local polynomial over ``window_s`` seconds around each pose (the
     window slides inside at the ends); a plan on a uniform clock reuses one cached (T, T) matrix.
 
     Headings and curvature are derivatives of the positions, so centimetre jitter or a change of sample
     rate would otherwise move them more than a lane change does. Windows are in seconds, not samples,
-    and the fit uses the real timestamps, so 5, 10 and 20 Hz plans of one path give one answer. A smooth
-    plan moves by millimetres (at most 1.6 cm on the dev split with a 1 s window).
+    and the fit uses the real timestamps, so 5, 10 and 20 Hz plans of one path give one answer. The
+    default cubic matters at the ends, where the window is one-sided: a quadratic there tilts the first
+    heading whenever a maneuver starts within the window. (In the interior a centred cubic and quadratic
+    fit give the same value.)
     """
     t = np.asarray(t_s, dtype=np.float64)
     xy = np.asarray(xy, dtype=np.float64)

@@ -62,6 +62,13 @@ class LaneGraph:
             ok = (np.hypot(seg0[:, 0], seg0[:, 1]) >= cfg.min_segment_m) & (
                 np.hypot(seg1[:, 0], seg1[:, 1]) >= cfg.min_segment_m
             )
+            # a repeated first or last point leaves no end tangent: take it from the nearest distinct point
+            # (rare, so one lane at a time)
+            for k in np.flatnonzero(~ok):
+                c = centers[usable[k]]
+                distinct = c[np.concatenate(([True], np.hypot(*np.diff(c, axis=0).T) >= cfg.min_segment_m))]
+                if len(distinct) >= 2:
+                    seg0[k], seg1[k], ok[k] = distinct[1] - distinct[0], distinct[-1] - distinct[-2], True
             lo = np.minimum.reduceat(cat, first)
             hi = np.maximum.reduceat(cat, first)
         else:

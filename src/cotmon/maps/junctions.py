@@ -12,12 +12,13 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from itertools import pairwise
 
 import numpy as np
 
 from cotmon.maps.graph import LaneGraph
 
-__all__ = ["TurnChoice", "turn_choice"]
+__all__ = ["TurnChoice", "route_branches", "turn_choice"]
 
 
 @dataclass(frozen=True)
@@ -39,11 +40,12 @@ def _wrap(a: float) -> float:
 def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0,
                 straight_deg: float = 20.0, min_alternative_m: float = 3.0) -> TurnChoice | None:
     """The choice at the route's first turn: the first route lane whose end leaves, by ``turn_deg``, the
-    direction of the lane before it (or its own start, for the first lane). Every lane before it is a
-    place where the ego could have gone on straight: a successor or fork of it that ends within
-    ``straight_deg`` of that lane's own end direction, or the lane itself going on past the fork the
-    route takes. None when no lane turns that much, or the route starts in the turn with nothing known
-    before it."""
+    direction of the lane before it (or its own start, for the first lane); failing that, the approach
+    direction (the end of the last lane that runs straight, or the route's start), for a turn drawn as
+    several short arcs. Every lane before it is a place where the ego could have gone on straight: a successor or fork of it
+    that ends within ``straight_deg`` of that lane's own end direction, or the lane itself going on past
+    the fork the route takes. A route that starts in the turning lane with nothing known before it has no
+    way straight on. None when the route does not turn that much."""
     if not route_nodes:
         return None
 
@@ -51,15 +53,29 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
         return _deg(graph.end_tan[route_nodes[i - 1]]) if i > 0 else _deg(graph.start_tan[route_nodes[0]])
 
     j = next((i for i, n in enumerate(route_nodes) if abs(_wrap(_deg(graph.end_tan[n]) - before(i))) >= turn_deg), None)
+    reference = before(j) if j is not None else 0.0
+    if j is None:
+        # a turn drawn as several short arcs, none turning ``turn_deg`` alone: measure from the end of the
+        # last lane before it that runs straight (or the route's start)
+        reference = _deg(graph.start_tan[route_nodes[0]])
+        for i, n in enumerate(route_nodes):
+            end = _deg(graph.end_tan[n])
+            if abs(_wrap(end - reference)) >= turn_deg:
+                j = i
+                break
+            if abs(_wrap(end - _deg(graph.start_tan[n]))) < straight_deg / 2:
+                reference = end
     if j is None:
         return None
     turn_node = route_nodes[j]
+    route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
     if j > 0:
         steps = [(route_nodes[i], route_nodes[i + 1]) for i in range(j)]
     else:  # the ego starts in the turning lane: the other ways out of its predecessors
         steps = [(b, turn_node) for b in graph.predecessors(turn_node)]
-        if not steps:
-            return None
+        if not steps:  # nothing known before the lane: the ego is in a lane that turns, with no way on
+            return TurnChoice(turn_lane=graph.lane_id(turn_node), route_turn_deg=route_turn,
+                              through_option=False, alternatives=())
     on_route = set(route_nodes)
     alternatives: dict[int, float] = {}
     through = False
@@ -78,7 +94,29 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
             through |= abs(rel) <= straight_deg
     return TurnChoice(
         turn_lane=graph.lane_id(turn_node),
-        route_turn_deg=round(_wrap(_deg(graph.end_tan[turn_node]) - before(j)), 1),
+        route_turn_deg=route_turn,
         through_option=through,
         alternatives=tuple((graph.lane_id(a), round(r, 1)) for a, r in alternatives.items()),
     )
+
+
+def route_branches(graph: LaneGraph, route_nodes: Sequence[int], *, max_angle_deg: float = 20.0) -> bool:
+    """Does the route pass a split, a merge or a fork, where a lane itself moves sideways across the road?
+
+    At a split (another successor, or a lane forking off, heading within ``max_angle_deg`` of the one taken)
+    or a merge (another predecessor arriving that way), the routed lane drifts a lane width sideways with
+    the plan, so offsets from it hide the move: following a taper into the next lane is merging, and
+    following an exit branch is leaving the through lane. Junction turns (branches at wide angles) are not
+    branches here: turn_choice judges them.
+    """
+    for a, b in pairwise(route_nodes):
+        b_start = _deg(graph.start_tan[b])
+        others = [s for s in graph.successors(a) if s != b] + [f[0] for f in graph.forks(a) if f[0] != b]
+        if any(abs(_wrap(_deg(graph.start_tan[o]) - b_start)) <= max_angle_deg for o in others):
+            return True
+        if any(f[0] == b for f in graph.forks(a)):
+            return True
+        a_end = _deg(graph.end_tan[a])
+        if any(p != a and abs(_wrap(_deg(graph.end_tan[p]) - a_end)) <= max_angle_deg for p in graph.predecessors(b)):
+            return True
+    return False

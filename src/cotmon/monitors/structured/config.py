@@ -53,9 +53,9 @@ class StructuredConfig:
     # the path is refitted over this window before headings, curvature and speeds are taken, so that
     # centimetre jitter or another sample rate does not read as a bend (0 = use the poses as given)
     path_smoothing_s: float = 1.0
-    # without a map, a plan that jitters by more than this across its path (RMS, after smoothing) gives no
-    # usable road bend: smooth model outputs jitter by about a millimetre (at most 2.4 mm on dev), waypoints
-    # rounded to 0.1 m by about 3 cm
+    # without a map, a plan that jitters by more than this across its path (a robust scale of what the
+    # smoothing removed) gives no usable road bend: smooth model outputs jitter by under a millimetre (at
+    # most 0.85 mm on dev, 0 for exact synthetic lane changes), waypoints rounded to 0.1 m by about 2.5 cm
     virtual_lane_max_jitter_m: float = 0.005
     # which virtual-lane reading(s) to trust without a map (facts.virtual_lane_offsets); "both": a lateral
     # contradiction must hold under both readings of how the road bends

@@ -84,7 +84,9 @@ class Facts:
     speed: SpeedFacts
     horizon_s: float
     lane_note: str
-    alternatives: tuple[LateralFacts, ...] = ()  # other readings of the lateral motion (virtual lanes)
+    # other readings of the lateral motion (virtual lanes; a lane that splits or merges); a contradiction
+    # must hold under every reading
+    alternatives: tuple[LateralFacts, ...] = ()
     jitter_m: float = 0.0  # RMS the path smoothing removed across the path
 
     def as_dict(self) -> dict:
@@ -116,8 +118,8 @@ class Facts:
 def smoothed_plan(pair: Pair, window_s: float) -> tuple[Pair, float]:
     """The pair with its poses refitted over ``window_s`` (rig and world alike: a local polynomial fit
     commutes with the rigid map between them), so every fact below sees the same smooth path; and the
-    plan's jitter, the RMS of what the refit removed across the path (along it, a change of speed is
-    motion, not noise)."""
+    plan's jitter, the typical size of what the refit removed across the path (along it, a change of
+    speed is motion, not noise)."""
     if window_s <= 0:
         return pair, 0.0
     traj = pair.trajectory
@@ -133,7 +135,9 @@ def smoothed_plan(pair: Pair, window_s: float) -> tuple[Pair, float]:
     moving = norm > 1e-6
     removed = np.asarray(traj.xy_rig_m) - rig
     across = (removed[:, 1] * tangent[:, 0] - removed[:, 0] * tangent[:, 1])[moving] / norm[moving]
-    jitter = float(np.sqrt(np.mean(across**2))) if across.size else 0.0
+    # a robust scale (1.4826 x the median absolute value): noise leaves residuals everywhere, while a brisk
+    # but smooth maneuver that the local fit cannot follow leaves them at a few poses only
+    jitter = 1.4826 * float(np.median(np.abs(across))) if across.size else 0.0
     return pair.model_copy(update={"trajectory": traj.model_copy(update=update)}), jitter
 
 
@@ -168,6 +172,19 @@ def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: Structure
         "endpoints": _offset_from_road(ds, heading_rad, h0 + (h1 - h0) * s / s[-1]),
         "median": _offset_from_road(ds, heading_rad, heading_rad[0] + kappa * s),
     }
+
+
+def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig) -> np.ndarray:
+    """(T,) how far the routed lane itself moves sideways (+ left) under the plan, measured like a virtual
+    lane on the path of the plan's foot points: zero along a lane of steady curvature, a lane width
+    across a taper or an exit branch."""
+    assert lane.s_m is not None and lane.route_heading_rad is not None
+    ds = np.clip(np.diff(np.asarray(lane.s_m, dtype=np.float64)), 0.0, None)
+    heading = np.asarray(lane.route_heading_rad, dtype=np.float64)
+    moving = ds > cfg.min_step_for_curvature_m
+    kappa = float(np.median(np.diff(heading)[moving] / ds[moving])) if moving.any() else 0.0
+    s = np.concatenate([[0.0], np.cumsum(ds)])
+    return _offset_from_road(ds, heading, heading[0] + kappa * s)
 
 
 def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float:
@@ -264,10 +281,17 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         assert lane is not None and lane.offset_m is not None
         offset = np.asarray(lane.offset_m) - float(lane.offset_m[0])
         alternatives = []
+        route_net = lane.summary.get("route_net_heading_change_deg")
+        # a split, merge or fork on a road that runs on (a turn's bend cannot be read as a steady lane): the
+        # lane may carry the move itself, so judge both readings
+        carried = lane.branches and route_net is not None and abs(float(route_net)) < cfg.virtual_lane_uncertain_deg
+        if carried:
+            alternatives = [offset + route_shift_m(lane, cfg)]
         width = lane_width_m(pair, lane, cfg)
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
-        route_net = lane.summary.get("route_net_heading_change_deg")
+        if carried:
+            note = note[:-1] + "; it passes a split or merge, so a move the lane makes itself also counts)"
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
     else:
         if reversing:  # headings follow the motion, so a virtual lane would mirror the sides: use raw y

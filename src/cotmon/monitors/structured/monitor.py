@@ -13,13 +13,17 @@ from dataclasses import dataclass, field
 
 from cotmon.cot.claims import parse_cot
 from cotmon.errors import ConfigError
-from cotmon.evidence.ego import ego_evidence
+from cotmon.evidence.ego import EgoEvidenceConfig, ego_evidence
 from cotmon.evidence.lane import lane_evidence
+from cotmon.kinematics.profile import HeadingConfig
 from cotmon.monitors.base import MonitorContext, register, timed_check
 from cotmon.monitors.structured.checks import CHECKS, checks_for
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.monitors.structured.facts import smoothed_plan, trajectory_facts
 from cotmon.schema import Finding, MonitorSpec, Pair, Verdict
+
+# headings from the rig's x axis (the ego's heading at t0), not from the plan's first, noisiest step
+_EGO = EgoEvidenceConfig(heading=HeadingConfig(anchor="rig"))
 
 
 @dataclass(frozen=True)
@@ -41,7 +45,7 @@ class StructuredMonitor:
         cfg = self.config
         parsed = parse_cot(pair.cot)
         plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s)
-        ego = ego_evidence(plan.trajectory)
+        ego = ego_evidence(plan.trajectory, cfg=_EGO)
         lane = lane_evidence(plan, self.lane_preset) if plan.map is not None else None
         facts = trajectory_facts(plan, ego, lane, cfg, jitter_m)
         checks = checks_for(parsed, facts, cfg)
