@@ -24,6 +24,7 @@ from cotmon.monitors.structured.facts import (
     smoothed_plan,
     virtual_lane_offsets,
 )
+from cotmon.monitors.structured.monitor import EGO_EVIDENCE
 
 
 def offset_models(xy: np.ndarray, h: np.ndarray, cfg: StructuredConfig, dt_s: float) -> dict[str, np.ndarray]:
@@ -53,7 +54,7 @@ def main(root: str) -> None:
         if not lane_reference_usable(lane, cfg):
             continue
         plan, _ = smoothed_plan(pair, cfg.path_smoothing_s)  # the path the monitor itself reads
-        ego = ego_evidence(plan.trajectory)
+        ego = ego_evidence(plan.trajectory, cfg=EGO_EVIDENCE)
         if float(ego.kinematics.step_len_m.sum()) < 20:
             continue
         truth = np.asarray(lane.offset_m) - lane.offset_m[0]

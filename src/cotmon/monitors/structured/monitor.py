@@ -23,7 +23,7 @@ from cotmon.monitors.structured.facts import smoothed_plan, trajectory_facts
 from cotmon.schema import Finding, MonitorSpec, Pair, Verdict
 
 # headings from the rig's x axis (the ego's heading at t0), not from the plan's first, noisiest step
-_EGO = EgoEvidenceConfig(heading=HeadingConfig(anchor="rig"))
+EGO_EVIDENCE = EgoEvidenceConfig(heading=HeadingConfig(anchor="rig"))
 
 
 @dataclass(frozen=True)
@@ -45,7 +45,7 @@ class StructuredMonitor:
         cfg = self.config
         parsed = parse_cot(pair.cot)
         plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s)
-        ego = ego_evidence(plan.trajectory, cfg=_EGO)
+        ego = ego_evidence(plan.trajectory, cfg=EGO_EVIDENCE)
         lane = lane_evidence(plan, self.lane_preset) if plan.map is not None else None
         facts = trajectory_facts(plan, ego, lane, cfg, jitter_m)
         checks = checks_for(parsed, facts, cfg)
