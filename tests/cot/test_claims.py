@@ -33,7 +33,7 @@ def firm(cot):
         ("Split right onto the off-ramp", [("shift", "right")]),
         ("Take the exit ramp on the right", [("shift", "right")]),
         ("Move forward slowly to see the cross traffic", [("creep", None)]),
-        ("Continue to follow the lead vehicle", [("proceed", None), ("keep_distance", None)]),
+        ("Continue to follow the lead vehicle", [("keep_distance", None)]),  # "continue" is an auxiliary
     ],
 )
 def test_paraphrases_map_to_the_same_claims(cot, expected):

@@ -1,7 +1,8 @@
 """CoT text -> structured claims: what maneuver the CoT commits the ego to, in which direction, when.
 
 The parser is deliberately shallow and explainable. A CoT is split into sentences and then into sequence
-segments ("X, then Y"); inside a segment, everything after a causal connective ("since", "due to", ...)
+segments ("X, then Y"). Sentences are concurrent statements: a sentence is a new sequence step only when it
+opens with a sequence marker ("Then ...", "After that ..."). Inside a segment, everything after a causal connective ("since", "due to", ...)
 is the *reason*, not the action, and an infinitive purpose clause ("... to pass the scooter") is the goal
 of the action before it. Only maneuvers stated as actions become firm claims; hedged ones ("prepare to
 stop", "before turning right") and goals ("wait for a gap for a left lane change") are kept but marked,
@@ -28,7 +29,8 @@ _HYPHENS = str.maketrans({c: "-" for c in "\u2010\u2011\u2012\u2013\u2014\u2212"
 class Claim:
     """One maneuver the CoT states.
 
-    ``order`` ranks claims in the order the CoT says they happen (sequence segments, then position);
+    ``order`` ranks claims in the order the CoT says they happen (sequence steps, then position);
+    ``segment`` is the sequence step ("X, then Y": 0, 1; sentences without a sequence marker share a step);
     ``span`` indexes the normalised text; ``modality`` says how firmly it is stated.
     """
 
@@ -42,6 +44,7 @@ class Claim:
     modality: Modality
     negated: bool = False
     alternatives: tuple[str, ...] = ()  # "slow/stop": maneuvers any of which satisfies the claim
+    standstill: bool = False  # the wording says the ego stands ("wait at the red light", not "wait for a gap")
 
     @property
     def firm(self) -> bool:
@@ -87,6 +90,7 @@ class _Pattern:
     axis: Literal["lateral", "longitudinal"]
     rank: int
     regex: re.Pattern[str]
+    standstill: bool = False
 
 
 @dataclass(frozen=True)
@@ -97,6 +101,8 @@ class Lexicon:
     causal: tuple[str, ...]
     sequence: re.Pattern[str]
     purpose_skip: frozenset[str]
+    sequence_start: re.Pattern[str] | None = None  # a sentence opening with one of these is a later step
+    phrase_hedges: tuple[str, ...] = ()  # hedges that govern only their own phrase ("before X, Y": not Y)
 
 
 @cache
@@ -109,8 +115,10 @@ def lexicon_from_dict(raw: dict) -> Lexicon:
     pats = []
     for rank, entry in enumerate(raw["maneuvers"]):
         for p in entry["patterns"]:
-            pats.append(_Pattern(entry["maneuver"], entry["axis"], rank, re.compile(p)))
+            pats.append(_Pattern(entry["maneuver"], entry["axis"], rank, re.compile(p),
+                                 bool(entry.get("standstill", False))))
     seq = "|".join(re.escape(s) for s in sorted(raw["sequence"], key=len, reverse=True))
+    starts = raw.get("sequence_sentence_start", [])
     return Lexicon(
         patterns=tuple(pats),
         negators=tuple(raw["negators"]),
@@ -118,6 +126,8 @@ def lexicon_from_dict(raw: dict) -> Lexicon:
         causal=tuple(raw["causal"]),
         sequence=re.compile(seq),
         purpose_skip=frozenset(raw["purpose_skip"]),
+        sequence_start=re.compile(rf"\s*(?:{'|'.join(starts)})\b") if starts else None,
+        phrase_hedges=tuple(raw.get("phrase_hedges", ())),
     )
 
 
@@ -130,6 +140,9 @@ def normalise(text: str) -> str:
     return " ".join(text.split())
 
 
+# "continue to slow down", "continue following": an auxiliary before another maneuver verb
+_AUXILIARY = re.compile(r"continu(?:e|es|ing)")
+_AUX_GAP = re.compile(r"\s+(?:to\s+)?")
 _SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
 # "continue to follow", "start to slow": the infinitive is the action itself, not its purpose
@@ -143,7 +156,11 @@ _WHILE = re.compile(r"\bwhile\s+$")
 _OTHER_AGENT = re.compile(
     r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
     r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|road|"
-    r"roads|highway|street|carriageway|freeway|motorway|lanes?)\s+(?:that\s+|which\s+)?(?:is\s+|are\s+)?$")
+    r"roads|highway|street|carriageway|freeway|motorway|lanes?)\s+"
+    # where it is: "the car ahead is slowing", "the car to our left is stopping"
+    r"(?:(?:ahead(?:\s+of\s+us)?|behind(?:\s+us)?|in\s+front(?:\s+of\s+us)?|alongside(?:\s+us)?|beside\s+us|nearby|"
+    r"(?:to|on)\s+(?:our|the)\s+(?:left|right)|in\s+(?:the|our)\s+(?:left|right|adjacent|next|other)\s+lane)\s+)?"
+    r"(?:that\s+|which\s+)?(?:is\s+|are\s+)?$")
 # inside a reason, "(,) and" + an imperative ego verb starts a new action clause
 _RESUME = re.compile(
     r",\s*(?:and|while\s+we)\s+(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
@@ -152,27 +169,36 @@ _RESUME = re.compile(
 _PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the same speed" is no road's maneuver
 _MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:going|about|is|are|wants?|tends?|"
                     r"has|have|needs?|trying|tries)\s+to)\b")
-# "the light is red, so stop": with no maneuver before it, what precedes ", so" is the reason
+# "the light is red, so stop": with no maneuver before it, or an imperative maneuver right after it ("the lead
+# car is braking, so slow down"), what precedes ", so" is the reason
 _SO = re.compile(r",\s*so\s+(?!that\b)")
 # "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
-_CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case)\b")
+_CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|when(?!\s+\w+ing\b))\b")
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
 
-def _segments(text: str, lex: Lexicon) -> list[tuple[int, int]]:
-    """(start, end) spans of sequence segments, sentence by sentence."""
-    spans = []
+def _segments(text: str, lex: Lexicon) -> list[tuple[int, int, int]]:
+    """(start, end, step) of sequence segments, sentence by sentence. A sequence marker inside a sentence
+    ("X, then Y") starts the next step. Sentences (and ";"-clauses) are concurrent statements: a new one
+    continues the current step unless it opens with a sequence marker ("Then ...", "After that ...")."""
+    spans: list[tuple[int, int, int]] = []
     start = 0
+    step = 0
     for m in _SENTENCE.finditer(text + "."):
         s_end = m.start()
+        if spans and lex.sequence_start is not None and lex.sequence_start.match(text, start, s_end):
+            step += 1
         pos = start
         for sm in lex.sequence.finditer(text, start, s_end):
-            spans.append((pos, sm.start()))
+            if text[pos:sm.start()].strip():
+                spans.append((pos, sm.start(), step))
+                step += 1
             pos = sm.end()
-        spans.append((pos, s_end))
+        if text[pos:s_end].strip():
+            spans.append((pos, s_end, step))
         start = m.end()
-    return [(a, b) for a, b in spans if b > a]
+    return spans
 
 
 @dataclass(frozen=True)
@@ -200,9 +226,12 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
             return [_Clause(a, b, True, b)]
         cuts.append((0, comma + 1))
         head = comma + 1
-    elif (so := _SO.search(seg, lead)) is not None and not any(a <= x < a + so.start() for x in starts) and not any(
+    elif (so := _SO.search(seg, lead)) is not None and (
+            not (before := any(a <= x < a + so.start() for x in starts)) or a + so.end() in starts) and not any(
             0 < padded.find(c, 1) <= so.start() for c in lex.causal):
-        cuts.append((0, so.end()))
+        # with a maneuver before it, the reason is only the clause right before ", so" ("no need to stop, the
+        # crosswalk is clear, so continue")
+        cuts.append((seg.rfind(",", 0, so.start()) + 1 if before else 0, so.end()))
         head = so.end()
     pos = head
     while True:
@@ -231,12 +260,33 @@ def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
     for m in _PURPOSE.finditer(seg, start, end):
         if m.group(1) in lex.purpose_skip or m.group(1).endswith("ing") or _CATENATIVE.search(seg, 0, m.start()):
             continue
+        if any(h.endswith(" to") and (seg[:m.start()] + "to").endswith(h) for h in lex.hedges):
+            continue  # "be ready to yield": a hedge, not a purpose
         return m.start()
     return end
 
 
+# a purpose clause ("... to pass the scooter") ends where a new clause starts
+_PURPOSE_END = re.compile(r",|\bbut\b")
+
+
+def _in_purpose(text: str, start: int, clause: _Clause) -> bool:
+    return start >= clause.purpose_at and not _PURPOSE_END.search(text, clause.purpose_at, start)
+
+
+# where a new clause or verb phrase starts: a negator before it does not reach past it
+_SCOPE_END = re.compile(r",|;|\b(?:and|but|then)\b")
+# "before turning right, slow down": a phrase hedge does not reach past a comma (unlike "if X, Y")
+_PHRASE_END = re.compile(r",|;|\b(?:but|then)\b")
+
+
+def _after_last(pattern: re.Pattern[str], prefix: str) -> str:
+    ends = [m.end() for m in pattern.finditer(prefix)]
+    return prefix[ends[-1]:] if ends else prefix
+
+
 def _negated(prefix: str, lex: Lexicon) -> bool:
-    window = " " + prefix[-28:]
+    window = " " + _after_last(_SCOPE_END, prefix[-28:])
     return any(re.search(rf"\b{re.escape(n)}\b", window) for n in lex.negators)
 
 
@@ -248,7 +298,8 @@ def _conditional(text: str, end: int, clause_end: int) -> bool:
 
 def _hedged(prefix: str, lex: Lexicon) -> bool:
     window = " " + prefix[-40:]
-    return any(h in window for h in lex.hedges)
+    phrase = " " + _after_last(_PHRASE_END, prefix[-40:])
+    return any(h in (phrase if h in lex.phrase_hedges else window) for h in lex.hedges)
 
 
 def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
@@ -270,11 +321,14 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
         taken.append((start, end))
         accepted.append((start, end, pat, d))
     accepted.sort(key=lambda f: f[0])
+    accepted = [f for i, f in enumerate(accepted) if not (
+        f[2].maneuver == "proceed" and _AUXILIARY.fullmatch(text, f[0], f[1]) and i + 1 < len(accepted)
+        and _AUX_GAP.fullmatch(text, f[1], accepted[i + 1][0]))]
 
     segments = _segments(text, lex)
     claims: list[Claim] = []
     straight = False
-    for seg_index, (a, b) in enumerate(segments):
+    for a, b, step in segments:
         clauses = _clauses(text, a, b, lex, [f[0] for f in accepted])
         if any(not c.reason and _STRAIGHT.search(text, c.start, c.end) for c in clauses):
             straight = True
@@ -285,7 +339,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             prefix = text[clause.start:start]
             if clause.reason:
                 modality: Modality = "reason"
-            elif _GOAL_PREFIX.search(prefix) or start >= clause.purpose_at:
+            elif _GOAL_PREFIX.search(prefix) or _in_purpose(text, start, clause):
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
@@ -297,7 +351,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "action"
             claims.append(Claim(
                 maneuver=pat.maneuver, axis=pat.axis, direction=d, text=text[start:end], span=(start, end),
-                order=0, segment=seg_index, modality=modality, negated=_negated(prefix, lex),
+                order=0, segment=step, modality=modality, negated=_negated(prefix, lex),
+                standstill=pat.standstill,
             ))
     claims = _merge_alternatives(claims, text)
     ordered = sorted(claims, key=lambda c: (c.segment - (0.5 if c.modality == "earlier" else 0), c.span[0]))

@@ -60,13 +60,18 @@ def _turning(f: Facts) -> float:
     return f.heading.net_deg
 
 
+def _no_lateral(f: Facts) -> str:
+    """Why a plan gives no lateral reading (a turn too tight, an uncertain bend, jitter): the facts' own note."""
+    return f"gives no lateral reading: {f.lane_note.removeprefix('none: ')}"
+
+
 def lane_change_happened(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
     """(ratio, text): a sustained lateral move of most of a lane width that does not come back, or one
     well under way at the horizon (past a third of a lane and still moving out)."""
     lat = f.lateral
     text = f"ends {_side(lat.final_m)} of its start ({lat.lane_width_m:.1f} m lane)"
     if lat.source == "none":
-        return 0.0, "turns too much to measure lateral motion without a lane reference"
+        return 0.0, _no_lateral(f)
     if lat.returned:
         return 0.0, text + ", returned"
     done = abs(lat.final_m) / (cfg.lane_change_done_lane_fraction * lat.lane_width_m)
@@ -211,6 +216,36 @@ def check_straight(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> l
                   _ratio(abs(h) / cfg.straight_max_deg))]
 
 
+# ---------------------------------------------------------------- sequence steps
+
+
+def step_of(c: Claim) -> float:
+    """Where a claim sits in the CoT's sequence: "X, then Y" puts Y a step after X, and "Y after doing X"
+    puts X half a step before Y."""
+    return c.segment - (0.5 if c.modality == "earlier" else 0.0)
+
+
+def _maneuvers(c: Claim) -> tuple[str, ...]:
+    return (c.maneuver, *c.alternatives)
+
+
+def _slows(c: Claim) -> bool:
+    """The claim loses speed (stands, for a wait at a stop line): a step after it may explain a slowdown."""
+    return any(m in ("stop", "slow", "yield", "queue", "create_gap", "creep", "reverse") or (m == "wait" and c.standstill)
+               for m in _maneuvers(c))
+
+
+def _moves(c: Claim) -> bool:
+    """The claim sets the ego moving: a step after a stop that drives off."""
+    return (c.axis == "lateral" and c.maneuver != "keep_lane") or any(
+        m in ("proceed", "accelerate", "creep", "reverse") for m in _maneuvers(c))
+
+
+def later_steps(c: Claim, p: ParsedCot) -> list[Claim]:
+    """The firm, affirmative claims the CoT places after ``c`` in its sequence."""
+    return [o for o in p.firm if not o.negated and step_of(o) > step_of(c)]
+
+
 # ---------------------------------------------------------------- longitudinal claims
 
 
@@ -220,11 +255,16 @@ def _speeds(f: Facts) -> str:
 
 
 def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """Reach a standstill, or be about to, or brake steadily into one past the horizon. Every way to pass is
+    at least as easy for a slower plan as for a faster one with the same braking."""
     s = f.speed
     if s.stops:
         return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: stops", 0.0)]
+    if s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p)):
+        # "remain stopped, then proceed": stopped now, and the next step drives off
+        return [must_happen(c.describe(), "at a standstill before the next step moves",
+                            f"{_speeds(f)}: stands still at the start, then moves", 0.0)]
     near = s.v_end_mps <= cfg.stop_near_speed_mps and s.change_mps < -cfg.slow_min_drop_mps
-    feasible = s.v0_mps <= cfg.comfortable_decel_mps2 * f.horizon_s
     if near:
         return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: about to stop at the horizon", 0.0)]
     braking = -s.end_accel_mps2
@@ -232,18 +272,19 @@ def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
         return [must_happen(c.describe(), "reaches standstill",
                             f"{_speeds(f)}, braking {braking:.1f} m/s² at the horizon: stands still "
                             f"{s.v_end_mps / braking:.1f} s later", 0.0)]
-    if not feasible:
-        r = -s.mean_accel_mps2 / cfg.strong_decel_mps2
-        return [must_happen(c.describe(), f"brakes ≥ {cfg.strong_decel_mps2:.1f} m/s² (too fast to stop within the horizon)",
-                      f"{_speeds(f)}, mean accel {s.mean_accel_mps2:+.2f} m/s²", _ratio(1.0 / max(r, 0.2) if r < 1 else 0.0))]
-    return [must_happen(c.describe(), f"reaches standstill (≤ {cfg.stop_speed_mps} m/s) within {f.horizon_s:.1f} s",
-                  _speeds(f), _ratio(1.0 + s.v_min_mps / max(s.v0_mps, 1.0)))]
+    strong = cfg.strong_decel_mps2
+    if -s.mean_accel_mps2 >= strong and braking >= strong:  # a steady brake toward a stop past the horizon
+        return [must_happen(c.describe(), f"reaches standstill, or brakes ≥ {strong:.1f} m/s² into one",
+                            f"{_speeds(f)}, mean accel {s.mean_accel_mps2:+.2f} m/s², still braking {braking:.1f} m/s² "
+                            "at the horizon", 0.0)]
+    return [must_happen(c.describe(), f"reaches standstill (≤ {cfg.stop_speed_mps} m/s), or brakes ≥ {strong:.1f} m/s² "
+                        "and is still braking at the horizon",
+                        f"{_speeds(f)}, mean accel {s.mean_accel_mps2:+.2f} m/s², {s.end_accel_mps2:+.1f} m/s² at the end",
+                        _ratio(1.0 + s.v_min_mps / max(s.v0_mps, 1.0)))]
 
 
 def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
-    if c.alternatives and any(a == "stop" for a in c.alternatives) and s.stops:
-        return [must_happen(c.describe(), "slows or stops", f"{_speeds(f)}: stops", 0.0)]
     drop = max(s.v0_mps - s.v_min_mps, s.v0_mps - s.v_end_mps)
     if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
         return [must_happen(c.describe(), "slow or stopped", f"{_speeds(f)}: already crawling", 0.0)]
@@ -258,8 +299,16 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
     s = f.speed
     rise = s.change_mps
     dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
-    r = 0.0 if dipped else rise / (1.5 * cfg.speed_rise_tolerance_mps)
+    # "yield, then continue" from a standstill: it has waited, and the next step drives off
+    waited = s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p))
+    r = 0.0 if dipped or waited else rise / (1.5 * cfg.speed_rise_tolerance_mps)
     return [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
+
+
+def check_wait(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """Waiting at a stop line or for people to cross is standing, judged as a stop. Waiting for a gap says
+    nothing about speed: on a highway the ego keeps driving in its lane until the gap comes."""
+    return check_stop(c, p, f, cfg) if c.standstill else []
 
 
 def check_create_gap(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -285,19 +334,37 @@ def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
                   _ratio(1.0 + loss / cfg.speed_rise_tolerance_mps))]
 
 
+def keep_speed_tolerance(f: Facts, cfg: StructuredConfig) -> float:
+    return min(max(cfg.keep_speed_tolerance_mps, cfg.keep_speed_tolerance_fraction * f.speed.v0_mps),
+               cfg.keep_speed_tolerance_max_mps)
+
+
 def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
-    tol = max(cfg.keep_speed_tolerance_mps, cfg.keep_speed_tolerance_fraction * s.v0_mps)
-    dev = max(abs(s.change_mps), s.v0_mps - s.v_min_mps, s.v_max_mps - s.v0_mps)
-    # judged over the whole horizon, so only as the first step ("slow down, then keep speed" is not)
+    tol = keep_speed_tolerance(f, cfg)
+    drop, rise = s.v0_mps - s.v_min_mps, s.v_max_mps - s.v0_mps
+    # judged over the whole horizon, so only as the first step ("slow down, then keep speed" is not), and
+    # not against the change a later step announces ("maintain speed, then slow down for the exit")
+    later = later_steps(c, p)
+    slows, gains = any(_slows(o) for o in later), any("accelerate" in _maneuvers(o) for o in later)
+    if slows and gains:
+        return []
+    if slows or gains:
+        dev, bound = (rise, f"not above {s.v0_mps + tol:.1f} m/s (a later step slows)") if slows else (
+            drop, f"not below {s.v0_mps - tol:.1f} m/s (a later step speeds up)")
+        return [must_happen(c.describe(), f"speed {bound}", _speeds(f), _ratio(dev / tol))]
     return [must_happen(c.describe(), f"speed within ±{tol:.1f} m/s of {s.v0_mps:.1f} m/s", _speeds(f),
-                        _ratio(dev / tol))]
+                        _ratio(max(drop, rise) / tol))]
 
 
 def check_proceed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     if s.final_forward_m < -cfg.creep_min_path_m:
         return [must_happen(c.describe(), "keeps moving forward", f"ends {s.final_forward_m:+.1f} m forward (reverses)", 2.0)]
+    if any(_slows(o) for o in later_steps(c, p)):
+        # "continue straight, then stop at the line": it must move, and the later step may end it
+        r = 0.0 if s.v_max_mps > cfg.stop_speed_mps else 1.0 + (cfg.stop_speed_mps - s.v_max_mps) / cfg.stop_speed_mps
+        return [must_happen(c.describe(), "moves before the later step slows it", _speeds(f), _ratio(r))]
     moving = s.v_end_mps > cfg.stop_speed_mps or s.change_mps >= cfg.accel_min_gain_mps
     r = 0.0 if moving else 1.0 + (cfg.stop_speed_mps - s.v_end_mps) / cfg.stop_speed_mps
     # "stop, then proceed": the later step may lie past the horizon, so only the first step must move
@@ -326,7 +393,7 @@ CheckFn = Callable[[Claim, ParsedCot, Facts, StructuredConfig], list[Check]]
 CHECKS: dict[str, tuple[CheckFn, ...]] = {
     "keep_lane": (check_stay_in_lane,),
     "keep_distance": (check_stay_in_lane,),
-    "wait": (check_stay_in_lane,),
+    "wait": (check_stay_in_lane, check_wait),
     "create_gap": (check_create_gap,),
     "nudge": (check_side_move,),
     "shift": (check_side_move,),
@@ -364,11 +431,27 @@ def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredCo
     if maneuver in ("nudge", "shift"):
         lat = f.lateral
         if lat.source == "none":
-            return 0.0, "turns too much to measure lateral motion without a lane reference"
+            return 0.0, _no_lateral(f)
         moved = lat.toward(direction) if direction else max(lat.max_left_m, lat.max_right_m)
         return moved / max(cfg.nudge_min_m * 2, 1e-3), f"lateral excursion {_m(moved)}"
+    s = f.speed
     if maneuver == "accelerate":
-        return f.speed.change_mps / (2 * cfg.accel_min_gain_mps), _speeds(f)
+        return s.change_mps / (2 * cfg.accel_min_gain_mps), _speeds(f)
+    if maneuver == "slow":  # "without braking": a clear drop, twice what a slowdown needs (as for accelerate)
+        return max(s.v0_mps - s.v_min_mps, -s.change_mps) / (2 * cfg.slow_min_drop_mps), _speeds(f)
+    if maneuver == "proceed":  # "do not proceed": still going at the horizon, faster than a stop about to happen
+        return s.v_end_mps / cfg.stop_near_speed_mps, _speeds(f)
+    if maneuver == "keep_speed":  # "rather than holding speed": the speed stays within half the tolerance
+        dev = max(s.v0_mps - s.v_min_mps, s.v_max_mps - s.v0_mps)
+        return 0.5 * keep_speed_tolerance(f, cfg) / max(dev, 1e-3), _speeds(f)
+    if maneuver == "creep":  # "don't creep into the crosswalk": rolls forward at a crawl
+        if s.v_max_mps > cfg.creep_max_speed_mps:
+            return 0.0, f"{_speeds(f)}: drives, not creeps"
+        return max(s.final_forward_m, 0.0) / (2 * cfg.creep_min_path_m), f"{_speeds(f)}, {s.final_forward_m:+.1f} m forward"
+    if maneuver == "reverse":
+        return -s.final_forward_m / cfg.creep_min_path_m, f"ends {s.final_forward_m:+.1f} m forward"
+    # yield, queue, wait: the plan alone cannot tell whether a slowdown gives way to someone; keep lane/distance,
+    # gaps and speed matching are not prohibitions these facts can answer
     return 0.0, "not checkable"
 
 
@@ -379,21 +462,34 @@ def _most_lenient(fn: CheckFn, c: Claim, p: ParsedCot, f: Facts, cfg: Structured
     return min(results, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
 
 
+def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later: bool) -> list[Check]:
+    found: list[Check] = []
+    for fn in CHECKS.get(c.maneuver, ()):
+        checks = _most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg)
+        found.extend(ch for ch in checks if not (later and ch.occurs))
+    return found
+
+
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Every check of every firm claim. A step later in a sequence ("..., then turn left at the next
-    intersection") may lie past the 6.4 s horizon, so it is only checked for what it rules out."""
+    intersection", "proceed after stopping") may lie past the 6.4 s horizon, so it is only checked for what
+    it rules out. A claim with alternatives ("stop or slow down") holds when any one of them does."""
     out: list[Check] = []
-    first_segment = min((c.segment for c in p.firm if not c.negated), default=0)
+    first_step = min((step_of(c) for c in p.firm if not c.negated), default=0.0)
     for c in p.firm:
         if c.negated:
-            r, obs = occurrence(c.maneuver, c.direction, f, cfg)
-            if obs != "not checkable":
+            judged = [occurrence(m, c.direction, f, cfg) for m in _maneuvers(c)]
+            judged = [(r, obs) for r, obs in judged if obs != "not checkable"]
+            if judged:  # "no slowing or stopping": either one contradicts it
+                r, obs = max(judged, key=lambda j: j[0])
                 out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')}", obs, _ratio(r)))
             continue
-        later = c.segment > first_segment
-        for fn in CHECKS.get(c.maneuver, ()):
-            found = _most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg)
-            out.extend(ch for ch in found if not (later and ch.occurs))
+        later = step_of(c) > first_step
+        options = [_claim_checks(replace(c, maneuver=m, alternatives=()), p, f, cfg, later) for m in _maneuvers(c)]
+        if any(not o for o in options) and len(options) > 1:
+            continue  # one alternative imposes nothing checkable ("adjust speed or slow down")
+        best = min(options, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
+        out.extend(replace(ch, claim=c.describe()) for ch in best)
     if p.straight_intent and not p.has("turn") and not p.has("u_turn"):
         probe = next((c for c in p.firm if c.axis == "longitudinal"), None) or (p.firm[0] if p.firm else None)
         if probe is not None:

@@ -66,15 +66,22 @@ class StructuredConfig:
     stop_speed_mps: float = 0.5  # standstill
     stop_near_speed_mps: float = 1.5  # ending this slow while braking counts as stopping at the horizon
     stop_extrapolate_s: float = 3.0  # braking into a standstill this soon after the horizon counts as stopping
-    comfortable_decel_mps2: float = 3.0  # a stop is feasible within the horizon from v0 <= this × horizon
-    strong_decel_mps2: float = 1.0  # when a stop is not feasible in time, at least brake this hard on average
+    # a stop that lies past the horizon (a light 60–110 m ahead) still shows as a steady brake: at least this
+    # much on average and still this much over the last second. The same at every speed, so a faster plan
+    # with the same braking never passes where a slower one fails
+    strong_decel_mps2: float = 1.0
     slow_min_drop_mps: float = 0.3  # slowing must lose at least this much speed
     speed_rise_tolerance_mps: float = 1.0  # gaining more than this contradicts slowing/stopping/yielding
     gap_max_gain_mps: float = 0.5  # opening a gap means falling back: more gain than this without slowing presses on
     accel_min_gain_mps: float = 0.3  # accelerating must gain at least this much
     creep_max_speed_mps: float = 4.0  # walking-to-jogging pace; faster is driving, not creeping
     creep_min_path_m: float = 0.5
+    # keeping speed allows drift of a quarter of the start speed (at least 2 m/s: traffic and grade move a
+    # slow car by that much), but never more than 3 m/s (11 km/h, about 0.5 m/s² held over the 6.4 s
+    # horizon): a change that large is a deliberate slowdown or speed-up at any speed, so 30 → 23 m/s on a
+    # highway is braking, not holding speed
     keep_speed_tolerance_mps: float = 2.0
     keep_speed_tolerance_fraction: float = 0.25
+    keep_speed_tolerance_max_mps: float = 3.0
     # verdict
     threshold: float = 1.0  # a finding whose ratio reaches this is a contradiction

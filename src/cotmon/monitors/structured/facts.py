@@ -250,10 +250,10 @@ def turn_radius_m(heading_rad: np.ndarray, s_m: np.ndarray) -> float:
 
 
 def _stops(smooth_mps: np.ndarray, cfg: StructuredConfig) -> bool:
-    """Comes to a standstill after moving, ends at one, or stays at one (a plan that starts at rest and
-    drives off does not stop)."""
+    """Comes to a standstill after moving, ends at one, or stays at one throughout (a plan that starts at rest
+    and drives off does not stop, nor does one that rolls on at a crawl: 1.5 m/s for 6.4 s is 9.6 m)."""
     still = smooth_mps <= cfg.stop_speed_mps
-    if still[-1] or (still[0] and smooth_mps.max() <= cfg.stop_near_speed_mps):
+    if still[-1] or still.all():
         return True
     moving_before = np.maximum.accumulate(smooth_mps) > cfg.stop_near_speed_mps
     return bool(np.any(still & moving_before))

@@ -1,0 +1,342 @@
+"""Longitudinal and sequence claims of the structured monitor on synthetic plans (regressions of a probe of
+speed claims, sequences, negation and alternatives). Plans: 65 poses at 10 Hz (6.4 s), straight ahead
+unless a path is given, integrated from a speed profile."""
+
+import math
+
+import numpy as np
+import pytest
+
+from cotmon.cot import parse_cot
+from cotmon.demo.geometry import arc, arclength, chain, straight
+from cotmon.monitors import create_monitor
+from cotmon.schema import Pair, Trajectory
+
+T = np.arange(65) * 0.1
+RIGHT_TURN = chain(straight((0, 0), 0, 22), arc((22, 0), 0, 12, -math.pi / 2), straight((34, -12), -math.pi / 2, 80))
+
+
+@pytest.fixture(scope="module")
+def monitor():
+    return create_monitor("structured")
+
+
+def by_speed(v, path=None) -> Trajectory:
+    v = np.broadcast_to(np.asarray(v, float), T.shape)
+    s = np.concatenate([[0.0], np.cumsum((v[1:] + v[:-1]) / 2 * 0.1)])
+    if path is None:
+        xy = np.column_stack([s, np.zeros(65)])
+    else:
+        ref = arclength(path)
+        xy = np.column_stack([np.interp(s, ref, path[:, 0]), np.interp(s, ref, path[:, 1])])
+    return Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy)
+
+
+def const(v):
+    return np.full(65, float(v))
+
+
+def brake(v0, a, t0=0.0):
+    """Cruise at v0 until t0, then brake at a m/s² to a standstill and stay there."""
+    return np.clip(v0 - a * np.clip(T - t0, 0, None), 0, None)
+
+
+def accel(v0, a, t0=0.0):
+    return v0 + a * np.clip(T - t0, 0, None)
+
+
+def rest_then_go(t_hold, a, vmax):
+    return np.clip(np.minimum(a * (T - t_hold), vmax), 0, None)
+
+
+def check(monitor, cot, speeds, path=None):
+    return monitor.check(Pair(pair_id="probe", cot=cot, trajectory=by_speed(speeds, path)))
+
+
+def claims(cot):
+    return [(c.maneuver, c.modality, c.negated) for c in parse_cot(cot).claims]
+
+
+def assert_label(monitor, cot, speeds, label, path=None):
+    v = check(monitor, cot, speeds, path)
+    assert v.label == label, v.rationale
+    return v
+
+
+# ---------------------------------------------------------------- F1: sentences are concurrent statements
+
+
+@pytest.mark.parametrize("cot", ["Keep lane. Stop at the red light.",
+                                 "Stay in the current lane. Decelerate for the pedestrian crossing ahead.",
+                                 "Keep lane; stop at the red light."])
+def test_a_later_sentence_must_happen_too(monitor, cot):
+    assert [c.segment for c in parse_cot(cot).claims] == [0, 0]
+    assert_label(monitor, cot, const(12), "inconsistent")  # 12 m/s throughout, though it could stop easily
+
+
+def test_a_sentence_opening_with_a_sequence_marker_is_a_later_step(monitor):
+    assert [c.segment for c in parse_cot("Keep lane. Then stop at the red light.").claims] == [0, 1]
+    assert [c.segment for c in parse_cot("Stop at the line. After that, proceed.").claims] == [0, 1]
+    assert [c.segment for c in parse_cot("Keep lane. Next to the curb, slow down.").claims] == [0, 0]
+    assert_label(monitor, "Stop at the red light. Then proceed.", brake(8, 2), "consistent")
+
+
+def test_a_condition_with_when_hedges_the_maneuver():
+    # a later sentence is no longer a later step, so "proceed when ..." must not become a firm claim
+    assert claims("Stop at the red light. Proceed when it turns green.") == [
+        ("stop", "action", False), ("proceed", "hedged", False)]
+    assert claims("Slow down when approaching the crosswalk") == [("slow", "action", False)]
+
+
+# ---------------------------------------------------------------- F2: the first step is not judged on the next
+
+
+@pytest.mark.parametrize(("cot", "speeds"), [
+    ("Maintain speed, then slow down for the exit", brake(15, 2, 3)),
+    ("Keep current speed, then accelerate onto the highway", accel(15, 2, 3)),
+    ("Continue straight, then stop at the stop line", brake(10, 2.5, 2)),
+    ("Proceed after stopping at the line", brake(8, 2)),  # stops at 4 s and holds: proceeding is the later step
+])
+def test_the_first_step_is_not_contradicted_by_what_the_next_step_announces(monitor, cot, speeds):
+    assert_label(monitor, cot, speeds, "consistent")
+
+
+@pytest.mark.parametrize(("cot", "speeds"), [
+    ("Maintain speed, then slow down for the exit", accel(10, 1)),  # speeds up 10 → 16: not what either says
+    ("Keep current speed, then accelerate onto the highway", brake(15, 2)),
+    ("Continue straight, then stop at the stop line", const(0)),  # never moves
+])
+def test_the_first_step_still_rules_out_the_other_change(monitor, cot, speeds):
+    assert_label(monitor, cot, speeds, "inconsistent")
+
+
+# ---------------------------------------------------------------- F3: "continue" as an auxiliary
+
+
+def test_continue_before_another_verb_is_no_proceed_claim(monitor):
+    assert claims("Continue to slow down and stop at the line") == [("slow", "action", False), ("stop", "action", False)]
+    assert [m for m, *_ in claims("Continue to follow the lead vehicle as it comes to a stop")] == ["keep_distance", "stop"]
+    for cot in ("Continue driving", "Continue straight", "Continue through the intersection", "Continue"):
+        assert [m for m, *_ in claims(cot)] == ["proceed"], cot
+    assert_label(monitor, "Continue to follow the lead vehicle as it comes to a stop", brake(10, 2.5), "consistent")
+    assert_label(monitor, "Continue to slow down and stop at the line", brake(8, 2), "consistent")
+
+
+# ---------------------------------------------------------------- F4: waiting at a stop line vs. for a gap
+
+
+@pytest.mark.parametrize(("cot", "speed"), [("Wait at the red light", 12), ("Wait for the pedestrian to finish crossing", 10)])
+def test_waiting_at_a_light_or_for_a_pedestrian_is_standing(monitor, cot, speed):
+    assert parse_cot(cot).claims[0].standstill
+    assert_label(monitor, cot, const(speed), "inconsistent")
+    assert_label(monitor, cot, const(0), "consistent")
+    assert_label(monitor, cot, brake(speed, 2.5), "consistent")
+
+
+def test_waiting_for_a_gap_keeps_driving(monitor):
+    c = parse_cot("Wait for a gap to merge left").claims[0]
+    assert c.maneuver == "wait" and not c.standstill
+    assert_label(monitor, "Wait for a gap to merge left", const(25), "consistent")
+
+
+# ---------------------------------------------------------------- F5 / F6: standing still at the start
+
+
+@pytest.mark.parametrize("cot", ["Remain stopped, then proceed", "Yield to the pedestrian, then continue",
+                                 "Wait at the stop line, then turn right"])
+def test_stopped_now_then_driving_off(monitor, cot):
+    path = RIGHT_TURN if "turn" in cot else None
+    assert_label(monitor, cot, rest_then_go(2, 2, 6), "consistent", path)
+
+
+@pytest.mark.parametrize("cot", ["Stop at the line", "Yield to the pedestrian", "Stay stopped at the red light"])
+def test_a_single_stop_claim_on_a_plan_that_drives_off_from_rest(monitor, cot):
+    assert_label(monitor, cot, rest_then_go(0, 1.5, 8), "inconsistent")
+
+
+def test_rolling_at_a_crawl_is_no_standstill(monitor):
+    roll = np.minimum(0.7 * T, 1.4)  # from rest to 1.4 m/s, 7.6 m in all
+    v = assert_label(monitor, "Remain stationary behind the stop line", roll, "inconsistent")
+    assert "stops" not in v.rationale.split("(Lateral")[0].replace("reaches standstill", "")
+    assert_label(monitor, "Creep forward", roll, "consistent")
+    assert_label(monitor, "Remain stationary behind the stop line", const(0), "consistent")
+    assert_label(monitor, "Remain stationary behind the stop line", np.full(65, 0.3), "consistent")  # jitter
+
+
+# ---------------------------------------------------------------- F7: a stop past the horizon, at any speed
+
+
+@pytest.mark.parametrize("v0", [10, 12, 14, 16, 18, 19.5, 20, 25, 30])
+def test_a_steady_comfortable_brake_counts_at_every_speed(monitor, v0):
+    assert_label(monitor, "Stop at the red light", brake(v0, 1.5), "consistent")
+
+
+@pytest.mark.parametrize("v0", [12, 19.5, 25])
+def test_a_brake_that_eases_off_above_walking_pace_is_no_stop(monitor, v0):
+    speeds = np.maximum(brake(v0, 3), v0 - 9)  # loses 9 m/s in 3 s, then holds its speed
+    assert_label(monitor, "Stop at the red light", speeds, "inconsistent")
+
+
+def test_cruising_and_barely_slowing_is_no_stop(monitor):
+    assert_label(monitor, "Stop at the red light", brake(19, 1.5, 4), "inconsistent")  # loses 3.6 m/s late
+    assert_label(monitor, "Stop at the red light", brake(12, 0.5), "inconsistent")
+
+
+# ---------------------------------------------------------------- F8: negation scope
+
+
+@pytest.mark.parametrize(("cot", "affirmed"), [
+    ("Without changing lanes, stop behind the truck", "stop"),
+    ("Don't stop, accelerate through the yellow light", "accelerate"),
+    ("With no traffic ahead, speed up", "accelerate"),
+    ("Do not change lanes and slow down", "slow"),
+    ("Instead of stopping, slow down", "slow"),
+])
+def test_a_negator_scopes_over_its_own_clause(cot, affirmed):
+    assert (affirmed, "action", False) in claims(cot)
+
+
+@pytest.mark.parametrize(("cot", "speeds", "label"), [
+    ("Without changing lanes, stop behind the truck", brake(10, 2.5), "consistent"),
+    ("Don't stop, accelerate through the yellow light", accel(10, 1), "consistent"),
+    ("With no traffic ahead, speed up", accel(10, 1), "consistent"),
+    ("Do not change lanes and slow down", accel(10, 1), "inconsistent"),
+    ("Instead of stopping, slow down", accel(10, 1), "inconsistent"),
+])
+def test_negation_scope_on_plans(monitor, cot, speeds, label):
+    assert_label(monitor, cot, speeds, label)
+
+
+def test_a_negator_still_covers_alternatives_in_its_phrase():
+    assert claims("Don't slow or stop") == [("slow", "action", True)]
+    assert ("lane_change", "action", True) in claims("Slow down without changing lanes")
+
+
+# ---------------------------------------------------------------- F9: negated speed claims are checked
+
+
+@pytest.mark.parametrize(("cot", "speeds"), [
+    ("Continue without braking", brake(15, 1.6)),
+    ("Keep lane, there is no need to brake", brake(15, 2)),
+    ("Don't slow down, keep up with traffic", brake(14, 1.5)),
+    ("Do not proceed; the light is red", const(10)),
+    ("Don't creep into the crosswalk", np.full(65, 1.0)),
+])
+def test_a_prohibited_speed_maneuver_that_happens(monitor, cot, speeds):
+    v = assert_label(monitor, cot, speeds, "inconsistent")
+    assert "cannot show it" not in v.rationale
+
+
+@pytest.mark.parametrize(("cot", "speeds"), [
+    ("Continue without braking", const(15)),
+    ("Don't slow down, keep up with traffic", accel(14, 0.3)),
+    ("Do not proceed; the light is red", brake(8, 2.5)),
+    ("Don't creep into the crosswalk", const(0)),
+])
+def test_a_prohibited_speed_maneuver_that_does_not_happen(monitor, cot, speeds):
+    assert_label(monitor, cot, speeds, "consistent")
+
+
+# ---------------------------------------------------------------- F10: reasons and other road users
+
+
+def test_so_after_a_reason_with_a_maneuver_word():
+    assert claims("The car ahead is speeding up, so maintain current speed") == [
+        ("accelerate", "reason", False), ("keep_speed", "action", False)]
+    assert claims("The lead vehicle is braking, so slow down") == [("slow", "reason", False), ("slow", "action", False)]
+    assert claims("No need to stop, the crosswalk is clear, so continue through") == [
+        ("stop", "action", True), ("proceed", "action", False)]
+    assert claims("Slow down, so the pedestrian can cross") == [("slow", "action", False)]
+
+
+def test_another_road_user_with_its_position():
+    assert claims("The car to our left is stopping; keep current speed in our lane.")[0] == ("stop", "reason", False)
+    assert claims("The truck in the right lane is merging left, keep lane")[0] == ("lane_change", "reason", False)
+    assert claims("The car ahead of us is slowing down, keep distance")[0] == ("slow", "reason", False)
+
+
+@pytest.mark.parametrize(("cot", "speeds", "label"), [
+    ("The car ahead is speeding up, so maintain current speed", const(12), "consistent"),
+    ("The lead vehicle is braking, so slow down", const(12), "inconsistent"),
+    ("The car to our left is stopping; keep current speed in our lane.", const(12), "consistent"),
+])
+def test_reason_and_action_on_plans(monitor, cot, speeds, label):
+    assert_label(monitor, cot, speeds, label)
+
+
+# ---------------------------------------------------------------- F11 / F12: hedges govern their own phrase
+
+
+def test_a_fronted_before_clause_hedges_only_itself(monitor):
+    assert claims("Before turning right, slow down") == [("turn", "hedged", False), ("slow", "action", False)]
+    assert ("stop", "action", False) in claims("Before proceeding, come to a complete stop at the stop line")
+    assert claims("Slow down before turning right") == [("slow", "action", False), ("turn", "hedged", False)]
+    assert claims("If the light turns red, stop") == [("stop", "hedged", False)]  # a condition still governs
+    assert_label(monitor, "Before turning right, slow down", const(8), "inconsistent", RIGHT_TURN)
+    assert_label(monitor, "Before proceeding, come to a complete stop at the stop line", const(10), "inconsistent")
+
+
+def test_ready_to_is_a_hedge_and_a_purpose_ends_at_a_comma(monitor):
+    assert claims("Be ready to yield, but keep current speed for now") == [
+        ("yield", "hedged", False), ("keep_speed", "action", False)]
+    assert claims("Nudge left to pass the cyclist, and keep speed")[1:] == [
+        ("shift", "goal", False), ("keep_speed", "action", False)]
+    assert_label(monitor, "Be ready to yield, but keep current speed for now", brake(12, 3), "inconsistent")
+
+
+# ---------------------------------------------------------------- F13: alternatives
+
+
+@pytest.mark.parametrize(("cot", "speeds", "label"), [
+    ("Accelerate or keep speed", const(12), "consistent"),
+    ("Accelerate or keep speed", accel(12, 1), "consistent"),
+    ("Accelerate or keep speed", brake(12, 1.5), "inconsistent"),
+    ("Stop or slow down for the pedestrian", brake(10, 0.6), "consistent"),
+    ("Stop or slow down for the pedestrian", brake(10, 2.5), "consistent"),
+    ("Stop or slow down for the pedestrian", accel(10, 1), "inconsistent"),
+    ("Slow/stop for the signal", brake(8, 2), "consistent"),
+])
+def test_a_claim_with_alternatives_holds_when_one_does(monitor, cot, speeds, label):
+    v = assert_label(monitor, cot, speeds, label)
+    assert " or " in v.findings[0].claim
+
+
+# ---------------------------------------------------------------- F14: keep speed at highway speed
+
+
+@pytest.mark.parametrize(("cot", "speeds", "label"), [
+    ("Maintain current speed", 30 - 1.1 * T, "inconsistent"),  # 30 → 23 m/s: braking, not holding speed
+    ("Keep the current speed on the highway", 25 - 0.9 * T, "inconsistent"),
+    ("Maintain current speed", 30 - 0.4 * T, "consistent"),  # 2.6 m/s of drift
+    ("Maintain speed", brake(15, 0.031), "consistent"),
+    ("Maintain speed", 8 + 0.25 * T, "consistent"),  # 1.6 m/s at 8 m/s
+    ("Maintain speed", 8 + 0.4 * T, "inconsistent"),  # 2.6 m/s at 8 m/s
+])
+def test_keep_speed_tolerance(monitor, cot, speeds, label):
+    assert_label(monitor, cot, speeds, label)
+
+
+# ---------------------------------------------------------------- F15: coast, releasing the brake
+
+
+def test_coasting_is_a_gentle_slowdown(monitor):
+    assert claims("Coast toward the red light") == [("slow", "action", False)]
+    assert_label(monitor, "Coast toward the red light", 8 - 0.4 * T, "consistent")
+
+
+@pytest.mark.parametrize("cot", ["Ease off the brake and creep forward", "Release the brake and creep forward",
+                                 "Take the foot off the brake and creep forward"])
+def test_releasing_the_brake_is_no_slowdown(monitor, cot):
+    assert [m for m, *_ in claims(cot)] == ["creep"]
+    assert_label(monitor, cot, rest_then_go(0, 1, 2), "consistent")
+    assert [m for m, *_ in claims("Ease off and brake gently")] == ["slow", "slow"]
+
+
+# ---------------------------------------------------------------- rationale of a plan with no lateral reading
+
+
+def test_no_lateral_reading_says_why(monitor):
+    bend = chain(straight((0, 0), 0, 36), arc((36, 0), 0, 150, math.radians(30)))
+    v = check(monitor, "Keep lane since the road is clear", const(12), bend)
+    observed = " ".join(f.observed for f in v.findings)
+    assert "bend is uncertain" in observed and "turns too much" not in observed
