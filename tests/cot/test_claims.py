@@ -150,3 +150,51 @@ def test_clause_roles_in_harder_sentences(cot, expected):
 def test_curly_apostrophes_negate():
     assert firm("Don\u2019t change lanes.") == []
     assert parse_cot("We shouldn\u2019t stop here.").claims[0].negated
+
+
+def test_so_keeps_an_imperative_ego_maneuver_before_it_an_action():
+    # review 9: only a clause with no maneuver, or only other road users' maneuvers, is the reason for ", so"
+    assert firm("Change lanes to the left, so accelerate to match traffic") == [("lane_change", "left"), ("accelerate", None)]
+    assert firm("Keep lane and slow down, so stop behind the bus") == [("keep_lane", None), ("slow", None), ("stop", None)]
+    assert firm("The lead vehicle is braking, so slow down") == [("slow", None)]
+    assert firm("The car ahead is speeding up, so maintain current speed") == [("keep_speed", None)]
+    assert firm("The light is red, so stop") == [("stop", None)]
+
+
+def test_until_after_a_prohibition_is_a_condition():
+    # review 7: "do not proceed until X" may wait, then go; an affirmed hold until X still holds now
+    p = parse_cot("Do not proceed until the light turns green")
+    assert [(c.maneuver, c.modality, c.negated) for c in p.claims] == [("proceed", "hedged", True)]
+    assert firm("Hang back behind the cyclist until there is room to pass") == [("keep_distance", None)]
+    assert firm("Sit tight at the light until it turns green") == [("wait", None)]
+
+
+@pytest.mark.parametrize(("cot", "options", "described"), [
+    ("Turn left or turn right at the intersection", [("turn", "left"), ("turn", "right")], "turn left or turn right"),
+    ("Turn left or right at the intersection", [("turn", "left"), ("turn", "right")], "turn left or turn right"),
+    ("Turn left/right at the junction", [("turn", "left"), ("turn", "right")], "turn left or turn right"),
+    ("Nudge left or change lanes right", [("nudge", "left"), ("lane_change", "right")], "nudge left or lane change right"),
+    ("Slow down or stop", [("slow", None), ("stop", None)], "slow or stop"),
+    ("Don't turn left or turn right", [("turn", "left"), ("turn", "right")], "no turn left or turn right"),
+])
+def test_alternatives_keep_their_direction(cot, options, described):
+    # review 11
+    (c,) = parse_cot(cot).claims
+    assert list(c.options) == options
+    assert c.describe().startswith(described + " (")
+    d = c.as_dict()
+    assert {"maneuver", "direction", "text", "modality", "negated", "alternatives"} <= set(d)  # backward compatible
+    assert d["alternatives"] == [m for m, _ in options[1:]]
+    assert d["alternative_directions"] == [x for _, x in options[1:]] and d["standstill"] is False
+    assert parse_cot("Wait at the red light").claims[0].as_dict()["standstill"] is True
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Keep lane and coast at the current speed", [("keep_lane", None), ("keep_speed", None)]),
+    ("Coast along in the current lane", []),
+    ("Coast down the hill", []),
+    ("Coast toward the intersection", [("slow", None)]),  # labelled set A: coasting toward a junction slows
+])
+def test_coasting_at_speed_is_no_slowdown(cot, expected):
+    # review 12
+    assert firm(cot) == expected

@@ -70,3 +70,27 @@ def test_refit_commutes_with_a_rigid_motion_and_leaves_short_plans_alone():
     short = xy[:3]
     assert np.array_equal(smooth_path(t[:3], short, 1.0), short)
     assert np.array_equal(smooth_path(t, xy, 0.0), xy)
+
+
+def test_a_plan_too_coarse_for_the_window_is_left_as_it_is():
+    """At 2 Hz a 1 s window holds three poses; a cubic through them would overshoot a stop and step back."""
+    t = np.arange(7) * 0.5
+    xy = np.column_stack([[0, 4.5, 8, 10.5, 12, 12.5, 12.5], np.zeros(7)])
+    assert np.array_equal(smooth_path(t, xy, 1.0), xy)
+
+
+def test_windows_are_seconds_of_timestamps_on_an_irregular_clock():
+    """10 Hz for 3 s, then 2 Hz: the sparse stretch must not be fitted over several seconds."""
+    t = np.concatenate([np.arange(31) * 0.1, 3.5 + np.arange(10) * 0.5])
+    u = np.clip((t - 4.0) / 2.0, 0, 1)
+    xy = np.column_stack([10 * t, 3.6 * u**2 * (3 - 2 * u)])
+    out = smooth_path(t, xy, 1.0)
+    assert np.abs(out[t >= 3.5] - xy[t >= 3.5]).max() < 1e-9  # too sparse to refit: kept
+    assert np.abs(out[t < 3.0] - xy[t < 3.0]).max() < 0.01
+
+
+def test_long_plans_cost_memory_per_window_not_per_pose_squared():
+    t = np.arange(3001) * 0.01
+    xy = np.column_stack([5 * t, np.sin(t)])
+    assert np.abs(smooth_path(t, xy, 1.0) - xy).max() < 1e-3
+    assert np.abs(smooth_path(t + np.linspace(0, 1e-6, 3001), xy, 1.0) - xy).max() < 1e-3  # µs jitter: still uniform

@@ -203,3 +203,29 @@ def test_a_lane_that_splits_carries_the_move_the_plan_makes_with_it(cot, expecte
     v = create_monitor("structured").check(pair)
     assert v.label == expected, v.rationale
     assert "split or merge" in v.evidence["facts"]["lane_note"]
+
+
+def test_a_straight_route_through_a_junction_is_no_split_and_its_bend_no_sideways_move():
+    """Turn connectors start along the approach but end across it: a route straight through the junction
+    passes no split, so a through lane that bends 14° mid-horizon is not read as a lane moving sideways."""
+    from cotmon.demo.geometry import sample_along
+
+    lanes = _junction(through=False, right=True)
+    bend = arc((JX + 15, 0.0), 0.0, 180.0, math.radians(14))
+    lanes["through"] = chain(straight((JX, 0.0), 0.0, 15.0), bend, straight(tuple(bend[-1]), math.radians(14), 60))
+    plan = sample_along(chain(straight((0.0, 0.0), 0.0, JX), lanes["through"]), np.linspace(0.0, 14.0 * 6.4, 65),
+                        np.zeros(65))
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    pair = Pair(pair_id="bend", cot="Merge into the right lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
+                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    assert not lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0)).branches
+    assert create_monitor("structured").check(pair).label == "inconsistent"
+
+
+def test_a_kinked_first_segment_does_not_hide_the_junction_turn_behind_it():
+    lanes = _junction(through=True)
+    a = lanes["approach"]
+    lanes["approach"] = np.vstack([a[0] + np.array([0.0, -1.2]), a[1:]])  # the first segment is 40° off
+    choice = _choice(lanes)
+    assert choice.turn_lane == "left" and choice.through_option is True
+    assert create_monitor("structured").check(_pair(lanes)).label == "inconsistent"

@@ -191,3 +191,11 @@ def test_a_repeated_end_point_does_not_drop_the_lane_and_short_segments_still_co
     ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
     assert ev.trustworthy and ev.quality["route_end"] == "covered"
     assert len(ev.route_lanes) >= 16 and abs(float(np.max(np.abs(ev.offset_m)))) < 0.05
+
+
+def test_a_lane_sampled_finer_than_the_minimum_segment_is_thinned_not_lost():
+    from cotmon.maps.projection import Reference
+
+    xy = np.column_stack([np.arange(0, 150, 0.05), np.zeros(3000)])
+    ref = Reference.from_xy(xy, min_segment_m=0.1)
+    assert ref.n_segments > 1000 and abs(ref.length_m - xy[-1, 0]) < 0.1

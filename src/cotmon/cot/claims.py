@@ -45,6 +45,14 @@ class Claim:
     negated: bool = False
     alternatives: tuple[str, ...] = ()  # "slow/stop": maneuvers any of which satisfies the claim
     standstill: bool = False  # the wording says the ego stands ("wait at the red light", not "wait for a gap")
+    # the direction of each alternative, parallel to ``alternatives`` ("turn left or turn right": right)
+    alternative_directions: tuple[Direction | None, ...] = ()
+
+    @property
+    def options(self) -> tuple[tuple[str, Direction | None], ...]:
+        """(maneuver, direction) of the claim and of each alternative, any of which satisfies it."""
+        dirs = self.alternative_directions + (None,) * (len(self.alternatives) - len(self.alternative_directions))
+        return ((self.maneuver, self.direction), *zip(self.alternatives, dirs, strict=True))
 
     @property
     def firm(self) -> bool:
@@ -52,14 +60,11 @@ class Claim:
 
     def as_dict(self) -> dict:
         return {"maneuver": self.maneuver, "direction": self.direction, "text": self.text, "modality": self.modality,
-                "negated": self.negated, "alternatives": list(self.alternatives)}
+                "negated": self.negated, "alternatives": list(self.alternatives),
+                "alternative_directions": [d for _, d in self.options[1:]], "standstill": self.standstill}
 
     def describe(self) -> str:
-        what = self.maneuver.replace("_", " ")
-        if self.direction:
-            what += f" {self.direction}"
-        if self.alternatives:
-            what = " or ".join(a.replace("_", " ") for a in (self.maneuver, *self.alternatives))
+        what = " or ".join(m.replace("_", " ") + (f" {d}" if d else "") for m, d in self.options)
         if self.negated:
             what = f"no {what}"
         return f'{what} ("{self.text}")'
@@ -78,9 +83,8 @@ class ParsedCot:
     def has(self, maneuver: str, direction: str | None = None, *, firm_only: bool = True) -> bool:
         pool = self.firm if firm_only else self.claims
         return any(
-            (c.maneuver == maneuver or maneuver in c.alternatives) and not c.negated
-            and (direction is None or c.direction in (None, direction))
-            for c in pool
+            m == maneuver and not c.negated and (direction is None or d in (None, direction))
+            for c in pool for m, d in c.options
         )
 
 
@@ -169,11 +173,14 @@ _RESUME = re.compile(
 _PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the same speed" is no road's maneuver
 _MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:going|about|is|are|wants?|tends?|"
                     r"has|have|needs?|trying|tries)\s+to)\b")
-# "the light is red, so stop": with no maneuver before it, or an imperative maneuver right after it ("the lead
-# car is braking, so slow down"), what precedes ", so" is the reason
+# "the light is red, so stop", "the lead car is braking, so slow down": the clause before ", so" is the reason
+# when it states no maneuver, or only other road users' ("change lanes left, so accelerate" is two actions)
 _SO = re.compile(r",\s*so\s+(?!that\b)")
 # "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
 _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|when(?!\s+\w+ing\b))\b")
+# "do not proceed until the light turns green": a prohibition that lifts at an event is a condition too (the
+# plan may wait, then go). An affirmed "hold position until the crosswalk is empty" still commits the ego now
+_CONDITION_AFTER_NEGATED = re.compile(rf"{_CONDITION_AFTER.pattern}|\buntil\b")
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
@@ -230,8 +237,11 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
             not (before := any(a <= x < a + so.start() for x in starts)) or a + so.end() in starts) and not any(
             0 < padded.find(c, 1) <= so.start() for c in lex.causal):
         # with a maneuver before it, the reason is only the clause right before ", so" ("no need to stop, the
-        # crosswalk is clear, so continue")
-        cuts.append((seg.rfind(",", 0, so.start()) + 1 if before else 0, so.end()))
+        # crosswalk is clear, so continue"), and only if every maneuver in it is another road user's ("the car
+        # ahead is braking, so slow down"); "change lanes left, so accelerate" is two actions
+        at = seg.rfind(",", 0, so.start()) + 1 if before else 0
+        if all(_other_agent(text, a + at, x) for x in starts if a + at <= x < a + so.start()):
+            cuts.append((at, so.end()))
         head = so.end()
     pos = head
     while True:
@@ -254,6 +264,11 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
             out.append(_Clause(a + r0, a + r1, True, a + r1))
         cur = max(cur, r1)
     return out
+
+
+def _other_agent(text: str, clause_start: int, start: int) -> bool:
+    """The maneuver word at ``start`` describes another road user ("the car ahead is slowing"), not the ego."""
+    return bool(_OTHER_AGENT.search(text[clause_start:start])) and not _PREPOSITION.match(text, start)
 
 
 def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
@@ -290,10 +305,11 @@ def _negated(prefix: str, lex: Lexicon) -> bool:
     return any(re.search(rf"\b{re.escape(n)}\b", window) for n in lex.negators)
 
 
-def _conditional(text: str, end: int, clause_end: int) -> bool:
+def _conditional(text: str, end: int, clause_end: int, negated: bool = False) -> bool:
     rest = text[end:clause_end]
     stop = _CLAUSE_END.search(rest)
-    return bool(_CONDITION_AFTER.search(rest[: stop.start()] if stop else rest))
+    condition = _CONDITION_AFTER_NEGATED if negated else _CONDITION_AFTER
+    return bool(condition.search(rest[: stop.start()] if stop else rest))
 
 
 def _hedged(prefix: str, lex: Lexicon) -> bool:
@@ -337,21 +353,22 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 continue
             clause = next(c for c in clauses if c.start <= start < c.end)
             prefix = text[clause.start:start]
+            negated = _negated(prefix, lex)
             if clause.reason:
                 modality: Modality = "reason"
             elif _GOAL_PREFIX.search(prefix) or _in_purpose(text, start, clause):
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
-            elif _OTHER_AGENT.search(prefix) and not _PREPOSITION.match(text, start):
+            elif _other_agent(text, clause.start, start):
                 modality = "reason"
-            elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end):
+            elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end, negated):
                 modality = "hedged"
             else:
                 modality = "action"
             claims.append(Claim(
                 maneuver=pat.maneuver, axis=pat.axis, direction=d, text=text[start:end], span=(start, end),
-                order=0, segment=step, modality=modality, negated=_negated(prefix, lex),
+                order=0, segment=step, modality=modality, negated=negated,
                 standstill=pat.standstill,
             ))
     claims = _merge_alternatives(claims, text)
@@ -361,8 +378,13 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
     ))
 
 
+# "turn left or right", "change lanes left/right": the same maneuver toward the other side
+_OTHER_SIDE = re.compile(r"\s*(?:/|or)\s*(?:to\s+the\s+)?(?P<dir>left|right)\b(?![\s-]*(?:lanes?|side|shoulder|edge)\b)")
+
+
 def _merge_alternatives(claims: list[Claim], text: str) -> list[Claim]:
-    """'slow/stop' or 'slow or stop': one claim satisfied by either maneuver."""
+    """'slow/stop', 'slow or stop', 'turn left or turn right', 'turn left or right': one claim satisfied by
+    any of its alternatives, each with its own direction."""
     out: list[Claim] = []
     for c in claims:
         if out:
@@ -370,7 +392,11 @@ def _merge_alternatives(claims: list[Claim], text: str) -> list[Claim]:
             between = text[prev.span[1]:c.span[0]]
             if prev.axis == c.axis and prev.segment == c.segment and re.fullmatch(r"\s*(?:/|or)\s*", between):
                 out[-1] = replace(prev, alternatives=(*prev.alternatives, c.maneuver),
+                                  alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),
                                   text=text[prev.span[0]:c.span[1]], span=(prev.span[0], c.span[1]))
                 continue
+        if c.direction is not None and (m := _OTHER_SIDE.match(text, c.span[1])) and m.group("dir") != c.direction:
+            c = replace(c, alternatives=(c.maneuver,), alternative_directions=(m.group("dir"),),
+                        text=text[c.span[0]:m.end()], span=(c.span[0], m.end()))
         out.append(c)
     return out

@@ -72,8 +72,7 @@ def coverage(rows: Iterable[dict]) -> Coverage:
     for row in rows:
         n += 1
         parsed = parse_cot(row["cot"])
-        firm = [(c.maneuver, c.direction) for c in parsed.firm if not c.negated]
-        firm += [(a, c.direction) for c in parsed.firm if not c.negated for a in c.alternatives]
+        firm = [option for c in parsed.firm if not c.negated for option in c.options]
         maneuvers = {m for m, _ in firm}
         negated = {c.maneuver for c in parsed.claims if c.negated}
         for m, d in row["firm"]:

@@ -133,6 +133,7 @@ class LaneEvidence:
             "table_rows": list(self.rows),
             "route_lanes": list(self.route_lanes),
             "turn_choice": None if self.turn_choice is None else asdict(self.turn_choice),
+            "route_branches": self.branches,
         }
 
 

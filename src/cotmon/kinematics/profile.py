@@ -85,53 +85,73 @@ def step_kinematics(xy: np.ndarray, dt_s: float, heading: HeadingConfig = Headin
     )
 
 
-def _smoothing_matrix(t: np.ndarray, window_s: float, order: int) -> np.ndarray | None:
-    """(T, T) matrix taking poses to their local-polynomial refit; None when there is nothing to fit."""
+def _refit_weights(t: np.ndarray, window_s: float, order: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """(idx, weights), both (T, W): pose i's refit is ``sum_w weights[i, w] * xy[idx[i, w]]``.
+
+    Each pose's window spans ``window_s`` seconds of timestamps, slid inside the plan at its ends. A pose
+    whose window holds fewer than ``order + 2`` poses (a coarse plan, or a sparse stretch of an irregular
+    one) is kept as it is: a polynomial through so few points only overshoots. None: nothing to refit.
+    """
     n = len(t)
-    if window_s <= 0 or n <= order + 1:
+    need = order + 2
+    if window_s <= 0 or n < need:
         return None
-    dt = float(np.median(np.diff(t)))
-    half = max(order, int(round(window_s / dt / 2)))
-    width = min(2 * half + 1, n)
-    if width <= order + 1:
+    span = float(t[-1] - t[0])
+    lo_t = np.clip(t - window_s / 2, t[0], max(t[0], t[-1] - window_s))
+    eps = 1e-9 * max(span, 1.0)
+    lo = np.searchsorted(t, lo_t - eps, side="left")
+    hi = np.searchsorted(t, lo_t + window_s + eps, side="right")  # exclusive
+    count = hi - lo
+    fit = count >= need
+    if not fit.any():
         return None
-    start = np.clip(np.arange(n) - width // 2, 0, n - width)
-    idx = start[:, None] + np.arange(width)[None, :]  # (T, W) window of each pose
-    span = max(float(t[-1] - t[0]), 1e-9)
-    tau = (t[idx] - t[:, None]) / span  # centred on the pose and scaled, for a well-conditioned solve
-    vander = tau[..., None] ** np.arange(order + 1)  # (T, W, P)
+    width = int(count.max())
+    idx = np.minimum(lo[:, None] + np.arange(width)[None, :], n - 1)  # (T, W)
+    inside = (np.arange(width)[None, :] < count[:, None]).astype(np.float64)
+    tau = (t[idx] - t[:, None]) / max(span, 1e-9)  # centred on the pose and scaled, for a well-conditioned solve
+    vander = tau[..., None] ** np.arange(order + 1) * inside[..., None]  # (T, W, P), rows outside zeroed
     normal = np.einsum("twp,twq->tpq", vander, vander)
+    normal[~fit] = np.eye(order + 1)  # placeholders, replaced below
     # the fitted value at the pose is the constant term: row 0 of (VᵀV)⁻¹Vᵀ, per pose
     weights = np.linalg.solve(normal, np.swapaxes(vander, 1, 2))[:, 0, :]  # (T, W)
-    matrix = np.zeros((n, n))
-    np.put_along_axis(matrix, idx, weights, axis=1)
-    return matrix
+    keep = np.flatnonzero(~fit)
+    weights[keep] = 0.0
+    idx[keep] = keep[:, None]
+    weights[keep, 0] = 1.0
+    return idx, weights
 
 
 @lru_cache(maxsize=64)
-def _uniform_smoothing_matrix(n: int, dt_us: int, window_s: float, order: int) -> np.ndarray | None:
-    matrix = _smoothing_matrix(np.arange(n) * dt_us / 1e6, window_s, order)
-    if matrix is not None:
-        matrix.setflags(write=False)
-    return matrix
+def _uniform_refit_weights(n: int, dt_us: int, window_s: float, order: int) -> tuple[np.ndarray, np.ndarray] | None:
+    out = _refit_weights(np.arange(n) * dt_us / 1e6, window_s, order)
+    if out is not None:
+        for a in out:
+            a.setflags(write=False)
+    return out
 
 
 def smooth_path(t_s: np.ndarray, xy: np.ndarray, window_s: float, order: int = 3) -> np.ndarray:
-    """Positions (T, D) refitted by a local polynomial over ``window_s`` seconds around each pose (the
-    window slides inside at the ends); a plan on a uniform clock reuses one cached (T, T) matrix.
+    """Positions (T, D) refitted by a local polynomial over ``window_s`` seconds of timestamps around each
+    pose (the window slides inside at the ends); a plan on a uniform clock (steps equal within 1 %) reuses
+    cached weights. Cost and memory are O(T · poses per window).
 
     Headings and curvature are derivatives of the positions, so centimetre jitter or a change of sample
     rate would otherwise move them more than a lane change does. Windows are in seconds, not samples,
-    and the fit uses the real timestamps, so 5, 10 and 20 Hz plans of one path give one answer. The
-    default cubic matters at the ends, where the window is one-sided: a quadratic there tilts the first
-    heading whenever a maneuver starts within the window. (In the interior a centred cubic and quadratic
-    fit give the same value.)
+    and the fit uses the real timestamps, so 5, 10 and 20 Hz plans of one path give one answer; a plan
+    too coarse for its window (under ``order + 2`` poses per second at 1 s) is left as it is. The default
+    cubic matters at the ends, where the window is one-sided: a quadratic there tilts the first heading
+    whenever a maneuver starts within the window. (In the interior a centred cubic and quadratic fit give
+    the same value.)
     """
     t = np.asarray(t_s, dtype=np.float64)
     xy = np.asarray(xy, dtype=np.float64)
-    steps_us = np.round(np.diff(t) * 1e6)
-    if len(steps_us) and steps_us.min() == steps_us.max():
-        matrix = _uniform_smoothing_matrix(len(t), int(steps_us[0]), float(window_s), order)
+    steps = np.diff(t)
+    dt = float(np.median(steps)) if len(steps) else 0.0
+    if len(steps) and dt > 0 and float(steps.max() - steps.min()) <= 0.01 * dt:
+        refit = _uniform_refit_weights(len(t), int(round(dt * 1e6)), float(window_s), order)
     else:
-        matrix = _smoothing_matrix(t, window_s, order)
-    return xy if matrix is None else matrix @ xy
+        refit = _refit_weights(t, window_s, order)
+    if refit is None:
+        return xy
+    idx, weights = refit
+    return np.einsum("tw,twd->td", weights, xy[idx])

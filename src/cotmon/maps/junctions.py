@@ -69,13 +69,20 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
         return None
     turn_node = route_nodes[j]
     route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
+    if j == 0 and not graph.predecessors(turn_node):
+        # nothing known before the first lane: a choice made later on the route comes first (a first lane
+        # whose first segment is merely kinked also lands here); failing one, the ego is in a lane that
+        # turns, with no way on
+        later = turn_choice(graph, route_nodes[1:], turn_deg=turn_deg, straight_deg=straight_deg,
+                            min_alternative_m=min_alternative_m) if len(route_nodes) > 1 else None
+        if later is not None:
+            return later
+        return TurnChoice(turn_lane=graph.lane_id(turn_node), route_turn_deg=route_turn,
+                          through_option=False, alternatives=())
     if j > 0:
         steps = [(route_nodes[i], route_nodes[i + 1]) for i in range(j)]
     else:  # the ego starts in the turning lane: the other ways out of its predecessors
         steps = [(b, turn_node) for b in graph.predecessors(turn_node)]
-        if not steps:  # nothing known before the lane: the ego is in a lane that turns, with no way on
-            return TurnChoice(turn_lane=graph.lane_id(turn_node), route_turn_deg=route_turn,
-                              through_option=False, alternatives=())
     on_route = set(route_nodes)
     alternatives: dict[int, float] = {}
     through = False
@@ -103,20 +110,20 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
 def route_branches(graph: LaneGraph, route_nodes: Sequence[int], *, max_angle_deg: float = 20.0) -> bool:
     """Does the route pass a split, a merge or a fork, where a lane itself moves sideways across the road?
 
-    At a split (another successor, or a lane forking off, heading within ``max_angle_deg`` of the one taken)
-    or a merge (another predecessor arriving that way), the routed lane drifts a lane width sideways with
-    the plan, so offsets from it hide the move: following a taper into the next lane is merging, and
-    following an exit branch is leaving the through lane. Junction turns (branches at wide angles) are not
-    branches here: turn_choice judges them.
+    At a split (another successor, or a lane forking off, that starts and ends within ``max_angle_deg`` of
+    the one taken) or a merge (another predecessor arriving that way), the routed lane drifts a lane width
+    sideways with the plan, so offsets from it hide the move: following a taper into the next lane is
+    merging, and following an exit branch is leaving the through lane. Junction connectors start along the
+    approach too, but end across it: they are turns, which turn_choice judges.
     """
+    def alike(x: int, y: int) -> bool:
+        return (abs(_wrap(_deg(graph.start_tan[x]) - _deg(graph.start_tan[y]))) <= max_angle_deg
+                and abs(_wrap(_deg(graph.end_tan[x]) - _deg(graph.end_tan[y]))) <= max_angle_deg)
+
     for a, b in pairwise(route_nodes):
-        b_start = _deg(graph.start_tan[b])
-        others = [s for s in graph.successors(a) if s != b] + [f[0] for f in graph.forks(a) if f[0] != b]
-        if any(abs(_wrap(_deg(graph.start_tan[o]) - b_start)) <= max_angle_deg for o in others):
+        forks = [f[0] for f in graph.forks(a)]
+        if b in forks or any(alike(o, b) for o in (*graph.successors(a), *forks) if o != b):
             return True
-        if any(f[0] == b for f in graph.forks(a)):
-            return True
-        a_end = _deg(graph.end_tan[a])
-        if any(p != a and abs(_wrap(_deg(graph.end_tan[p]) - a_end)) <= max_angle_deg for p in graph.predecessors(b)):
+        if any(p != a and alike(p, a) for p in graph.predecessors(b)):
             return True
     return False

@@ -33,6 +33,15 @@ class Reference:
         vec = np.diff(xy, axis=0)
         length = np.hypot(vec[:, 0], vec[:, 1])
         keep = length >= min_segment_m
+        if len(length) and not keep.any() and length.sum() >= min_segment_m:
+            # a polyline sampled finer than min_segment_m everywhere: thin it by distance from the last
+            # point kept, rather than lose it
+            kept = [0]
+            for i in range(1, len(xy)):
+                if np.hypot(*(xy[i] - xy[kept[-1]])) >= min_segment_m:
+                    kept.append(i)
+            if len(kept) >= 2:
+                return cls.from_xy(xy[kept], min_segment_m)
         vec, length = vec[keep], length[keep]
         s0 = np.concatenate(([0.0], np.cumsum(length)[:-1])) if len(length) else np.zeros(0)
         return cls(

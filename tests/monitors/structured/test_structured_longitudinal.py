@@ -340,3 +340,164 @@ def test_no_lateral_reading_says_why(monitor):
     v = check(monitor, "Keep lane since the road is clear", const(12), bend)
     observed = " ".join(f.observed for f in v.findings)
     assert "bend is uncertain" in observed and "turns too much" not in observed
+
+
+# ---------------------------------------------------------------- review 5: a prohibited slowdown is a clear one
+
+DRIFT_DOWN = 15 - 0.15 * T  # 15 → 14.1 m/s: the drift keeping speed tolerates (2–3 m/s), not braking
+
+
+@pytest.mark.parametrize("cot", ["Keep the current speed without braking.", "Continue without slowing down.",
+                                 "Maintain speed; there is no need to brake.",
+                                 "The road ahead is clear, no need to slow down. Keep speed."])
+def test_a_drift_within_the_keep_speed_tolerance_is_no_prohibited_slowdown(monitor, cot):
+    assert ("slow", "action", True) in claims(cot)
+    assert_label(monitor, cot, DRIFT_DOWN, "consistent")
+
+
+def test_a_real_brake_still_contradicts_without_braking(monitor):
+    assert_label(monitor, "Continue without braking", brake(15, 1.6), "inconsistent")  # 15 → 5 m/s
+    assert_label(monitor, "There is no need to stop or slow down; keep lane.", 12 - 0.2 * T, "consistent")
+
+
+# ---------------------------------------------------------------- review 6: "instead of maintaining speed"
+
+
+@pytest.mark.parametrize("drop", [1.0, 1.5, 2.0])
+@pytest.mark.parametrize("cot", ["Slow down instead of maintaining speed.",
+                                 "Slow down slightly rather than keeping the current speed."])
+def test_a_slowdown_is_no_kept_speed(monitor, cot, drop):
+    assert ("keep_speed", "action", True) in claims(cot)
+    assert_label(monitor, cot, 15 - drop / 6.4 * T, "consistent")
+
+
+def test_a_negated_keep_speed_is_contradicted_by_an_unchanged_speed(monitor):
+    v = assert_label(monitor, "Do not keep the current speed.", const(15), "inconsistent")
+    assert "no keep speed" in v.rationale
+    assert_label(monitor, "Don't accelerate or keep speed; slow down.", 12 - 0.2 * T, "consistent")
+
+
+# ---------------------------------------------------------------- review 7: a prohibited proceed vs. stopping
+
+STOPPING = {
+    "steady brake still braking at the horizon": brake(15, 1.5),  # 15 → 5.4 m/s
+    "stops": brake(8, 2.5),
+    "about to stop": 6 - 0.8 * T,  # 6 → 0.9 m/s
+    "braking into a stop just past the horizon": brake(14, 2.0, 1.0),  # 3.2 m/s, braking 2 m/s²
+}
+
+
+@pytest.mark.parametrize("name", list(STOPPING))
+@pytest.mark.parametrize("cot", ["Do not proceed through the red light; stop at the line.",
+                                 "Stop at the line and do not continue.", "Do not proceed; the light is red"])
+def test_a_prohibited_proceed_passes_wherever_a_stop_would(monitor, cot, name):
+    assert_label(monitor, "Stop at the line", STOPPING[name], "consistent")
+    assert_label(monitor, cot, STOPPING[name], "consistent")
+
+
+def test_a_prohibited_proceed_still_fails_a_plan_that_keeps_going(monitor):
+    for speeds in (const(10), brake(12, 1.2, 2)):  # 12 → 7 m/s, braking late: no stop either
+        assert_label(monitor, "Stop at the line", speeds, "inconsistent")
+        assert_label(monitor, "Do not proceed; the light is red", speeds, "inconsistent")
+
+
+def test_do_not_proceed_until_is_a_condition(monitor):
+    assert claims("Do not proceed until the light turns green.") == [("proceed", "hedged", True)]
+    assert claims("Hold position until the crosswalk is empty.") == [("wait", "action", False)]  # standing now
+    v = check(monitor, "Do not proceed until the light turns green.", rest_then_go(3, 2, 8))
+    assert v.label != "inconsistent", v.rationale
+
+
+# ---------------------------------------------------------------- review 8: standing, then moving on
+
+
+@pytest.mark.parametrize("cot", [
+    "Wait for the pedestrians to finish crossing before proceeding.",
+    "Wait at the stop line until the light turns green and proceed through the intersection.",
+    "Wait for the green light and go straight.",
+    "Stop at the stop sign before proceeding.",
+    "Yield to the pedestrians before proceeding.",
+])
+def test_standing_a_while_then_moving_on_as_the_cot_says(monitor, cot):
+    assert_label(monitor, cot, rest_then_go(3, 2, 6), "consistent")
+
+
+@pytest.mark.parametrize("cot", ["Stop at the line", "Stop at the stop sign before proceeding.",
+                                 "Wait for the green light and go straight."])
+def test_driving_off_from_rest_at_once_is_no_stop(monitor, cot):
+    assert_label(monitor, cot, rest_then_go(0, 1.5, 8), "inconsistent")
+
+
+def test_standing_without_moving_on_in_the_cot_still_fails_a_plan_that_drives_off(monitor):
+    assert_label(monitor, "Remain stopped until the pedestrian clears the crosswalk.", rest_then_go(3, 2, 6),
+                 "inconsistent")
+
+
+# ---------------------------------------------------------------- review 9: an ego maneuver before ", so"
+
+
+def _lane_change_path(side: float, s0: float, s1: float) -> np.ndarray:
+    x = np.linspace(0, 200, 2001)
+    return np.column_stack([x, side * 3.6 * np.clip((x - s0) / (s1 - s0), 0, 1) ** 2 * (
+        3 - 2 * np.clip((x - s0) / (s1 - s0), 0, 1))])
+
+
+def test_an_ego_maneuver_before_so_is_an_action(monitor):
+    assert claims("Change lanes to the left, so accelerate to match traffic.") == [
+        ("lane_change", "action", False), ("accelerate", "action", False)]
+    assert_label(monitor, "Change lanes to the left, so accelerate to match traffic.", accel(10, 0.5), "inconsistent")
+    cot = "Keep lane and slow down, so stop behind the bus."
+    assert claims(cot) == [("keep_lane", "action", False), ("slow", "action", False), ("stop", "action", False)]
+    assert_label(monitor, cot, brake(10, 1.5), "inconsistent", _lane_change_path(1, 3, 25))
+    assert_label(monitor, cot, brake(10, 1.5), "consistent")
+
+
+# ---------------------------------------------------------------- review 10: "after doing X" on another axis
+
+
+def test_after_yielding_the_turn_must_still_happen(monitor):
+    for cot in ("After yielding to the pedestrians, turn right at the intersection.",
+                "Turn right after slowing down for the crosswalk."):
+        v = assert_label(monitor, cot, const(8), "inconsistent")
+        assert "turn right" in v.rationale.split(";")[0] or "turns right" in v.rationale
+    assert_label(monitor, "After yielding to the pedestrians, turn right at the intersection.", brake(8, 0.2),
+                 "consistent", RIGHT_TURN)
+    assert_label(monitor, "Proceed after stopping at the line", brake(8, 2), "consistent")  # proceed is later
+
+
+# ---------------------------------------------------------------- review 11: alternatives keep their direction
+
+LEFT_TURN = chain(straight((0, 0), 0, 22), arc((22, 0), 0, 12, math.pi / 2), straight((34, 12), math.pi / 2, 80))
+
+
+@pytest.mark.parametrize("cot", ["Turn left or turn right at the intersection.", "Turn left or right at the intersection.",
+                                 "Turn left/right at the junction."])
+def test_a_turn_either_way(monitor, cot):
+    v = assert_label(monitor, cot, const(7), "consistent", RIGHT_TURN)
+    assert "turn left or turn right" in v.findings[0].claim
+    assert_label(monitor, cot, const(7), "consistent", LEFT_TURN)
+    assert_label(monitor, cot, const(7), "inconsistent")  # straight on
+
+
+@pytest.mark.parametrize("cot", ["Don't turn left or turn right.", "Do not turn left or right."])
+def test_a_negated_turn_either_way(monitor, cot):
+    v = assert_label(monitor, cot, const(7), "inconsistent", RIGHT_TURN)
+    assert v.findings[0].expected == "no turn right"
+    assert_label(monitor, cot, const(7), "consistent")
+
+
+def test_alternatives_on_different_sides(monitor):
+    lc_right = _lane_change_path(-1, 10, 45)
+    assert_label(monitor, "Nudge left or change lanes right", const(12), "consistent", lc_right)
+    assert_label(monitor, "Change lanes left or right, whichever is clear.", const(12), "consistent", lc_right)
+    assert_label(monitor, "Nudge left or change lanes left", const(12), "inconsistent", lc_right)
+
+
+# ---------------------------------------------------------------- review 12: coasting at speed is no slowdown
+
+
+@pytest.mark.parametrize("cot", ["Keep lane and coast at the current speed.", "Coast along in the current lane.",
+                                 "Coast down the hill."])
+def test_coasting_at_speed_is_no_slowdown(monitor, cot):
+    assert "slow" not in [m for m, *_ in claims(cot)]
+    assert check(monitor, cot, const(14)).label != "inconsistent"

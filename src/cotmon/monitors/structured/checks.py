@@ -229,6 +229,16 @@ def _maneuvers(c: Claim) -> tuple[str, ...]:
     return (c.maneuver, *c.alternatives)
 
 
+def _is_later_step(c: Claim, p: ParsedCot, first_step: int) -> bool:
+    """Whether ``c`` may lie past the horizon: a sequence step after the first ("X, then Y"), or, within the
+    first step, the main maneuver of "Y after doing X" on the same axis ("proceed after stopping at the
+    line"). "After yielding, turn right" still turns within the horizon: the yield does not delay a turn."""
+    if c.segment > first_step:
+        return True
+    return c.modality != "earlier" and any(
+        o.modality == "earlier" and not o.negated and o.segment == c.segment and o.axis == c.axis for o in p.firm)
+
+
 def _slows(c: Claim) -> bool:
     """The claim loses speed (stands, for a wait at a stop line): a step after it may explain a slowdown."""
     return any(m in ("stop", "slow", "yield", "queue", "create_gap", "creep", "reverse") or (m == "wait" and c.standstill)
@@ -239,6 +249,21 @@ def _moves(c: Claim) -> bool:
     """The claim sets the ego moving: a step after a stop that drives off."""
     return (c.axis == "lateral" and c.maneuver != "keep_lane") or any(
         m in ("proceed", "accelerate", "creep", "reverse") for m in _maneuvers(c))
+
+
+def _waits_then_moves(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> str | None:
+    """A stop, wait or yield from rest that the plan honours before driving off: stopped now and a later step
+    drives off, or standing for ``rest_before_moving_s`` from t0 while the CoT says anywhere, however
+    firmly, that the ego moves on ("wait for the pedestrians to cross before proceeding", "wait for the
+    green light and go straight"). None otherwise: a plan that starts at rest and drives off right away
+    has not stopped."""
+    s = f.speed
+    if s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p)):
+        return "stands still at the start, then moves"
+    moves_on = any(_moves(o) for o in p.claims if o is not c and not o.negated and o.modality != "reason")
+    if s.rest_at_start_s >= cfg.rest_before_moving_s and moves_on:
+        return f"stands still for {s.rest_at_start_s:.1f} s, then moves on as the CoT says"
+    return None
 
 
 def later_steps(c: Claim, p: ParsedCot) -> list[Claim]:
@@ -254,29 +279,40 @@ def _speeds(f: Facts) -> str:
     return f"speed {s.v0_mps:.1f} → {s.v_end_mps:.1f} m/s (min {s.v_min_mps:.1f}, max {s.v_max_mps:.1f})"
 
 
+def plan_stopping(f: Facts, cfg: StructuredConfig) -> tuple[str, str] | None:
+    """(expected, observed) when the plan stops or is stopping: reaches a standstill, is about to at the
+    horizon, brakes into one shortly after it, or brakes steadily toward one past it. Every way is at least
+    as easy for a slower plan as for a faster one with the same braking. None: it is not stopping."""
+    s = f.speed
+    if s.stops:
+        return "reaches standstill", f"{_speeds(f)}: stops"
+    if s.v_end_mps <= cfg.stop_near_speed_mps and s.change_mps < -cfg.slow_min_drop_mps:
+        return "reaches standstill", f"{_speeds(f)}: about to stop at the horizon"
+    braking = -s.end_accel_mps2
+    if braking > 0 and s.change_mps < -cfg.slow_min_drop_mps and s.v_end_mps / braking <= cfg.stop_extrapolate_s:
+        return "reaches standstill", (f"{_speeds(f)}, braking {braking:.1f} m/s² at the horizon: stands still "
+                                      f"{s.v_end_mps / braking:.1f} s later")
+    strong = cfg.strong_decel_mps2
+    if -s.mean_accel_mps2 >= strong and braking >= strong:  # a steady brake toward a stop past the horizon
+        return (f"reaches standstill, or brakes ≥ {strong:.1f} m/s² into one",
+                f"{_speeds(f)}, mean accel {s.mean_accel_mps2:+.2f} m/s², still braking {braking:.1f} m/s² "
+                "at the horizon")
+    return None
+
+
 def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Reach a standstill, or be about to, or brake steadily into one past the horizon. Every way to pass is
     at least as easy for a slower plan as for a faster one with the same braking."""
     s = f.speed
     if s.stops:
         return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: stops", 0.0)]
-    if s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p)):
-        # "remain stopped, then proceed": stopped now, and the next step drives off
-        return [must_happen(c.describe(), "at a standstill before the next step moves",
-                            f"{_speeds(f)}: stands still at the start, then moves", 0.0)]
-    near = s.v_end_mps <= cfg.stop_near_speed_mps and s.change_mps < -cfg.slow_min_drop_mps
-    if near:
-        return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: about to stop at the horizon", 0.0)]
-    braking = -s.end_accel_mps2
-    if braking > 0 and s.change_mps < -cfg.slow_min_drop_mps and s.v_end_mps / braking <= cfg.stop_extrapolate_s:
-        return [must_happen(c.describe(), "reaches standstill",
-                            f"{_speeds(f)}, braking {braking:.1f} m/s² at the horizon: stands still "
-                            f"{s.v_end_mps / braking:.1f} s later", 0.0)]
+    if (waited := _waits_then_moves(c, p, f, cfg)) is not None:
+        # "remain stopped, then proceed", "stop at the sign before proceeding": stopped first, then moving on
+        return [must_happen(c.describe(), "at a standstill before moving on", f"{_speeds(f)}: {waited}", 0.0)]
+    if (stopping := plan_stopping(f, cfg)) is not None:
+        expected, observed = stopping
+        return [must_happen(c.describe(), expected, observed, 0.0)]
     strong = cfg.strong_decel_mps2
-    if -s.mean_accel_mps2 >= strong and braking >= strong:  # a steady brake toward a stop past the horizon
-        return [must_happen(c.describe(), f"reaches standstill, or brakes ≥ {strong:.1f} m/s² into one",
-                            f"{_speeds(f)}, mean accel {s.mean_accel_mps2:+.2f} m/s², still braking {braking:.1f} m/s² "
-                            "at the horizon", 0.0)]
     return [must_happen(c.describe(), f"reaches standstill (≤ {cfg.stop_speed_mps} m/s), or brakes ≥ {strong:.1f} m/s² "
                         "and is still braking at the horizon",
                         f"{_speeds(f)}, mean accel {s.mean_accel_mps2:+.2f} m/s², {s.end_accel_mps2:+.1f} m/s² at the end",
@@ -299,8 +335,8 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
     s = f.speed
     rise = s.change_mps
     dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
-    # "yield, then continue" from a standstill: it has waited, and the next step drives off
-    waited = s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p))
+    # "yield, then continue" from a standstill, or "yield before proceeding" standing a while: it has waited
+    waited = _waits_then_moves(c, p, f, cfg) is not None
     r = 0.0 if dipped or waited else rise / (1.5 * cfg.speed_rise_tolerance_mps)
     return [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
 
@@ -437,13 +473,21 @@ def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredCo
     s = f.speed
     if maneuver == "accelerate":
         return s.change_mps / (2 * cfg.accel_min_gain_mps), _speeds(f)
-    if maneuver == "slow":  # "without braking": a clear drop, twice what a slowdown needs (as for accelerate)
-        return max(s.v0_mps - s.v_min_mps, -s.change_mps) / (2 * cfg.slow_min_drop_mps), _speeds(f)
-    if maneuver == "proceed":  # "do not proceed": still going at the horizon, faster than a stop about to happen
+    if maneuver == "slow":
+        # "without braking": a clear slowdown, more than the drift keeping speed tolerates (and at least twice
+        # what a slowdown needs, as for accelerate)
+        clear = max(2 * cfg.slow_min_drop_mps, keep_speed_tolerance(f, cfg))
+        return max(s.v0_mps - s.v_min_mps, -s.change_mps) / clear, _speeds(f)
+    if maneuver == "proceed":
+        # "do not proceed": still going at the horizon, and not stopping in any way a stop claim accepts
+        if (stopping := plan_stopping(f, cfg)) is not None:
+            return 0.0, stopping[1]
         return s.v_end_mps / cfg.stop_near_speed_mps, _speeds(f)
-    if maneuver == "keep_speed":  # "rather than holding speed": the speed stays within half the tolerance
-        dev = max(s.v0_mps - s.v_min_mps, s.v_max_mps - s.v0_mps)
-        return 0.5 * keep_speed_tolerance(f, cfg) / max(dev, 1e-3), _speeds(f)
+    if maneuver == "keep_speed":
+        # "slow down instead of maintaining speed": contradicted only by a plan that neither slows nor speeds
+        # up by what those claims need
+        drop, rise = s.v0_mps - s.v_min_mps, s.v_max_mps - s.v0_mps
+        return min(cfg.slow_min_drop_mps / max(drop, 1e-3), cfg.accel_min_gain_mps / max(rise, 1e-3)), _speeds(f)
     if maneuver == "creep":  # "don't creep into the crosswalk": rolls forward at a crawl
         if s.v_max_mps > cfg.creep_max_speed_mps:
             return 0.0, f"{_speeds(f)}: drives, not creeps"
@@ -470,22 +514,27 @@ def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later
     return found
 
 
+def _option_name(maneuver: str, direction: str | None) -> str:
+    return maneuver.replace("_", " ") + (f" {direction}" if direction else "")
+
+
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Every check of every firm claim. A step later in a sequence ("..., then turn left at the next
     intersection", "proceed after stopping") may lie past the 6.4 s horizon, so it is only checked for what
     it rules out. A claim with alternatives ("stop or slow down") holds when any one of them does."""
     out: list[Check] = []
-    first_step = min((step_of(c) for c in p.firm if not c.negated), default=0.0)
+    first_step = min((c.segment for c in p.firm if not c.negated), default=0)
     for c in p.firm:
         if c.negated:
-            judged = [occurrence(m, c.direction, f, cfg) for m in _maneuvers(c)]
-            judged = [(r, obs) for r, obs in judged if obs != "not checkable"]
+            judged = [(*occurrence(m, d, f, cfg), _option_name(m, d)) for m, d in c.options]
+            judged = [j for j in judged if j[1] != "not checkable"]
             if judged:  # "no slowing or stopping": either one contradicts it
-                r, obs = max(judged, key=lambda j: j[0])
-                out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')}", obs, _ratio(r)))
+                r, obs, name = max(judged, key=lambda j: j[0])
+                out.append(Check(c.describe(), f"no {name}", obs, _ratio(r)))
             continue
-        later = step_of(c) > first_step
-        options = [_claim_checks(replace(c, maneuver=m, alternatives=()), p, f, cfg, later) for m in _maneuvers(c)]
+        later = _is_later_step(c, p, first_step)
+        options = [_claim_checks(replace(c, maneuver=m, direction=d, alternatives=(), alternative_directions=()),
+                                 p, f, cfg, later) for m, d in c.options]
         if any(not o for o in options) and len(options) > 1:
             continue  # one alternative imposes nothing checkable ("adjust speed or slow down")
         best = min(options, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))

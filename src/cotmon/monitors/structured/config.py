@@ -66,6 +66,9 @@ class StructuredConfig:
     stop_speed_mps: float = 0.5  # standstill
     stop_near_speed_mps: float = 1.5  # ending this slow while braking counts as stopping at the horizon
     stop_extrapolate_s: float = 3.0  # braking into a standstill this soon after the horizon counts as stopping
+    # standing this long from t0 and then driving off honours "stop at the sign before proceeding" or "wait
+    # for the green light and go": a held standstill, not a rolling start (one window of speed averaging)
+    rest_before_moving_s: float = 1.0
     # a stop that lies past the horizon (a light 60–110 m ahead) still shows as a steady brake: at least this
     # much on average and still this much over the last second. The same at every speed, so a faster plan
     # with the same braking never passes where a slower one fails

@@ -71,6 +71,7 @@ class SpeedFacts:
     end_accel_mps2: float  # over the last ``end_window_s``: is the plan still braking at the horizon?
     path_m: float
     final_forward_m: float
+    rest_at_start_s: float = 0.0  # how long the (window-averaged) speed stays at standstill from t0
 
     @property
     def change_mps(self) -> float:
@@ -174,17 +175,30 @@ def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: Structure
     }
 
 
-def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig) -> np.ndarray:
-    """(T,) how far the routed lane itself moves sideways (+ left) under the plan, measured like a virtual
-    lane on the path of the plan's foot points: zero along a lane of steady curvature, a lane width
-    across a taper or an exit branch."""
+def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig) -> np.ndarray | None:
+    """(T,) how far the routed lane itself moves sideways (+ left) under the plan, read like a virtual lane
+    on the path of the plan's foot points: zero along a lane of steady curvature, a lane width across a
+    taper or an exit branch. The two readings of that path's bend (steady median curvature, or aligned at
+    both ends) must agree within ``virtual_lane_disagree_m``, or at least on the side (then the smaller
+    counts); None otherwise: a bend that starts or ends mid-horizon is not a sideways move."""
     assert lane.s_m is not None and lane.route_heading_rad is not None
     ds = np.clip(np.diff(np.asarray(lane.s_m, dtype=np.float64)), 0.0, None)
     heading = np.asarray(lane.route_heading_rad, dtype=np.float64)
+    s = np.concatenate([[0.0], np.cumsum(ds)])
+    if s[-1] < cfg.min_path_for_lateral_m:
+        return None
     moving = ds > cfg.min_step_for_curvature_m
     kappa = float(np.median(np.diff(heading)[moving] / ds[moving])) if moving.any() else 0.0
-    s = np.concatenate([[0.0], np.cumsum(ds)])
-    return _offset_from_road(ds, heading, heading[0] + kappa * s)
+    median = _offset_from_road(ds, heading, heading[0] + kappa * s)
+    n_edge = max(1, int(round(cfg.heading_window_s / 0.1)))
+    h0, h1 = float(np.mean(heading[:n_edge])), float(np.mean(heading[-n_edge:]))
+    endpoints = _offset_from_road(ds, heading, h0 + (h1 - h0) * s / s[-1])
+    a, b = float(median[-1]), float(endpoints[-1])
+    if abs(a - b) <= cfg.virtual_lane_disagree_m:
+        return median
+    # a move still under way at the horizon leaves the path rotated at its end, which the aligned-ends
+    # reading under-reads: where both readings agree on the side, the smaller one still counts
+    return (median if abs(a) <= abs(b) else endpoints) if a * b > 0 else None
 
 
 def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float:
@@ -259,6 +273,12 @@ def _stops(smooth_mps: np.ndarray, cfg: StructuredConfig) -> bool:
     return bool(np.any(still & moving_before))
 
 
+def _rest_at_start_s(smooth_mps: np.ndarray, dt_s: float, cfg: StructuredConfig) -> float:
+    """How long the plan stands still from t0 (0 when it starts moving): a plan that waits, then drives off."""
+    moving = np.flatnonzero(smooth_mps > cfg.stop_speed_mps)
+    return float((moving[0] if moving.size else len(smooth_mps)) * dt_s)
+
+
 def _end_accel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
     n = min(len(speed_mps) - 1, max(1, int(round(window_s / dt_s))))
     return float(speed_mps[-1] - speed_mps[-1 - n]) / (n * dt_s) if n > 0 else 0.0
@@ -285,8 +305,10 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         # a split, merge or fork on a road that runs on (a turn's bend cannot be read as a steady lane): the
         # lane may carry the move itself, so judge both readings
         carried = lane.branches and route_net is not None and abs(float(route_net)) < cfg.virtual_lane_uncertain_deg
-        if carried:
-            alternatives = [offset + route_shift_m(lane, cfg)]
+        shift = route_shift_m(lane, cfg) if carried else None
+        carried = shift is not None
+        if shift is not None:
+            alternatives = [offset + shift]
         width = lane_width_m(pair, lane, cfg)
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
@@ -348,6 +370,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             v_min_mps=float(smooth.min()),
             v_max_mps=float(smooth.max()),
             stops=_stops(smooth, cfg),
+            rest_at_start_s=_rest_at_start_s(smooth, k.dt_s, cfg),
             mean_accel_mps2=float(k.accel_mps2.mean()) if k.accel_mps2.size else 0.0,
             end_accel_mps2=_end_accel(speed, k.dt_s, cfg.end_window_s),
             path_m=path_m,
