@@ -15,7 +15,7 @@ import json
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from functools import cache
+from functools import cache, cached_property
 from importlib import resources
 from typing import Literal
 
@@ -107,6 +107,12 @@ class Lexicon:
     purpose_skip: frozenset[str]
     sequence_start: re.Pattern[str] | None = None  # a sentence opening with one of these is a later step
     phrase_hedges: tuple[str, ...] = ()  # hedges that govern only their own phrase ("before X, Y": not Y)
+
+    @cached_property
+    def negator_regex(self) -> re.Pattern[str]:
+        """Any negator as a whole word, in one pattern (a search per negator per claim was a third of
+        the parse time)."""
+        return re.compile(r"\b(?:" + "|".join(re.escape(n) for n in self.negators) + r")\b")
 
 
 @cache
@@ -302,7 +308,7 @@ def _after_last(pattern: re.Pattern[str], prefix: str) -> str:
 
 def _negated(prefix: str, lex: Lexicon) -> bool:
     window = " " + _after_last(_SCOPE_END, prefix[-28:])
-    return any(re.search(rf"\b{re.escape(n)}\b", window) for n in lex.negators)
+    return lex.negator_regex.search(window) is not None
 
 
 def _conditional(text: str, end: int, clause_end: int, negated: bool = False) -> bool:
