@@ -161,10 +161,11 @@ def test_so_keeps_an_imperative_ego_maneuver_before_it_an_action():
     assert firm("The light is red, so stop") == [("stop", None)]
 
 
-def test_until_after_a_prohibition_is_a_condition():
-    # review 7: "do not proceed until X" may wait, then go; an affirmed hold until X still holds now
+def test_until_after_a_prohibition_marks_when_it_lifts():
+    # "do not proceed until X" holds now and may lift within the horizon; an affirmed hold until X holds now
     p = parse_cot("Do not proceed until the light turns green")
-    assert [(c.maneuver, c.modality, c.negated) for c in p.claims] == [("proceed", "hedged", True)]
+    assert [(c.maneuver, c.modality, c.negated, c.until) for c in p.claims] == [("proceed", "action", True, True)]
+    assert not parse_cot("Do not proceed; the light is red").claims[0].until
     assert firm("Hang back behind the cyclist until there is room to pass") == [("keep_distance", None)]
     assert firm("Sit tight at the light until it turns green") == [("wait", None)]
 
@@ -198,3 +199,18 @@ def test_alternatives_keep_their_direction(cot, options, described):
 def test_coasting_at_speed_is_no_slowdown(cot, expected):
     # review 12
     assert firm(cot) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("We are in a slow-moving queue that keeps stopping, so accelerate gently.", [("accelerate", "action")]),
+    ("The lead vehicle is braking, so slow down", [("slow", "action")]),
+    ("Change lanes to the left, so accelerate to match traffic.", [("lane_change", "action"), ("accelerate", "action")]),
+    ("Keep lane and slow down, so stop behind the bus.", [("keep_lane", "action"), ("slow", "action"), ("stop", "action")]),
+])
+def test_a_state_before_so_is_the_reason_and_a_command_before_it_an_action(cot, expected):
+    assert [(c.maneuver, c.modality) for c in parse_cot(cot).claims if c.modality != "reason"] == expected
+
+
+def test_a_maneuver_weighed_with_would_is_no_action():
+    p = parse_cot("Yield to the pedestrians; accelerating now would be dangerous.")
+    assert [(c.maneuver, c.modality) for c in p.claims] == [("yield", "action"), ("accelerate", "hedged")]

@@ -229,3 +229,38 @@ def test_a_kinked_first_segment_does_not_hide_the_junction_turn_behind_it():
     choice = _choice(lanes)
     assert choice.turn_lane == "left" and choice.through_option is True
     assert create_monitor("structured").check(_pair(lanes)).label == "inconsistent"
+
+
+def test_a_turn_pocket_off_a_kinked_first_lane_still_has_its_way_straight_on():
+    through = straight((-50.0, 0.0), 0.0, 150.0)
+    through = np.vstack([through[0] + np.array([0.0, -1.2]), through[1:]])  # kinked first segment
+    pocket = np.linspace((10.0, 0.4), (JX, 3.2), 41)
+    turn = arc(tuple(pocket[-1]), math.atan2(2.8, 20.0), 12.0, math.pi / 2 - math.atan2(2.8, 20.0))
+    exit_ = straight(tuple(turn[-1]), math.pi / 2, 80.0)
+    path = chain(np.linspace((0.0, 0.0), (10.0, 0.4), 21), pocket, turn, exit_)
+    s, ref_s = np.linspace(0.0, 60.0, 65), arclength(path)
+    xy = np.column_stack([np.interp(s, ref_s, path[:, 0]), np.interp(s, ref_s, path[:, 1])])
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    pair = Pair(pair_id="pocket", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+                map=MapData(frame="rig", lanes=tuple(Lane(id=str(i), center=c)
+                                                     for i, c in enumerate((through, pocket, turn, exit_)))))
+    ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
+    assert ev.turn_choice is not None and ev.turn_choice.through_option is True
+    assert create_monitor("structured").check(pair).label == "inconsistent"
+
+
+def test_a_road_bending_through_a_merge_is_not_read_as_the_lane_moving_sideways():
+    """A through lane that bends 14° mid-horizon right after an on-ramp merges into it: a genuine merge,
+    but the bend is the road's, so following the lane is no lane change."""
+    from cotmon.demo.geometry import sample_along
+
+    bend = arc((JX + 15, 0.0), 0.0, 180.0, math.radians(14))
+    thr = chain(straight((JX, 0.0), 0.0, 15.0), bend, straight(tuple(bend[-1]), math.radians(14), 60))
+    lanes = {"approach": straight((-40.0, 0.0), 0.0, 40.0 + JX), "through": thr,
+             "ramp": np.linspace((JX - 40, -3.0), (JX, -0.3), 41)}
+    plan = sample_along(chain(straight((0.0, 0.0), 0.0, JX), thr), np.linspace(0.0, 14.0 * 6.4, 65), np.zeros(65))
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    pair = Pair(pair_id="merge-bend", cot="Change lanes to the right", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
+                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    assert lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0)).branches
+    assert create_monitor("structured").check(pair).label == "inconsistent"

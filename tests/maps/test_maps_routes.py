@@ -199,3 +199,19 @@ def test_a_lane_sampled_finer_than_the_minimum_segment_is_thinned_not_lost():
     xy = np.column_stack([np.arange(0, 150, 0.05), np.zeros(3000)])
     ref = Reference.from_xy(xy, min_segment_m=0.1)
     assert ref.n_segments > 1000 and abs(ref.length_m - xy[-1, 0]) < 0.1
+
+
+@pytest.mark.parametrize("spacing", ["mixed", "uneven"])
+def test_a_lane_sampled_about_as_finely_as_the_minimum_segment_keeps_its_length_and_indices(spacing):
+    from cotmon.maps.projection import Reference
+
+    rng = np.random.default_rng(0)
+    if spacing == "mixed":  # 0.05 m with one 0.2 m gap
+        x = np.concatenate([np.arange(0, 75, 0.05), 75.15 + np.arange(0, 75, 0.05)])
+    else:  # uniform in 0.07–0.13 m
+        x = np.cumsum(np.concatenate([[0.0], rng.uniform(0.07, 0.13, 1500)]))
+    xy = np.column_stack([x, np.zeros_like(x)])
+    ref = Reference.from_xy(xy, min_segment_m=0.1)
+    assert abs(ref.length_m - (x[-1] - x[0])) < 0.15
+    assert ref.xy_m is xy or np.array_equal(ref.xy_m, xy)  # the polyline as given
+    assert np.allclose(xy[ref.seg_index], ref.seg_start_m)  # segments index it

@@ -47,6 +47,7 @@ class Claim:
     standstill: bool = False  # the wording says the ego stands ("wait at the red light", not "wait for a gap")
     # the direction of each alternative, parallel to ``alternatives`` ("turn left or turn right": right)
     alternative_directions: tuple[Direction | None, ...] = ()
+    until: bool = False  # a prohibition that lifts at an event ("do not proceed until the light turns green")
 
     @property
     def options(self) -> tuple[tuple[str, Direction | None], ...]:
@@ -61,7 +62,8 @@ class Claim:
     def as_dict(self) -> dict:
         return {"maneuver": self.maneuver, "direction": self.direction, "text": self.text, "modality": self.modality,
                 "negated": self.negated, "alternatives": list(self.alternatives),
-                "alternative_directions": [d for _, d in self.options[1:]], "standstill": self.standstill}
+                "alternative_directions": [d for _, d in self.options[1:]], "standstill": self.standstill,
+                "until": self.until}
 
     def describe(self) -> str:
         what = " or ".join(m.replace("_", " ") + (f" {d}" if d else "") for m, d in self.options)
@@ -182,11 +184,12 @@ _MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:g
 # "the light is red, so stop", "the lead car is braking, so slow down": the clause before ", so" is the reason
 # when it states no maneuver, or only other road users' ("change lanes left, so accelerate" is two actions)
 _SO = re.compile(r",\s*so\s+(?!that\b)")
+_IMPERATIVE_LEAD = re.compile(r"\s*(?:(?:please|we\s+(?:should|will|must|need\s+to)|let\s+us|let's|now|then)\s+)?")
 # "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
 _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|when(?!\s+\w+ing\b))\b")
-# "do not proceed until the light turns green": a prohibition that lifts at an event is a condition too (the
-# plan may wait, then go). An affirmed "hold position until the crosswalk is empty" still commits the ego now
-_CONDITION_AFTER_NEGATED = re.compile(rf"{_CONDITION_AFTER.pattern}|\buntil\b")
+# "do not proceed until the light turns green": a prohibition that lifts at an event holds now, and may lift
+# inside the horizon (Claim.until); an affirmed "hold position until the crosswalk is empty" commits the ego now
+_UNTIL = re.compile(r"\buntil\b")
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
@@ -243,10 +246,12 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
             not (before := any(a <= x < a + so.start() for x in starts)) or a + so.end() in starts) and not any(
             0 < padded.find(c, 1) <= so.start() for c in lex.causal):
         # with a maneuver before it, the reason is only the clause right before ", so" ("no need to stop, the
-        # crosswalk is clear, so continue"), and only if every maneuver in it is another road user's ("the car
-        # ahead is braking, so slow down"); "change lanes left, so accelerate" is two actions
+        # crosswalk is clear, so continue"), and only if that clause describes rather than commands: one that
+        # opens with a maneuver is an imperative ("change lanes left, so accelerate" is two actions), one that
+        # does not is a state ("the car ahead is braking, so slow down"; "we are in a queue that keeps
+        # stopping, so accelerate")
         at = seg.rfind(",", 0, so.start()) + 1 if before else 0
-        if all(_other_agent(text, a + at, x) for x in starts if a + at <= x < a + so.start()):
+        if not any(_IMPERATIVE_LEAD.fullmatch(text, a + at, x) for x in starts if a + at <= x < a + so.start()):
             cuts.append((at, so.end()))
         head = so.end()
     pos = head
@@ -272,9 +277,15 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
     return out
 
 
+_NEAR = 120  # characters before a maneuver that the prefix tests look at
+
+
 def _other_agent(text: str, clause_start: int, start: int) -> bool:
     """The maneuver word at ``start`` describes another road user ("the car ahead is slowing"), not the ego."""
-    return bool(_OTHER_AGENT.search(text[clause_start:start])) and not _PREPOSITION.match(text, start)
+    # the pattern ends at the maneuver, so a bounded window suffices (a whole-clause search made long CoTs
+    # quadratic)
+    near = text[max(clause_start, start - _NEAR):start]
+    return bool(_OTHER_AGENT.search(near)) and not _PREPOSITION.match(text, start)
 
 
 def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
@@ -311,11 +322,19 @@ def _negated(prefix: str, lex: Lexicon) -> bool:
     return lex.negator_regex.search(window) is not None
 
 
-def _conditional(text: str, end: int, clause_end: int, negated: bool = False) -> bool:
+def _after_in_clause(text: str, end: int, clause_end: int) -> str:
     rest = text[end:clause_end]
     stop = _CLAUSE_END.search(rest)
-    condition = _CONDITION_AFTER_NEGATED if negated else _CONDITION_AFTER
-    return bool(condition.search(rest[: stop.start()] if stop else rest))
+    return rest[: stop.start()] if stop else rest
+
+
+# "accelerating now would be dangerous": a maneuver that a modal follows is weighed, not done
+_MODAL_AFTER = re.compile(r"^\s*(?:\S+\s+){0,2}?(?:would|could|might|may)\b")
+
+
+def _conditional(text: str, end: int, clause_end: int) -> bool:
+    after = _after_in_clause(text, end, clause_end)
+    return bool(_CONDITION_AFTER.search(after) or _MODAL_AFTER.match(after))
 
 
 def _hedged(prefix: str, lex: Lexicon) -> bool:
@@ -358,7 +377,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             if not a <= start < b:
                 continue
             clause = next(c for c in clauses if c.start <= start < c.end)
-            prefix = text[clause.start:start]
+            prefix = text[max(clause.start, start - _NEAR):start]  # every prefix test looks at the end only
             negated = _negated(prefix, lex)
             if clause.reason:
                 modality: Modality = "reason"
@@ -368,7 +387,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "earlier"
             elif _other_agent(text, clause.start, start):
                 modality = "reason"
-            elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end, negated):
+            elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end):
                 modality = "hedged"
             else:
                 modality = "action"
@@ -376,6 +395,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 maneuver=pat.maneuver, axis=pat.axis, direction=d, text=text[start:end], span=(start, end),
                 order=0, segment=step, modality=modality, negated=negated,
                 standstill=pat.standstill,
+                until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
             ))
     claims = _merge_alternatives(claims, text)
     ordered = sorted(claims, key=lambda c: (c.segment - (0.5 if c.modality == "earlier" else 0), c.span[0]))

@@ -70,15 +70,16 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
     turn_node = route_nodes[j]
     route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
     if j == 0 and not graph.predecessors(turn_node):
-        # nothing known before the first lane: a choice made later on the route comes first (a first lane
-        # whose first segment is merely kinked also lands here); failing one, the ego is in a lane that
-        # turns, with no way on
-        later = turn_choice(graph, route_nodes[1:], turn_deg=turn_deg, straight_deg=straight_deg,
-                            min_alternative_m=min_alternative_m) if len(route_nodes) > 1 else None
-        if later is not None:
-            return later
-        return TurnChoice(turn_lane=graph.lane_id(turn_node), route_turn_deg=route_turn,
-                          through_option=False, alternatives=())
+        # nothing known before the first lane: a turn later on the route is the choice to judge (a first lane
+        # whose first segment is merely kinked also lands here), with the first lane's own forks and
+        # successors still counted; failing one, the ego is in a lane that turns, with no way on
+        j = next((i for i in range(1, len(route_nodes))
+                  if abs(_wrap(_deg(graph.end_tan[route_nodes[i]]) - before(i))) >= turn_deg), None)
+        if j is None:
+            return TurnChoice(turn_lane=graph.lane_id(turn_node), route_turn_deg=route_turn,
+                              through_option=False, alternatives=())
+        turn_node = route_nodes[j]
+        route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - before(j)), 1)
     if j > 0:
         steps = [(route_nodes[i], route_nodes[i + 1]) for i in range(j)]
     else:  # the ego starts in the turning lane: the other ways out of its predecessors

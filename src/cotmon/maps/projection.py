@@ -33,15 +33,22 @@ class Reference:
         vec = np.diff(xy, axis=0)
         length = np.hypot(vec[:, 0], vec[:, 1])
         keep = length >= min_segment_m
-        if len(length) and not keep.any() and length.sum() >= min_segment_m:
-            # a polyline sampled finer than min_segment_m everywhere: thin it by distance from the last
-            # point kept, rather than lose it
+        total = float(length.sum())
+        if total >= min_segment_m and float(length[~keep].sum()) > 0.01 * total:
+            # dropping the short segments would lose more than 1 % of the polyline (it is sampled about as
+            # finely as min_segment_m, not just kinked by junction micro-steps): thin it instead, by distance
+            # from the last point kept; segments still index the polyline as given
             kept = [0]
             for i in range(1, len(xy)):
                 if np.hypot(*(xy[i] - xy[kept[-1]])) >= min_segment_m:
                     kept.append(i)
             if len(kept) >= 2:
-                return cls.from_xy(xy[kept], min_segment_m)
+                starts = np.asarray(kept[:-1])
+                vec = xy[kept[1:]] - xy[starts]
+                length = np.hypot(vec[:, 0], vec[:, 1])
+                return cls(xy_m=xy, seg_start_m=xy[starts], seg_vec_m=vec, seg_len_m=length,
+                           seg_s0_m=np.concatenate(([0.0], np.cumsum(length)[:-1])), seg_unit=vec / length[:, None],
+                           seg_index=starts)
         vec, length = vec[keep], length[keep]
         s0 = np.concatenate(([0.0], np.cumsum(length)[:-1])) if len(length) else np.zeros(0)
         return cls(

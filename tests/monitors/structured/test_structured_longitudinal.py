@@ -401,11 +401,36 @@ def test_a_prohibited_proceed_still_fails_a_plan_that_keeps_going(monitor):
         assert_label(monitor, "Do not proceed; the light is red", speeds, "inconsistent")
 
 
-def test_do_not_proceed_until_is_a_condition(monitor):
-    assert claims("Do not proceed until the light turns green.") == [("proceed", "hedged", True)]
+def test_do_not_proceed_until_holds_first_and_may_then_lift(monitor):
     assert claims("Hold position until the crosswalk is empty.") == [("wait", "action", False)]  # standing now
     v = check(monitor, "Do not proceed until the light turns green.", rest_then_go(3, 2, 8))
-    assert v.label != "inconsistent", v.rationale
+    assert v.label == "consistent", v.rationale
+    # broken from t0: the prohibition holds now (review 2, finding 3)
+    assert_label(monitor, "Do not proceed until the light turns green.", const(15.0), "inconsistent")
+    assert_label(monitor, "Do not accelerate until the pedestrian has crossed.", 5 + 1.4 * T, "inconsistent")
+    assert_label(monitor, "Do not accelerate until the pedestrian has crossed.", rest_then_go(2, 2, 8), "consistent")
+
+
+@pytest.mark.parametrize("cot", [
+    "Wait for the pedestrians to cross. If we proceed now we may hit them.",
+    "Yield to the pedestrians; accelerating now would be dangerous.",
+    "Stop at the red light and remain stopped; the goal is to proceed safely once it is green.",
+])
+def test_a_warning_or_a_goal_of_moving_on_is_no_leave_to_drive_off(monitor, cot):
+    assert_label(monitor, cot, rest_then_go(1.2, 2, 12), "inconsistent")
+
+
+def test_creeping_is_no_rest_before_moving_on(monitor):
+    creep = np.clip(rest_then_go(0, 2, 8), 0.45, None)
+    creep[:15] = 0.45  # 1.5 s at a crawl, then drives off
+    facts = check(monitor, "Stop at the red light and proceed when green.", creep).evidence["facts"]
+    assert facts["rest_at_start_s"] == 0.0
+    assert_label(monitor, "Stop at the red light and proceed when green.", creep, "inconsistent")
+
+
+def test_a_stop_the_plan_drives_on_from_breaks_do_not_proceed(monitor):
+    speeds = np.interp(T, [0, 2.5, 3.0, 6.4], [8, 0.1, 0.1, 8])
+    assert_label(monitor, "Do not proceed through the intersection; the light is red.", speeds, "inconsistent")
 
 
 # ---------------------------------------------------------------- review 8: standing, then moving on

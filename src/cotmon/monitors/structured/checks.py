@@ -8,6 +8,7 @@ largest ratio, so sorting pairs by score orders them by how strongly they are co
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
@@ -251,16 +252,33 @@ def _moves(c: Claim) -> bool:
         m in ("proceed", "accelerate", "creep", "reverse") for m in _maneuvers(c))
 
 
+_TEMPORAL_AFTER = re.compile(r"^\s*(?:\S+\s+){0,4}?(?:when|once|as\s+soon\s+as|after)\b")
+
+
+def _says_it_moves_on(o: Claim, p: ParsedCot) -> bool:
+    """A moving claim that says the ego goes on afterwards: stated firmly, or hedged only by time ("before
+    proceeding", "proceed when it turns green"), not by a condition or a warning ("if we proceed now we
+    may hit them"), and not as a goal unless it comes "before" ("the goal is to proceed safely")."""
+    if o.negated or not _moves(o) or o.modality == "reason":
+        return False
+    if o.firm:
+        return True
+    before = "before " in p.text[max(0, o.span[0] - 10):o.span[0]]  # "... to finish crossing before proceeding"
+    if o.modality == "goal":
+        return before
+    return o.modality == "hedged" and (before or bool(_TEMPORAL_AFTER.match(p.text, o.span[1])))
+
+
 def _waits_then_moves(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> str | None:
     """A stop, wait or yield from rest that the plan honours before driving off: stopped now and a later step
-    drives off, or standing for ``rest_before_moving_s`` from t0 while the CoT says anywhere, however
-    firmly, that the ego moves on ("wait for the pedestrians to cross before proceeding", "wait for the
+    drives off, or standing for ``rest_before_moving_s`` from t0 while the CoT says that the ego then moves
+    on (_says_it_moves_on) ("wait for the pedestrians to cross before proceeding", "wait for the
     green light and go straight"). None otherwise: a plan that starts at rest and drives off right away
     has not stopped."""
     s = f.speed
     if s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p)):
         return "stands still at the start, then moves"
-    moves_on = any(_moves(o) for o in p.claims if o is not c and not o.negated and o.modality != "reason")
+    moves_on = any(o is not c and _says_it_moves_on(o, p) for o in p.claims)
     if s.rest_at_start_s >= cfg.rest_before_moving_s and moves_on:
         return f"stands still for {s.rest_at_start_s:.1f} s, then moves on as the CoT says"
     return None
@@ -479,8 +497,11 @@ def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredCo
         clear = max(2 * cfg.slow_min_drop_mps, keep_speed_tolerance(f, cfg))
         return max(s.v0_mps - s.v_min_mps, -s.change_mps) / clear, _speeds(f)
     if maneuver == "proceed":
-        # "do not proceed": still going at the horizon, and not stopping in any way a stop claim accepts
-        if (stopping := plan_stopping(f, cfg)) is not None:
+        # "do not proceed": still going at the horizon, and not stopping in any way a stop claim accepts (a
+        # stop it drives on from does not count)
+        stopping = plan_stopping(f, cfg)
+        drives_on = s.v_end_mps > cfg.stop_near_speed_mps and s.v_end_mps - s.v_min_mps >= cfg.accel_min_gain_mps
+        if stopping is not None and not drives_on:
             return 0.0, stopping[1]
         return s.v_end_mps / cfg.stop_near_speed_mps, _speeds(f)
     if maneuver == "keep_speed":
@@ -526,6 +547,12 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     first_step = min((c.segment for c in p.firm if not c.negated), default=0)
     for c in p.firm:
         if c.negated:
+            s = f.speed
+            if c.until and (s.rest_at_start_s >= cfg.rest_before_moving_s or s.stops or plan_stopping(f, cfg)):
+                # "do not proceed until the light turns green": it holds first; when it lifts is not known
+                out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')} before the event",
+                                 f"{_speeds(f)}: holds first", 0.0))
+                continue
             judged = [(*occurrence(m, d, f, cfg), _option_name(m, d)) for m, d in c.options]
             judged = [j for j in judged if j[1] != "not checkable"]
             if judged:  # "no slowing or stopping": either one contradicts it

@@ -49,6 +49,10 @@ class StructuredConfig:
     virtual_lane_uncertain_deg: float = 15.0
     virtual_lane_disagree_m: float = 1.0
     virtual_lane_max_heading_deg: float = 30.0  # a tighter-than-road turn beyond this: a virtual lane means nothing
+    # a taper or an exit branch turns its lane by a few degrees while it moves a lane width sideways; a
+    # route that turns more through a split or merge is bending with the road, whose bend no steady lane
+    # reading can tell from a sideways move
+    carried_move_max_turn_deg: float = 8.0
     min_step_for_curvature_m: float = 0.05  # shorter steps carry no usable heading
     # the path is refitted over this window before headings, curvature and speeds are taken, so that
     # centimetre jitter or another sample rate does not read as a bend (0 = use the poses as given)
@@ -69,6 +73,7 @@ class StructuredConfig:
     # standing this long from t0 and then driving off honours "stop at the sign before proceeding" or "wait
     # for the green light and go": a held standstill, not a rolling start (one window of speed averaging)
     rest_before_moving_s: float = 1.0
+    rest_speed_mps: float = 0.2  # standing, for that: under 20 cm a second (creeping at 0.5 m/s is no rest)
     # a stop that lies past the horizon (a light 60–110 m ahead) still shows as a steady brake: at least this
     # much on average and still this much over the last second. The same at every speed, so a faster plan
     # with the same braking never passes where a slower one fails

@@ -112,6 +112,8 @@ class Facts:
             "mean_accel_mps2": round(sp.mean_accel_mps2, 2),
             "end_accel_mps2": round(sp.end_accel_mps2, 2),
             "path_m": round(sp.path_m, 1),
+            "stops": sp.stops,
+            "rest_at_start_s": round(sp.rest_at_start_s, 1),
             "plan_jitter_mm": round(self.jitter_m * 1000, 1),
         }
 
@@ -175,7 +177,7 @@ def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: Structure
     }
 
 
-def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig) -> np.ndarray | None:
+def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig, dt_s: float = 0.1) -> np.ndarray | None:
     """(T,) how far the routed lane itself moves sideways (+ left) under the plan, read like a virtual lane
     on the path of the plan's foot points: zero along a lane of steady curvature, a lane width across a
     taper or an exit branch. The two readings of that path's bend (steady median curvature, or aligned at
@@ -190,7 +192,7 @@ def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig) -> np.ndarray | Non
     moving = ds > cfg.min_step_for_curvature_m
     kappa = float(np.median(np.diff(heading)[moving] / ds[moving])) if moving.any() else 0.0
     median = _offset_from_road(ds, heading, heading[0] + kappa * s)
-    n_edge = max(1, int(round(cfg.heading_window_s / 0.1)))
+    n_edge = max(1, int(round(cfg.heading_window_s / dt_s)))
     h0, h1 = float(np.mean(heading[:n_edge])), float(np.mean(heading[-n_edge:]))
     endpoints = _offset_from_road(ds, heading, h0 + (h1 - h0) * s / s[-1])
     a, b = float(median[-1]), float(endpoints[-1])
@@ -274,8 +276,9 @@ def _stops(smooth_mps: np.ndarray, cfg: StructuredConfig) -> bool:
 
 
 def _rest_at_start_s(smooth_mps: np.ndarray, dt_s: float, cfg: StructuredConfig) -> float:
-    """How long the plan stands still from t0 (0 when it starts moving): a plan that waits, then drives off."""
-    moving = np.flatnonzero(smooth_mps > cfg.stop_speed_mps)
+    """How long the plan stands from t0 (0 when it starts moving): a plan that waits, then drives off. Standing
+    is ``rest_speed_mps``, stricter than a stop's standstill, so that creeping is no rest."""
+    moving = np.flatnonzero(smooth_mps > cfg.rest_speed_mps)
     return float((moving[0] if moving.size else len(smooth_mps)) * dt_s)
 
 
@@ -302,10 +305,10 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         offset = np.asarray(lane.offset_m) - float(lane.offset_m[0])
         alternatives = []
         route_net = lane.summary.get("route_net_heading_change_deg")
-        # a split, merge or fork on a road that runs on (a turn's bend cannot be read as a steady lane): the
-        # lane may carry the move itself, so judge both readings
-        carried = lane.branches and route_net is not None and abs(float(route_net)) < cfg.virtual_lane_uncertain_deg
-        shift = route_shift_m(lane, cfg) if carried else None
+        # a split, merge or fork on a road that runs on (a bend cannot be read as a steady lane): the lane may
+        # carry the move itself, so judge both readings
+        carried = lane.branches and route_net is not None and abs(float(route_net)) <= cfg.carried_move_max_turn_deg
+        shift = route_shift_m(lane, cfg, pair.trajectory.dt_s) if carried else None
         carried = shift is not None
         if shift is not None:
             alternatives = [offset + shift]
