@@ -74,8 +74,11 @@ def test_a_right_turn_is_not_a_way_straight_on():
     assert [lane for lane, _ in choice.alternatives] == ["right"]
 
 
-def test_a_turn_pocket_forking_off_a_through_lane_leaves_a_way_straight_on():
+def _pocket_pair(kinked: bool = False) -> Pair:
+    """A through lane with a left-turn pocket forking off it 10 m ahead; the plan takes the pocket."""
     through = straight((-50.0, 0.0), 0.0, 150.0)
+    if kinked:  # the lane's first segment is 40° off
+        through = np.vstack([through[0] + np.array([0.0, -1.2]), through[1:]])
     pocket = np.linspace((10.0, 0.4), (JX, 3.2), 41)
     turn = arc(tuple(pocket[-1]), math.atan2(2.8, 20.0), 12.0, math.pi / 2 - math.atan2(2.8, 20.0))
     exit_ = straight(tuple(turn[-1]), math.pi / 2, 80.0)
@@ -84,8 +87,12 @@ def test_a_turn_pocket_forking_off_a_through_lane_leaves_a_way_straight_on():
     xy = np.column_stack([np.interp(s, ref_s, path[:, 0]), np.interp(s, ref_s, path[:, 1])])
     ts = (np.arange(65) * 100_000).astype(np.int64)
     lanes = (through, pocket, turn, exit_)
-    pair = Pair(pair_id="pocket", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+    return Pair(pair_id="pocket", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
                 map=MapData(frame="rig", lanes=tuple(Lane(id=str(i), center=c) for i, c in enumerate(lanes))))
+
+
+def test_a_turn_pocket_forking_off_a_through_lane_leaves_a_way_straight_on():
+    pair = _pocket_pair()
     ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
     assert ev.route_lanes[:2] == ("0", "1")
     assert ev.turn_choice is not None and ev.turn_choice.through_option is True
@@ -232,18 +239,7 @@ def test_a_kinked_first_segment_does_not_hide_the_junction_turn_behind_it():
 
 
 def test_a_turn_pocket_off_a_kinked_first_lane_still_has_its_way_straight_on():
-    through = straight((-50.0, 0.0), 0.0, 150.0)
-    through = np.vstack([through[0] + np.array([0.0, -1.2]), through[1:]])  # kinked first segment
-    pocket = np.linspace((10.0, 0.4), (JX, 3.2), 41)
-    turn = arc(tuple(pocket[-1]), math.atan2(2.8, 20.0), 12.0, math.pi / 2 - math.atan2(2.8, 20.0))
-    exit_ = straight(tuple(turn[-1]), math.pi / 2, 80.0)
-    path = chain(np.linspace((0.0, 0.0), (10.0, 0.4), 21), pocket, turn, exit_)
-    s, ref_s = np.linspace(0.0, 60.0, 65), arclength(path)
-    xy = np.column_stack([np.interp(s, ref_s, path[:, 0]), np.interp(s, ref_s, path[:, 1])])
-    ts = (np.arange(65) * 100_000).astype(np.int64)
-    pair = Pair(pair_id="pocket", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
-                map=MapData(frame="rig", lanes=tuple(Lane(id=str(i), center=c)
-                                                     for i, c in enumerate((through, pocket, turn, exit_)))))
+    pair = _pocket_pair(kinked=True)
     ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
     assert ev.turn_choice is not None and ev.turn_choice.through_option is True
     assert create_monitor("structured").check(pair).label == "inconsistent"
