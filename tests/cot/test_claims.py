@@ -214,3 +214,18 @@ def test_a_state_before_so_is_the_reason_and_a_command_before_it_an_action(cot, 
 def test_a_maneuver_weighed_with_would_is_no_action():
     p = parse_cot("Yield to the pedestrians; accelerating now would be dangerous.")
     assert [(c.maneuver, c.modality) for c in p.claims] == [("yield", "action"), ("accelerate", "hedged")]
+
+
+@pytest.mark.parametrize("cot", [
+    "Ego should change lanes left, so accelerate.", "The ego vehicle should change lanes left, so accelerate.",
+    "I will change lanes left, so accelerate.", "We'll merge left, so accelerate.",
+    "We have to change lanes left, so accelerate.",
+])
+def test_an_ego_subject_before_so_announces_an_action(cot):
+    assert [(c.maneuver, c.modality) for c in parse_cot(cot).claims] == [("lane_change", "action"), ("accelerate", "action")]
+
+
+@pytest.mark.parametrize("cot", ["Turn right where traffic may be heavy.", "Yield where they may cross.",
+                                 "Merge left now which could be tight."])
+def test_a_modal_in_a_relative_clause_does_not_hedge_the_action(cot):
+    assert [c.modality for c in parse_cot(cot).claims] == ["action"]

@@ -260,3 +260,14 @@ def test_a_road_bending_through_a_merge_is_not_read_as_the_lane_moving_sideways(
                 map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
     assert lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0)).branches
     assert create_monitor("structured").check(pair).label == "inconsistent"
+
+
+def test_a_kinked_first_lane_does_not_hide_a_turn_drawn_as_short_arcs():
+    lanes = _junction(through=True, right=False)
+    for k, piece in enumerate(_pieces(lanes.pop("left"), 4)):
+        lanes[f"left{k}"] = piece
+    a = lanes["approach"]
+    lanes["approach"] = np.vstack([a[0] + np.array([0.0, -1.2]), a[1:]])
+    choice = _choice(lanes)
+    assert choice.turn_lane.startswith("left") and choice.through_option is True
+    assert create_monitor("structured").check(_pair(lanes)).label == "inconsistent"

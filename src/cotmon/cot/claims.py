@@ -159,7 +159,7 @@ _SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
 # "continue to follow", "start to slow": the infinitive is the action itself, not its purpose
 _CATENATIVE = re.compile(
-    r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|going|about)\s+$")
+    r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|have|has|had|going|about)\s+$")
 _GOAL_PREFIX = re.compile(r"\bfor\s+(?:a|an|the|our)\s+(?:\w+\s+){0,2}$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
@@ -184,7 +184,12 @@ _MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:g
 # "the light is red, so stop", "the lead car is braking, so slow down": the clause before ", so" is the reason
 # when it states no maneuver, or only other road users' ("change lanes left, so accelerate" is two actions)
 _SO = re.compile(r",\s*so\s+(?!that\b)")
-_IMPERATIVE_LEAD = re.compile(r"\s*(?:(?:please|we\s+(?:should|will|must|need\s+to)|let\s+us|let's|now|then)\s+)?")
+# what may precede an ego maneuver that commands or announces it: "please", "now", or an ego subject with an
+# auxiliary ("ego should", "the ego vehicle is", "we ll", "i will", "we have to")
+_IMPERATIVE_LEAD = re.compile(
+    r"\s*(?:(?:please|now|then|let\s+us|let\s+s)\s+)?"
+    r"(?:(?:the\s+)?(?:ego(?:\s+vehicle)?|we|i)\s+(?:will\s+|ll\s+|should\s+|must\s+|can\s+|(?:have|has|need|needs)\s+to\s+"
+    r"|is\s+|are\s+|am\s+|re\s+)?)?")
 # "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
 _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|when(?!\s+\w+ing\b))\b")
 # "do not proceed until the light turns green": a prohibition that lifts at an event holds now, and may lift
@@ -329,7 +334,8 @@ def _after_in_clause(text: str, end: int, clause_end: int) -> str:
 
 
 # "accelerating now would be dangerous": a maneuver that a modal follows is weighed, not done
-_MODAL_AFTER = re.compile(r"^\s*(?:\S+\s+){0,2}?(?:would|could|might|may)\b")
+_MODAL_AFTER = re.compile(r"^\s*(?:(?:right\s+now|now|here|immediately|just|too|at\s+this\s+point)\s+)?"
+                          r"(?:would|could|might|may)\b")
 
 
 def _conditional(text: str, end: int, clause_end: int) -> bool:

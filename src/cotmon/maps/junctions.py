@@ -42,8 +42,8 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
     """The choice at the route's first turn: the first route lane whose end leaves, by ``turn_deg``, the
     direction of the lane before it (or its own start, for the first lane); failing that, the approach
     direction (the end of the last lane that runs straight, or the route's start), for a turn drawn as
-    several short arcs. Every lane before it is a place where the ego could have gone on straight: a successor or fork of it
-    that ends within ``straight_deg`` of that lane's own end direction, or the lane itself going on past
+    several short arcs. Every lane before it is a place where the ego could have gone on straight: a
+    successor or fork of it that ends within ``straight_deg`` of that lane's own end direction, or the lane itself going on past
     the fork the route takes. A route that starts in the turning lane with nothing known before it has no
     way straight on. None when the route does not turn that much."""
     if not route_nodes:
@@ -52,34 +52,40 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
     def before(i: int) -> float:
         return _deg(graph.end_tan[route_nodes[i - 1]]) if i > 0 else _deg(graph.start_tan[route_nodes[0]])
 
-    j = next((i for i, n in enumerate(route_nodes) if abs(_wrap(_deg(graph.end_tan[n]) - before(i))) >= turn_deg), None)
-    reference = before(j) if j is not None else 0.0
-    if j is None:
-        # a turn drawn as several short arcs, none turning ``turn_deg`` alone: measure from the end of the
-        # last lane before it that runs straight (or the route's start)
-        reference = _deg(graph.start_tan[route_nodes[0]])
-        for i, n in enumerate(route_nodes):
+    def find_turn(first: int) -> tuple[int, float] | None:
+        """(index, reference direction) of the first route lane from ``first`` that turns: one whose end
+        leaves the lane before it by ``turn_deg``, or, failing that, a run of short arcs measured from the
+        end of the last lane before it that runs straight."""
+        for i in range(first, len(route_nodes)):
+            if abs(_wrap(_deg(graph.end_tan[route_nodes[i]]) - before(i))) >= turn_deg:
+                return i, before(i)
+        reference = before(first)
+        for i in range(first, len(route_nodes)):
+            n = route_nodes[i]
             end = _deg(graph.end_tan[n])
             if abs(_wrap(end - reference)) >= turn_deg:
-                j = i
-                break
+                return i, reference
             if abs(_wrap(end - _deg(graph.start_tan[n]))) < straight_deg / 2:
                 reference = end
-    if j is None:
         return None
+
+    found = find_turn(0)
+    if found is None:
+        return None
+    j, reference = found
     turn_node = route_nodes[j]
     route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
     if j == 0 and not graph.predecessors(turn_node):
         # nothing known before the first lane: a turn later on the route is the choice to judge (a first lane
         # whose first segment is merely kinked also lands here), with the first lane's own forks and
         # successors still counted; failing one, the ego is in a lane that turns, with no way on
-        j = next((i for i in range(1, len(route_nodes))
-                  if abs(_wrap(_deg(graph.end_tan[route_nodes[i]]) - before(i))) >= turn_deg), None)
-        if j is None:
+        later = find_turn(1) if len(route_nodes) > 1 else None
+        if later is None:
             return TurnChoice(turn_lane=graph.lane_id(turn_node), route_turn_deg=route_turn,
                               through_option=False, alternatives=())
+        j, reference = later
         turn_node = route_nodes[j]
-        route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - before(j)), 1)
+        route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
     if j > 0:
         steps = [(route_nodes[i], route_nodes[i + 1]) for i in range(j)]
     else:  # the ego starts in the turning lane: the other ways out of its predecessors

@@ -526,3 +526,18 @@ def test_alternatives_on_different_sides(monitor):
 def test_coasting_at_speed_is_no_slowdown(monitor, cot):
     assert "slow" not in [m for m, *_ in claims(cot)]
     assert check(monitor, cot, const(14)).label != "inconsistent"
+
+
+@pytest.mark.parametrize("cot", ["Wait at the red light. Proceed when it turns green.",
+                                 "Wait at the red light, proceed once it turns green."])
+def test_moving_on_hedged_only_in_time_lets_a_held_plan_drive_off(monitor, cot):
+    assert_label(monitor, cot, rest_then_go(1.5, 2, 8), "consistent")
+
+
+@pytest.mark.parametrize(("cot", "speeds"), [
+    ("Do not stop until we reach the intersection.", brake(8, 4)),
+    ("Don't slow down until after the merge. Keep the lane.", brake(10, 3)),
+])
+def test_until_holds_first_only_for_going(monitor, cot, speeds):
+    """Standing first honours "do not proceed until", not "do not stop until": those are broken by stopping."""
+    assert_label(monitor, cot, speeds, "inconsistent")

@@ -252,7 +252,10 @@ def _moves(c: Claim) -> bool:
         m in ("proceed", "accelerate", "creep", "reverse") for m in _maneuvers(c))
 
 
-_TEMPORAL_AFTER = re.compile(r"^\s*(?:\S+\s+){0,4}?(?:when|once|as\s+soon\s+as|after)\b")
+_TEMPORAL_AFTER = re.compile(r"\s*(?:\S+\s+){0,4}?(?:when|once|as\s+soon\s+as|after)\b")  # .match at a position
+
+
+_GOING = ("proceed", "accelerate", "creep", "reverse")
 
 
 def _says_it_moves_on(o: Claim, p: ParsedCot) -> bool:
@@ -548,7 +551,8 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     for c in p.firm:
         if c.negated:
             s = f.speed
-            if c.until and (s.rest_at_start_s >= cfg.rest_before_moving_s or s.stops or plan_stopping(f, cfg)):
+            held = all(m in _GOING for m, _ in c.options)  # standing is the held state only for going
+            if c.until and held and (s.rest_at_start_s >= cfg.rest_before_moving_s or s.stops or plan_stopping(f, cfg)):
                 # "do not proceed until the light turns green": it holds first; when it lifts is not known
                 out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')} before the event",
                                  f"{_speeds(f)}: holds first", 0.0))
