@@ -118,7 +118,7 @@ def test_a_mirrored_scene_with_a_mirrored_cot_gets_the_same_verdict(monitor, sce
 def test_the_sample_rate_does_not_matter(monitor, scenes):
     assert changed(monitor, scenes, lambda p: resampled(p, 20.0)) == []
     assert changed(monitor, scenes, lambda p: resampled(p, 5.0)) == []
-    assert len(changed(monitor, scenes, lambda p: resampled(p, 4.0))) <= 1  # one pair sits at the tolerance
+    assert changed(monitor, scenes, lambda p: resampled(p, 4.0)) == []
 
 
 @pytest.mark.parametrize("sigma_m", [0.01, 0.03])

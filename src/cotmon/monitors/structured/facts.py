@@ -257,7 +257,7 @@ def lane_reference_usable(lane: LaneEvidence | None, cfg: StructuredConfig) -> b
 
 def turn_radius_m(heading_rad: np.ndarray, s_m: np.ndarray) -> float:
     net = float(heading_rad[-1] - heading_rad[0])
-    if abs(net) < 1e-3:
+    if abs(net) < math.radians(1.0):  # under a degree of turning has no radius worth reporting
         return float("inf")
     frac = (heading_rad - heading_rad[0]) / net
     i10 = int(np.argmax(frac >= 0.1))
