@@ -132,3 +132,14 @@ def test_a_jittery_plan_without_a_map_gives_up_its_lateral_reading_instead_of_in
     assert v.label != "inconsistent"
     assert "jitters" in v.evidence["facts"]["lane_note"] and v.evidence["facts"]["plan_jitter_mm"] > 20
     assert label(monitor, "Keep lane since the lane is clear ahead", clean).evidence["facts"]["lateral_source"] == "virtual_lane"
+
+
+def test_without_a_map_a_nudge_held_a_whole_lane_over_is_a_lane_change(monitor):
+    """The spec: a nudge rules out a full lane change. Without a map the boundary is most of a lane width
+    (0.9), since the virtual lane errs by more than a metre on a quarter of the plans a map can check."""
+    def held(y_end):
+        x = np.linspace(0.0, 8.0 * 6.4, 65)
+        return traj(x, y_end * smoothstep(T, 1.0, 5.0))
+
+    assert label(monitor, "Nudge left to overtake the stopped truck", held(3.6)).label == "inconsistent"
+    assert label(monitor, "Nudge left to overtake the stopped truck", held(2.0)).label == "consistent"

@@ -180,8 +180,11 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         need = cfg.nudge_min_m
         out.append(must_happen(c.describe(), f"moves at least {_m(need)} {d}", f"peak {_m(toward)} {d}",
                          _ratio(need / max(toward, 1e-3) if toward < need else 0.0)))
-        if c.maneuver == "nudge" and lat.source == "lane":  # the nudge/lane-change boundary needs the lane
-            full = cfg.lane_change_done_lane_fraction * lat.lane_width_m
+        if c.maneuver == "nudge" and lat.source in ("lane", "virtual_lane"):
+            # without a map the boundary is wider (nudge_max_virtual_lane_fraction): the virtual lane is off
+            # by over 1.6 m on a quarter of the plans where a map can tell
+            fraction = cfg.lane_change_done_lane_fraction if lat.source == "lane" else cfg.nudge_max_virtual_lane_fraction
+            full = fraction * lat.lane_width_m
             stays = 0.0 if lat.returned else max(lat.final_toward(d), 0.0)
             out.append(Check(c.describe(), f"an in-lane nudge, not a lane change (< {_m(full)} sustained)",
                              f"ends {_side(lat.final_m)}{', returned' if lat.returned else ''}", _ratio(stays / full)))

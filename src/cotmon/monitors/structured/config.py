@@ -23,6 +23,9 @@ class StructuredConfig:
     # ending this far over and staying there is a lane change (so a nudge must stay under it, and keep lane
     # must not reach it); short of it, a drift only counts while still moving out (under way, below)
     lane_change_done_lane_fraction: float = 0.75
+    # the same boundary for a nudge without a map, wider because the virtual lane is less certain: most of a
+    # default lane (3.2 m of 3.6 m), so a move into a narrower neighbouring lane still counts
+    nudge_max_virtual_lane_fraction: float = 0.9
     lane_change_under_way_lane_fraction: float = 0.35  # this far out and still moving out: changing lanes
     opposite_tolerance_m: float = 0.5  # motion the other way beyond this contradicts a side (lane reference)
     opposite_tolerance_virtual_m: float = 1.0  # the same without a map: the virtual lane is less certain
