@@ -212,6 +212,6 @@ def test_a_lane_sampled_about_as_finely_as_the_minimum_segment_keeps_its_length_
         x = np.cumsum(np.concatenate([[0.0], rng.uniform(0.07, 0.13, 1500)]))
     xy = np.column_stack([x, np.zeros_like(x)])
     ref = Reference.from_xy(xy, min_segment_m=0.1)
-    assert abs(ref.length_m - (x[-1] - x[0])) < 0.15
+    assert abs(ref.length_m - (x[-1] - x[0])) < 1e-9  # straight: nothing lost, the tail included
     assert ref.xy_m is xy or np.array_equal(ref.xy_m, xy)  # the polyline as given
     assert np.allclose(xy[ref.seg_index], ref.seg_start_m)  # segments index it

@@ -42,6 +42,8 @@ class Reference:
             for i in range(1, len(xy)):
                 if np.hypot(*(xy[i] - xy[kept[-1]])) >= min_segment_m:
                     kept.append(i)
+            if kept[-1] != len(xy) - 1 and len(kept) >= 2:
+                kept[-1] = len(xy) - 1  # a short tail joins the last segment rather than being cut off
             if len(kept) >= 2:
                 starts = np.asarray(kept[:-1])
                 vec = xy[kept[1:]] - xy[starts]
