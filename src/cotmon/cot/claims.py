@@ -1,10 +1,10 @@
 """CoT text -> structured claims: what maneuver the CoT commits the ego to, in which direction, when.
 
 The parser is deliberately shallow and explainable. A CoT is split into sentences and then into sequence
-segments ("X, then Y"). Sentences are concurrent statements: a sentence is a new sequence step only when it
-opens with a sequence marker ("Then ...", "After that ..."). Inside a segment, everything after a causal connective ("since", "due to", ...)
-is the *reason*, not the action, and an infinitive purpose clause ("... to pass the scooter") is the goal
-of the action before it. Only maneuvers stated as actions become firm claims; hedged ones ("prepare to
+segments ("X, then Y"). Sentences are concurrent statements: a sentence is a new sequence step only when
+it opens with a sequence marker ("Then ...", "After that ..."). Inside a segment, everything after a causal
+connective ("since", "due to", ...) is the *reason*, not the action, and an infinitive purpose clause
+("... to pass the scooter") is the goal of the action before it. Only maneuvers stated as actions become firm claims; hedged ones ("prepare to
 stop", "before turning right") and goals ("wait for a gap for a left lane change") are kept but marked,
 so checks can ignore them. Negated maneuvers ("without changing lanes") become prohibitions.
 """
@@ -23,6 +23,11 @@ Modality = Literal["action", "hedged", "goal", "earlier", "reason"]
 Direction = Literal["left", "right"]
 
 _HYPHENS = str.maketrans({c: "-" for c in "\u2010\u2011\u2012\u2013\u2014\u2212"})
+
+
+def option_text(maneuver: str, direction: str | None) -> str:
+    """"turn left", "lane change", "keep speed": a maneuver (and its side) as the rationales print it."""
+    return maneuver.replace("_", " ") + (f" {direction}" if direction else "")
 
 
 @dataclass(frozen=True)
@@ -56,6 +61,12 @@ class Claim:
         return ((self.maneuver, self.direction), *zip(self.alternatives, dirs, strict=True))
 
     @property
+    def step(self) -> float:
+        """Place in the CoT's sequence: "X, then Y" puts Y a step after X, and "Y after doing X" puts X half
+        a step before Y."""
+        return self.segment - (0.5 if self.modality == "earlier" else 0.0)
+
+    @property
     def firm(self) -> bool:
         return self.modality in ("action", "earlier")
 
@@ -66,7 +77,7 @@ class Claim:
                 "until": self.until}
 
     def describe(self) -> str:
-        what = " or ".join(m.replace("_", " ") + (f" {d}" if d else "") for m, d in self.options)
+        what = " or ".join(option_text(m, d) for m, d in self.options)
         if self.negated:
             what = f"no {what}"
         return f'{what} ("{self.text}")'
@@ -182,7 +193,7 @@ _PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the sam
 _MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:going|about|is|are|wants?|tends?|"
                     r"has|have|needs?|trying|tries)\s+to)\b")
 # "the light is red, so stop", "the lead car is braking, so slow down": the clause before ", so" is the reason
-# when it states no maneuver, or only other road users' ("change lanes left, so accelerate" is two actions)
+# when it describes a state, not when it commands ("change lanes left, so accelerate" is two actions)
 _SO = re.compile(r",\s*so\s+(?!that\b)")
 # what may precede an ego maneuver that commands or announces it: "please", "now", or an ego subject with an
 # auxiliary ("ego should", "the ego vehicle is", "we ll", "i will", "we have to")
@@ -404,7 +415,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
             ))
     claims = _merge_alternatives(claims, text)
-    ordered = sorted(claims, key=lambda c: (c.segment - (0.5 if c.modality == "earlier" else 0), c.span[0]))
+    ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))
     return ParsedCot(text=text, straight_intent=straight, claims=tuple(
         replace(c, order=i) for i, c in enumerate(ordered)
     ))

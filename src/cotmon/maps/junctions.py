@@ -43,9 +43,9 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
     direction of the lane before it (or its own start, for the first lane); failing that, the approach
     direction (the end of the last lane that runs straight, or the route's start), for a turn drawn as
     several short arcs. Every lane before it is a place where the ego could have gone on straight: a
-    successor or fork of it that ends within ``straight_deg`` of that lane's own end direction, or the lane itself going on past
-    the fork the route takes. A route that starts in the turning lane with nothing known before it has no
-    way straight on. None when the route does not turn that much."""
+    successor or fork of it that ends within ``straight_deg`` of that lane's own end direction, or the lane
+    itself going on past the fork the route takes. A route that starts in the turning lane with nothing
+    known before it has no way straight on. None when the route does not turn that much."""
     if not route_nodes:
         return None
 
@@ -73,19 +73,18 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
     if found is None:
         return None
     j, reference = found
-    turn_node = route_nodes[j]
-    route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
-    if j == 0 and not graph.predecessors(turn_node):
+    if j == 0 and not graph.predecessors(route_nodes[0]):
         # nothing known before the first lane: a turn later on the route is the choice to judge (a first lane
         # whose first segment is merely kinked also lands here), with the first lane's own forks and
         # successors still counted; failing one, the ego is in a lane that turns, with no way on
         later = find_turn(1) if len(route_nodes) > 1 else None
         if later is None:
-            return TurnChoice(turn_lane=graph.lane_id(turn_node), route_turn_deg=route_turn,
+            turn = round(_wrap(_deg(graph.end_tan[route_nodes[0]]) - reference), 1)
+            return TurnChoice(turn_lane=graph.lane_id(route_nodes[0]), route_turn_deg=turn,
                               through_option=False, alternatives=())
         j, reference = later
-        turn_node = route_nodes[j]
-        route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
+    turn_node = route_nodes[j]
+    route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
     if j > 0:
         steps = [(route_nodes[i], route_nodes[i + 1]) for i in range(j)]
     else:  # the ego starts in the turning lane: the other ways out of its predecessors

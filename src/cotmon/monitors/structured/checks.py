@@ -12,7 +12,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-from cotmon.cot.claims import Claim, ParsedCot
+from cotmon.cot.claims import Claim, ParsedCot, option_text
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.monitors.structured.facts import Facts
 
@@ -223,16 +223,6 @@ def check_straight(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> l
 # ---------------------------------------------------------------- sequence steps
 
 
-def step_of(c: Claim) -> float:
-    """Where a claim sits in the CoT's sequence: "X, then Y" puts Y a step after X, and "Y after doing X"
-    puts X half a step before Y."""
-    return c.segment - (0.5 if c.modality == "earlier" else 0.0)
-
-
-def _maneuvers(c: Claim) -> tuple[str, ...]:
-    return (c.maneuver, *c.alternatives)
-
-
 def _is_later_step(c: Claim, p: ParsedCot, first_step: int) -> bool:
     """Whether ``c`` may lie past the horizon: a sequence step after the first ("X, then Y"), or, within the
     first step, the main maneuver of "Y after doing X" on the same axis ("proceed after stopping at the
@@ -243,22 +233,21 @@ def _is_later_step(c: Claim, p: ParsedCot, first_step: int) -> bool:
         o.modality == "earlier" and not o.negated and o.segment == c.segment and o.axis == c.axis for o in p.firm)
 
 
+_GOING = ("proceed", "accelerate", "creep", "reverse")  # maneuvers that set the ego going along its road
+
+
 def _slows(c: Claim) -> bool:
     """The claim loses speed (stands, for a wait at a stop line): a step after it may explain a slowdown."""
     return any(m in ("stop", "slow", "yield", "queue", "create_gap", "creep", "reverse") or (m == "wait" and c.standstill)
-               for m in _maneuvers(c))
+               for m, _ in c.options)
 
 
 def _moves(c: Claim) -> bool:
     """The claim sets the ego moving: a step after a stop that drives off."""
-    return (c.axis == "lateral" and c.maneuver != "keep_lane") or any(
-        m in ("proceed", "accelerate", "creep", "reverse") for m in _maneuvers(c))
+    return (c.axis == "lateral" and c.maneuver != "keep_lane") or any(m in _GOING for m, _ in c.options)
 
 
 _TEMPORAL_AFTER = re.compile(r"\s*(?:\S+\s+){0,4}?(?:when|once|as\s+soon\s+as|after)\b")  # .match at a position
-
-
-_GOING = ("proceed", "accelerate", "creep", "reverse")
 
 
 def _says_it_moves_on(o: Claim, p: ParsedCot) -> bool:
@@ -292,7 +281,7 @@ def _waits_then_moves(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -
 
 def later_steps(c: Claim, p: ParsedCot) -> list[Claim]:
     """The firm, affirmative claims the CoT places after ``c`` in its sequence."""
-    return [o for o in p.firm if not o.negated and step_of(o) > step_of(c)]
+    return [o for o in p.firm if not o.negated and o.step > c.step]
 
 
 # ---------------------------------------------------------------- longitudinal claims
@@ -406,7 +395,7 @@ def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
     # judged over the whole horizon, so only as the first step ("slow down, then keep speed" is not), and
     # not against the change a later step announces ("maintain speed, then slow down for the exit")
     later = later_steps(c, p)
-    slows, gains = any(_slows(o) for o in later), any("accelerate" in _maneuvers(o) for o in later)
+    slows, gains = any(_slows(o) for o in later), any(m == "accelerate" for o in later for m, _ in o.options)
     if slows and gains:
         return []
     if slows or gains:
@@ -541,10 +530,6 @@ def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later
     return found
 
 
-def _option_name(maneuver: str, direction: str | None) -> str:
-    return maneuver.replace("_", " ") + (f" {direction}" if direction else "")
-
-
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Every check of every firm claim. A step later in a sequence ("..., then turn left at the next
     intersection", "proceed after stopping") may lie past the 6.4 s horizon, so it is only checked for what
@@ -560,7 +545,7 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
                 out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')} before the event",
                                  f"{_speeds(f)}: holds first", 0.0))
                 continue
-            judged = [(*occurrence(m, d, f, cfg), _option_name(m, d)) for m, d in c.options]
+            judged = [(*occurrence(m, d, f, cfg), option_text(m, d)) for m, d in c.options]
             judged = [j for j in judged if j[1] != "not checkable"]
             if judged:  # "no slowing or stopping": either one contradicts it
                 r, obs, name = max(judged, key=lambda j: j[0])

@@ -162,10 +162,16 @@ def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: Structure
     """
     steps = np.diff(xy, axis=0)
     ds = np.hypot(steps[:, 0], steps[:, 1])
-    s = np.concatenate([[0.0], np.cumsum(ds)])
-    if s[-1] < cfg.min_path_for_lateral_m:
+    if ds.sum() < cfg.min_path_for_lateral_m:
         raw = xy[:, 1] - xy[0, 1]
         return {"endpoints": raw, "median": raw}
+    return _bend_readings(ds, heading_rad, cfg, dt_s)
+
+
+def _bend_readings(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig, dt_s: float) -> dict[str, np.ndarray]:
+    """Offsets of a path (steps ``ds``, headings per point) from a steady road under both readings of its
+    bend (virtual_lane_offsets)."""
+    s = np.concatenate([[0.0], np.cumsum(ds)])
     n_edge = max(1, int(round(cfg.heading_window_s / dt_s)))
     h0 = float(np.mean(heading_rad[:n_edge]))
     h1 = float(np.mean(heading_rad[-n_edge:]))
@@ -185,16 +191,10 @@ def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig, dt_s: float = 0.1) 
     counts); None otherwise: a bend that starts or ends mid-horizon is not a sideways move."""
     assert lane.s_m is not None and lane.route_heading_rad is not None
     ds = np.clip(np.diff(np.asarray(lane.s_m, dtype=np.float64)), 0.0, None)
-    heading = np.asarray(lane.route_heading_rad, dtype=np.float64)
-    s = np.concatenate([[0.0], np.cumsum(ds)])
-    if s[-1] < cfg.min_path_for_lateral_m:
+    if ds.sum() < cfg.min_path_for_lateral_m:
         return None
-    moving = ds > cfg.min_step_for_curvature_m
-    kappa = float(np.median(np.diff(heading)[moving] / ds[moving])) if moving.any() else 0.0
-    median = _offset_from_road(ds, heading, heading[0] + kappa * s)
-    n_edge = max(1, int(round(cfg.heading_window_s / dt_s)))
-    h0, h1 = float(np.mean(heading[:n_edge])), float(np.mean(heading[-n_edge:]))
-    endpoints = _offset_from_road(ds, heading, h0 + (h1 - h0) * s / s[-1])
+    readings = _bend_readings(ds, np.asarray(lane.route_heading_rad, dtype=np.float64), cfg, dt_s)
+    median, endpoints = readings["median"], readings["endpoints"]
     a, b = float(median[-1]), float(endpoints[-1])
     if abs(a - b) <= cfg.virtual_lane_disagree_m:
         return median
@@ -307,15 +307,14 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         route_net = lane.summary.get("route_net_heading_change_deg")
         # a split, merge or fork on a road that runs on (a bend cannot be read as a steady lane): the lane may
         # carry the move itself, so judge both readings
-        carried = lane.branches and route_net is not None and abs(float(route_net)) <= cfg.carried_move_max_turn_deg
-        shift = route_shift_m(lane, cfg, pair.trajectory.dt_s) if carried else None
-        carried = shift is not None
+        runs_on = route_net is not None and abs(float(route_net)) <= cfg.carried_move_max_turn_deg
+        shift = route_shift_m(lane, cfg, pair.trajectory.dt_s) if lane.branches and runs_on else None
         if shift is not None:
             alternatives = [offset + shift]
         width = lane_width_m(pair, lane, cfg)
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
-        if carried:
+        if shift is not None:
             note = note[:-1] + "; it passes a split or merge, so a move the lane makes itself also counts)"
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
     else:
