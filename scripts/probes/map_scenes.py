@@ -713,25 +713,31 @@ def _():
     return sb.pair("E07", KEEP, plan_along(ref, S0, const(12.0), const(0.2)))
 
 
-@case("E08_short_2pt_segments_keep", "consistent", "ego lane made of 2-point 6 m segments")
-def _():
+def three_lanes(ref, w=3.6):
+    """(k, centre, left edge, right edge) of three parallel lanes w apart, the middle one on ``ref``."""
+    for k, off in enumerate((-w, 0.0, w)):
+        yield k, offset_polyline(ref, off), offset_polyline(ref, off + w / 2), offset_polyline(ref, off - w / 2)
+
+
+def two_point_segment_scene():
+    """Three 3.5 m lanes, each made of 2-point 6 m segments."""
     sb = SceneBuilder(origin=(-3000.0, 2500.0), yaw=0.45)
     ref = straight((-120.0, 0.0), 0.0, 300.0, 6.0)
-    for k, off in enumerate((-3.5, 0.0, 3.5)):
-        c, le, re = offset_polyline(ref, off), offset_polyline(ref, off + 1.75), offset_polyline(ref, off - 1.75)
+    for k, c, le, re in three_lanes(ref, 3.5):
         for j in range(len(c) - 1):
             sb.add_lane(f"P{k}_{j}", c[j:j + 2], left_edge=le[j:j + 2], right_edge=re[j:j + 2])
+    return sb, ref
+
+
+@case("E08_short_2pt_segments_keep", "consistent", "ego lane made of 2-point 6 m segments")
+def _():
+    sb, ref = two_point_segment_scene()
     return sb.pair("E08", KEEP, plan_along(ref, S0, const(14.0), const(0.0)))
 
 
 @case("E09_short_2pt_segments_lc_left", "consistent")
 def _():
-    sb = SceneBuilder(origin=(-3000.0, 2500.0), yaw=0.45)
-    ref = straight((-120.0, 0.0), 0.0, 300.0, 6.0)
-    for k, off in enumerate((-3.5, 0.0, 3.5)):
-        c, le, re = offset_polyline(ref, off), offset_polyline(ref, off + 1.75), offset_polyline(ref, off - 1.75)
-        for j in range(len(c) - 1):
-            sb.add_lane(f"P{k}_{j}", c[j:j + 2], left_edge=le[j:j + 2], right_edge=re[j:j + 2])
+    sb, ref = two_point_segment_scene()
     return sb.pair("E09", LC_L, plan_along(ref, S0, const(14.0), shift(3.5, 1.0, 5.0)))
 
 
@@ -739,8 +745,7 @@ def _():
 def _():
     ref = curve_ref(200.0, True)
     sb = SceneBuilder(origin=(51.0, -7777.0), yaw=-2.8)
-    for k, off in enumerate((-3.6, 0.0, 3.6)):
-        c, le, re = offset_polyline(ref, off), offset_polyline(ref, off + 1.8), offset_polyline(ref, off - 1.8)
+    for k, c, le, re in three_lanes(ref):
         for j in range(0, len(c) - 2, 2):
             sb.add_lane(f"Q{k}_{j}", c[j:j + 3], left_edge=le[j:j + 3], right_edge=re[j:j + 3])
     return sb.pair("E10", KEEP, plan_along(ref, S0C, const(14.0), const(0.0)))
@@ -751,8 +756,7 @@ def _():
     sb = SceneBuilder(origin=(700.0, 700.0), yaw=1.57)
     ref = straight_ref()
     idx = np.sort(np.concatenate([np.arange(len(ref)), np.arange(0, len(ref), 3)]))
-    for k, off in enumerate((-3.6, 0.0, 3.6)):
-        c, le, re = offset_polyline(ref, off), offset_polyline(ref, off + 1.8), offset_polyline(ref, off - 1.8)
+    for k, c, le, re in three_lanes(ref):
         c, le, re = c[idx], le[idx], re[idx]
         n = len(c)
         for j, (a, b) in enumerate(((0, n // 3), (n // 3, 2 * n // 3), (2 * n // 3, n - 1))):
@@ -765,8 +769,7 @@ def _():
     sb = SceneBuilder(origin=(700.0, 700.0), yaw=1.57)
     ref = straight_ref()
     idx = np.sort(np.concatenate([np.arange(len(ref)), np.arange(0, len(ref), 2)]))
-    for k, off in enumerate((-3.6, 0.0, 3.6)):
-        c, le, re = offset_polyline(ref, off), offset_polyline(ref, off + 1.8), offset_polyline(ref, off - 1.8)
+    for k, c, le, re in three_lanes(ref):
         c, le, re = c[idx], le[idx], re[idx]
         cut = int(np.argmax(c[:, 0] >= 0.0))
         for j, (a, b) in enumerate(((0, cut), (cut, len(c) - 1))):
