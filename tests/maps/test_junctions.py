@@ -271,3 +271,60 @@ def test_a_kinked_first_lane_does_not_hide_a_turn_drawn_as_short_arcs():
     choice = _choice(lanes)
     assert choice.turn_lane.startswith("left") and choice.through_option is True
     assert create_monitor("structured").check(_pair(lanes)).label == "inconsistent"
+
+
+def _lane_drop(plan_offset, cot: str = "Keep lane") -> Pair:
+    """Two eastbound lanes 3.6 m apart; the right one tapers into the left over x 40–100 and ends on its
+    centre line (drawn as one polyline, with no lane starting where it ends). The plan runs at 12 m/s
+    from x = 20 with the lateral offset ``plan_offset(x)``."""
+    from cotmon.demo.geometry import sample_along, smoothstep
+
+    x = np.linspace(-60.0, 100.0, 161)
+    drop = np.column_stack([x, -3.6 * (1 - smoothstep(x, 40.0, 100.0))])
+    lanes = {"through": straight((-60.0, 0.0), 0.0, 260.0), "drop": drop}
+    s = 20.0 + np.linspace(0.0, 12.0 * 6.4, 65)
+    plan = sample_along(straight((20.0, 0.0), 0.0, 100.0), s - 20.0, plan_offset(s))
+    plan = plan - plan[0]
+    ts = (np.arange(65) * 100_000).astype(np.int64)
+    return Pair(pair_id="drop", cot=cot, trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
+                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([20.0, -3.6]))
+                                                     for k, c in lanes.items())))
+
+
+def _taper(s: np.ndarray) -> np.ndarray:
+    from cotmon.demo.geometry import smoothstep
+
+    return 3.6 * smoothstep(s, 40.0, 100.0)  # leftward, relative to the plan's start in the dropping lane
+
+
+def test_a_lane_that_ends_inside_the_next_one_is_a_join_and_a_lane_that_ends_beside_it_is_not():
+    from cotmon.maps.graph import GraphConfig, LaneGraph
+    from cotmon.maps.model import map_geometry
+
+    pair = _lane_drop(_taper)
+    graph = LaneGraph(map_geometry(pair.map), GraphConfig(fork_gap_m=2.0))
+    drop, through = (next(k for k in range(graph.n_nodes) if graph.lane_id(k) == name and not graph.reversed[k])
+                     for name in ("drop", "through"))
+    assert graph.joins(drop) == (through,)
+    assert graph.joins(through) == ()
+    parallel = {"a": straight((0.0, 0.0), 0.0, 100.0), "b": straight((0.0, -3.6), 0.0, 60.0)}
+    side_by_side = MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in parallel.items()))
+    g2 = LaneGraph(map_geometry(side_by_side), GraphConfig(fork_gap_m=2.0))
+    assert all(g2.joins(k) == () for k in range(g2.n_nodes))
+
+
+@pytest.mark.parametrize(("cot", "offset", "expected"), [
+    ("Merge into the left lane since the right lane ends ahead", _taper, "consistent"),
+    ("Keep lane and follow the lane as it merges", _taper, "consistent"),
+    ("Merge into the right lane", _taper, "inconsistent"),
+    ("Merge into the left lane since the right lane ends ahead", np.zeros_like, "inconsistent"),
+])
+def test_following_a_taper_into_the_next_lane_is_the_merge_it_makes(cot, offset, expected):
+    """Offsets from the dropping lane stay 0 while the ego follows its taper; read against the lane the
+    taper ends in, the ego moves most of a lane width left. A plan that drives straight on while the
+    taper bends away merges nowhere."""
+    pair = _lane_drop(offset, cot)
+    ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
+    assert ev.available and ev.branches and ev.join_heading_rad is not None
+    v = create_monitor("structured").check(pair)
+    assert v.label == expected, v.rationale

@@ -32,9 +32,9 @@ from cotmon.evidence.ego import _r, table_indices
 from cotmon.kinematics.frames import rig_from_world
 from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
-from cotmon.maps.graph import GraphConfig
+from cotmon.maps.graph import GraphConfig, LaneGraph
 from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice
-from cotmon.maps.projection import Reference
+from cotmon.maps.projection import Reference, project
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes
 from cotmon.schema import Pair
 
@@ -121,6 +121,9 @@ class LaneEvidence:
     route_nodes: tuple[int, ...] = ()  # the same as lane-graph nodes (lane + orientation)
     turn_choice: TurnChoice | None = None  # at the route's first turn: was there a way straight on?
     branches: bool = False  # the route passes a split, merge or fork (maps.junctions.route_branches)
+    # where a route lane ends inside another (a taper, LaneGraph.joins): that lane's heading at each
+    # route foot point, rig frame, so the taper's own sideways move can be read against the road it joins
+    join_heading_rad: np.ndarray | None = None
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -357,4 +360,18 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         route_nodes=tuple(int(k) for k in route.nodes),
         turn_choice=turn_choice(graph, route.nodes),
         branches=route_branches(graph, route.nodes),
+        join_heading_rad=_join_heading(graph, route.nodes, _point_at(ref, pr.s_m), route_h, yaw0),
     )
+
+
+def _join_heading(graph: LaneGraph, nodes: tuple[int, ...], feet_m: np.ndarray, route_h: np.ndarray,
+                  yaw0: float) -> np.ndarray | None:
+    """(T,) heading of the lane the route's first taper ends in, at the projection of each route foot
+    point (clamped to that lane, whose start may lie ahead of the plan's), unwrapped next to the route's
+    own heading; None when no route lane ends inside another."""
+    target = next((j[0] for n in nodes if (j := graph.joins(n))), None)
+    if target is None:
+        return None
+    ref = graph.reference(target)
+    h = ref.seg_heading_rad[project(ref, feet_m).segment]
+    return np.unwrap(route_h - yaw0) + (h - route_h + math.pi) % (2 * math.pi) - math.pi

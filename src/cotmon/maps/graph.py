@@ -114,6 +114,7 @@ class LaneGraph:
         self._pred: dict[int, tuple[int, ...]] = {}
         self._ref: dict[int, Reference] = {}
         self._fork: dict[int, tuple[tuple[int, int, np.ndarray], ...]] = {}
+        self._join: dict[int, tuple[int, ...]] = {}
         self._xy: dict[int, np.ndarray] = {}
         if self.uses_topology:
             self._node_of_id = {geometry.lane_ids[int(lane)]: k for k, lane in enumerate(self.lane_of)}
@@ -226,4 +227,35 @@ class LaneGraph:
                         pr.s_m - ref.seg_s0_m[pr.segment])[:, None]
                     out = tuple((int(cand[i]), int(pr.segment[i]), feet[i]) for i in np.flatnonzero(ok))
             self._fork[node] = out
+        return out
+
+    def joins(self, node: int) -> tuple[int, ...]:
+        """Lanes that ``node`` ends inside, arriving along them: a taper that drops into the next lane, the
+        mirror of a fork (a merge that the map draws without a lane starting at the merge point)."""
+        out = self._join.get(node)
+        if out is None:
+            out = ()
+            c = self.cfg
+            if c.fork_gap_m > 0 and not self.uses_topology:
+                end, g = self.end_m[node], c.fork_gap_m
+                box = self.bbox_m
+                near = (
+                    (end[0] >= box[:, 0] - g) & (end[0] <= box[:, 2] + g)
+                    & (end[1] >= box[:, 1] - g) & (end[1] <= box[:, 3] + g)
+                    & (self.lane_of != self.lane_of[node])
+                )
+                hits = []
+                for other in np.flatnonzero(near):
+                    ref = self.reference(int(other))
+                    if not ref.n_segments:
+                        continue
+                    pr = project(ref, np.stack([end, self.start_m[node]]))
+                    seg = int(pr.segment[0])
+                    inside = c.fork_end_margin_m <= pr.s_m[0] <= ref.length_m - c.fork_end_margin_m
+                    along = float(ref.seg_unit[seg] @ self.end_tan[node]) >= c.fork_min_dot
+                    # it must arrive from beside the lane, not run on top of it (a duplicate centre line)
+                    if pr.dist_m[0] <= g and inside and along and pr.dist_m[1] > g:
+                        hits.append(int(other))
+                out = tuple(hits)
+            self._join[node] = out
         return out

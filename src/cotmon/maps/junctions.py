@@ -118,14 +118,17 @@ def route_branches(graph: LaneGraph, route_nodes: Sequence[int], *, max_angle_de
 
     At a split (another successor, or a lane forking off, that starts and ends within ``max_angle_deg`` of
     the one taken) or a merge (another predecessor arriving that way), the routed lane drifts a lane width
-    sideways with the plan, so offsets from it hide the move: following a taper into the next lane is
-    merging, and following an exit branch is leaving the through lane. Junction connectors start along the
-    approach too, but end across it: they are turns, which turn_choice judges.
+    sideways with the plan, so offsets from it hide the move: following a taper into the next lane (a lane
+    that ends inside another, LaneGraph.joins) is merging, and following an exit branch is leaving the
+    through lane. Junction connectors start along the approach too, but end across it: they are turns,
+    which turn_choice judges.
     """
     def alike(x: int, y: int) -> bool:
         return (abs(_wrap(_deg(graph.start_tan[x]) - _deg(graph.start_tan[y]))) <= max_angle_deg
                 and abs(_wrap(_deg(graph.end_tan[x]) - _deg(graph.end_tan[y]))) <= max_angle_deg)
 
+    if any(graph.joins(n) for n in route_nodes):  # a taper that ends inside the next lane
+        return True
     for a, b in pairwise(route_nodes):
         forks = [f[0] for f in graph.forks(a)]
         if b in forks or any(alike(o, b) for o in (*graph.successors(a), *forks) if o != b):

@@ -186,13 +186,16 @@ def _bend_readings(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfi
 def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig, dt_s: float = 0.1) -> np.ndarray | None:
     """(T,) how far the routed lane itself moves sideways (+ left) under the plan, read like a virtual lane
     on the path of the plan's foot points: zero along a lane of steady curvature, a lane width across a
-    taper or an exit branch. The two readings of that path's bend (steady median curvature, or aligned at
-    both ends) must agree within ``virtual_lane_disagree_m``, or at least on the side (then the smaller
-    counts); None otherwise: a bend that starts or ends mid-horizon is not a sideways move."""
+    taper or an exit branch. A taper that ends inside another lane is read against that lane's heading;
+    otherwise the two readings of that path's bend (steady median curvature, or aligned at both ends)
+    must agree within ``virtual_lane_disagree_m``, or at least on the side (then the smaller counts);
+    None otherwise: a bend that starts or ends mid-horizon is not a sideways move."""
     assert lane.s_m is not None and lane.route_heading_rad is not None
     ds = np.clip(np.diff(np.asarray(lane.s_m, dtype=np.float64)), 0.0, None)
     if ds.sum() < cfg.min_path_for_lateral_m:
         return None
+    if lane.join_heading_rad is not None:  # a taper: the lane it ends in gives the road's heading directly
+        return _offset_from_road(ds, np.asarray(lane.route_heading_rad, dtype=np.float64), lane.join_heading_rad)
     readings = _bend_readings(ds, np.asarray(lane.route_heading_rad, dtype=np.float64), cfg, dt_s)
     median, endpoints = readings["median"], readings["endpoints"]
     a, b = float(median[-1]), float(endpoints[-1])
