@@ -541,3 +541,36 @@ def test_moving_on_hedged_only_in_time_lets_a_held_plan_drive_off(monitor, cot):
 def test_until_holds_first_only_for_going(monitor, cot, speeds):
     """Standing first honours "do not proceed until", not "do not stop until": those are broken by stopping."""
     assert_label(monitor, cot, speeds, "inconsistent")
+
+
+@pytest.mark.parametrize(("cot", "maneuver"), [
+    ("Hold position", "wait"), ("Stay put behind the bus", "wait"), ("Sit tight until the light turns green", "wait"),
+    ("Hold our position in the lane", "keep_lane"), ("Maintain lane position", "keep_lane"),
+])
+def test_holding_position_is_standing_unless_it_is_a_position_in_the_lane(cot, maneuver):
+    (c,) = parse_cot(cot).claims
+    assert c.maneuver == maneuver and c.standstill == (maneuver == "wait")
+
+
+@pytest.mark.parametrize(("speeds", "label"), [
+    (const(0), "consistent"), (brake(8, 2), "consistent"),
+    (rest_then_go(0, 2, 8), "inconsistent"), (const(10), "inconsistent"),
+])
+def test_holding_position_must_stand(monitor, speeds, label):
+    assert_label(monitor, "Hold position", speeds, label)
+
+
+def test_holding_back_for_a_gap_says_nothing_about_standing(monitor):
+    assert_label(monitor, "Hold back and wait for a gap", const(20), "consistent")
+
+
+@pytest.mark.parametrize(("cot", "speeds", "label"), [
+    ("Proceed slowly through the crosswalk", const(15), "inconsistent"),  # 54 km/h is no slow pace
+    ("Proceed slowly through the crosswalk", const(5), "consistent"),
+    ("Proceed slowly through the crosswalk", np.maximum(14 - 2 * T, 6), "consistent"),  # slows to 6 m/s
+    ("Drive at a low speed past the cones", accel(4, 1.5), "inconsistent"),  # 4 → 13.6 m/s
+    ("Proceed slowly through the crosswalk", const(0), "inconsistent"),  # never proceeds
+    ("Stop at the line, then proceed slowly", brake(10, 2), "consistent"),  # the later step may lie past 6.4 s
+])
+def test_proceeding_slowly_moves_on_at_a_low_pace(monitor, cot, speeds, label):
+    assert_label(monitor, cot, speeds, label)

@@ -233,7 +233,7 @@ def _is_later_step(c: Claim, p: ParsedCot, first_step: int) -> bool:
         o.modality == "earlier" and not o.negated and o.segment == c.segment and o.axis == c.axis for o in p.firm)
 
 
-_GOING = ("proceed", "accelerate", "creep", "reverse")  # maneuvers that set the ego going along its road
+_GOING = ("proceed", "proceed_slowly", "accelerate", "creep", "reverse")  # maneuvers that set the ego going along its road
 
 
 def _slows(c: Claim) -> bool:
@@ -420,6 +420,15 @@ def check_proceed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> li
     return [must_happen(c.describe(), "keeps moving (does not end at a standstill)", _speeds(f), _ratio(r))]
 
 
+def check_proceed_slowly(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """Moving on, at a low pace: proceed's own checks, and the plan must not settle at a driving speed
+    (slowing down to a low pace while proceeding fits; pressing on at road speed does not)."""
+    s = f.speed
+    pace = must_happen(c.describe(), f"ends at a low pace (≤ {cfg.slowly_max_speed_mps:.1f} m/s)", _speeds(f),
+                       _ratio(s.v_end_mps / cfg.slowly_max_speed_mps))
+    return [*check_proceed(c, p, f, cfg), pace]
+
+
 def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Creeping is moving, slowly: neither standing still nor driving off at speed."""
     s = f.speed
@@ -457,6 +466,7 @@ CHECKS: dict[str, tuple[CheckFn, ...]] = {
     "accelerate": (check_accelerate,),
     "keep_speed": (check_keep_speed,),
     "proceed": (check_proceed,),
+    "proceed_slowly": (check_proceed_slowly,),
     "reverse": (check_reverse,),
 }
 """Maneuvers with no entry (adjust speed, match speed) impose nothing checkable on the plan alone."""

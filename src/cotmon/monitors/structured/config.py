@@ -86,6 +86,8 @@ class StructuredConfig:
     gap_max_gain_mps: float = 0.5  # opening a gap means falling back: more gain than this without slowing presses on
     accel_min_gain_mps: float = 0.3  # accelerating must gain at least this much
     creep_max_speed_mps: float = 4.0  # walking-to-jogging pace; faster is driving, not creeping
+    # "proceed slowly": at most about 30 km/h, the pace past people at a crosswalk or on a residential street
+    slowly_max_speed_mps: float = 8.3
     creep_min_path_m: float = 0.5
     # keeping speed allows drift of a quarter of the start speed (at least 2 m/s: traffic and grade move a
     # slow car by that much), but never more than 3 m/s (11 km/h, about 0.5 m/s² held over the 6.4 s
