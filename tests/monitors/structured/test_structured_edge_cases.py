@@ -105,6 +105,24 @@ def test_a_rig_frame_map_gives_its_lane_width(monitor):
     assert v.label == "inconsistent"
 
 
+@pytest.mark.parametrize(("neighbours", "width"), [
+    ((3.0, -3.0), 3.0),  # lanes of one road, 3.0 m apart
+    ((-3.4,), 3.4),  # a neighbour on one side only: 2.4 m is short of 0.75 of its width
+    ((), 3.6),  # nothing alongside: the default
+    ((8.0,), 3.6),  # too far to be the next lane
+])
+def test_a_map_without_edges_takes_its_lane_width_from_the_lanes_alongside(monitor, neighbours, width):
+    x = np.linspace(-20, 150, 50)
+    lanes = (Lane(id="0", center=np.c_[x, np.zeros(50)]),
+             *(Lane(id=f"n{k}", center=np.c_[x, np.full(50, y)]) for k, y in enumerate(neighbours)),
+             Lane(id="ahead", center=np.c_[x + 170, np.zeros(50)]))  # the lane after it is no neighbour
+    shifted = by_speed(12, -2.4 * smoothstep(T, 1, 4))
+    v = label(monitor, "Keep lane", shifted, map=MapData(frame="rig", lanes=lanes))
+    assert v.evidence["facts"]["lateral_source"] == "lane"
+    assert v.evidence["facts"]["lane_width_m"] == pytest.approx(width, abs=0.05)
+    assert v.label == ("inconsistent" if 2.4 >= 0.75 * width else "consistent"), v.rationale
+
+
 def test_a_score_shown_as_one_is_a_contradiction(monitor):
     pairs = [by_speed(10 + g * T) for g in np.linspace(0.40, 0.43, 31)]
     for t in pairs:

@@ -20,6 +20,7 @@ import numpy as np
 from cotmon.evidence.ego import EgoEvidence
 from cotmon.evidence.lane import LaneEvidence
 from cotmon.kinematics.profile import smooth_path
+from cotmon.maps.projection import Reference, project
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.schema import Pair
 
@@ -207,19 +208,49 @@ def route_shift_m(lane: LaneEvidence, cfg: StructuredConfig, dt_s: float = 0.1) 
 
 
 def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float:
-    """Width of the lane the route starts in, from its index-aligned edges; a default when unknown."""
+    """Width of the lane the route starts in, from its index-aligned edges; without edges, the spacing
+    to the nearest lane centre running alongside (lanes of one road are a lane width apart); a default
+    when neither gives a plausible width."""
     if pair.map is None or not lane.route_lanes or (pair.map.frame == "world" and pair.trajectory.xy_world_m is None):
         return cfg.default_lane_width_m
     by_id = {la.id: la for la in pair.map.lanes}
     first = by_id.get(lane.route_lanes[0])
-    if first is None or first.left_edge is None or first.right_edge is None:
+    if first is None:
         return cfg.default_lane_width_m
     start = pair.trajectory.xy_world_m[0] if pair.map.frame == "world" else np.zeros(2)  # type: ignore[index]
-    c = first.center[np.argmin(np.hypot(*(first.center - start).T))]
-    left = np.min(np.hypot(*(first.left_edge - c).T))
-    right = np.min(np.hypot(*(first.right_edge - c).T))
-    width = float(left + right)
+    i = int(np.argmin(np.hypot(*(first.center - start).T)))
+    c = first.center[i]
+    if first.left_edge is not None and first.right_edge is not None:
+        left = np.min(np.hypot(*(first.left_edge - c).T))
+        right = np.min(np.hypot(*(first.right_edge - c).T))
+        width = float(left + right)
+    else:
+        width = _neighbour_spacing_m(pair.map.lanes, first, i, cfg)
     return width if cfg.min_lane_width_m <= width <= cfg.max_lane_width_m else cfg.default_lane_width_m
+
+
+def _neighbour_spacing_m(lanes, first, i: int, cfg: StructuredConfig) -> float:
+    """Distance from the route's start point to the nearest other lane centre that runs parallel there
+    (within lane_max_heading_mismatch_deg, either way) and passes beside it, its foot point not clamped to
+    an end (a lane before or after it); inf if there is none."""
+    here = Reference.from_xy(first.center)
+    if not here.n_segments:
+        return math.inf
+    p = first.center[i][None, :]
+    h = float(here.seg_heading_rad[project(here, p).segment[0]])
+    cos_max = math.cos(math.radians(cfg.lane_max_heading_mismatch_deg))
+    best = math.inf
+    for other in lanes:
+        if other.id == first.id or len(other.center) < 2:
+            continue
+        ref = Reference.from_xy(other.center)
+        if not ref.n_segments:
+            continue
+        pr = project(ref, p)
+        beside = 0.0 < float(pr.s_m[0]) < ref.length_m
+        if beside and abs(math.cos(float(ref.seg_heading_rad[pr.segment[0]]) - h)) >= cos_max:
+            best = min(best, float(pr.dist_m[0]))
+    return best
 
 
 def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float, cfg: StructuredConfig,
