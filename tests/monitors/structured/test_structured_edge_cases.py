@@ -120,7 +120,7 @@ def test_a_map_without_edges_takes_its_lane_width_from_the_lanes_alongside(monit
     v = label(monitor, "Keep lane", shifted, map=MapData(frame="rig", lanes=lanes))
     assert v.evidence["facts"]["lateral_source"] == "lane"
     assert v.evidence["facts"]["lane_width_m"] == pytest.approx(width, abs=0.05)
-    assert v.label == ("inconsistent" if 2.4 >= 0.75 * width else "consistent"), v.rationale
+    assert v.label == ("inconsistent" if 0.75 * width <= 2.4 else "consistent"), v.rationale
 
 
 def test_a_score_shown_as_one_is_a_contradiction(monitor):
