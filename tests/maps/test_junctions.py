@@ -311,6 +311,18 @@ def test_a_lane_that_ends_inside_the_next_one_is_a_join_and_a_lane_that_ends_bes
     side_by_side = MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in parallel.items()))
     g2 = LaneGraph(map_geometry(side_by_side), GraphConfig(fork_gap_m=2.0))
     assert all(g2.joins(k) == () for k in range(g2.n_nodes))
+    # a lane that runs 5 m on into its successor (drawn overlapping) ends inside it, but that successor
+    # starts on the lane itself: a continuation, not a taper
+    overlap = {"a": straight((0.0, 0.0), 0.0, 45.0), "b": straight((40.0, 0.0), 0.0, 100.0)}
+    g3 = LaneGraph(map_geometry(MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in overlap.items()))),
+                   GraphConfig(fork_gap_m=2.0))
+    assert all(g3.joins(k) == () for k in range(g3.n_nodes))
+    # and a lane ending 1 m beside another one's middle, converging on it, does join it
+    taper = {"a": straight((0.0, 0.0), 0.0, 100.0), "b": np.column_stack([np.linspace(0, 50, 26), np.linspace(-3.6, -1.0, 26)])}
+    g4 = LaneGraph(map_geometry(MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in taper.items()))),
+                   GraphConfig(fork_gap_m=2.0))
+    b_fwd = next(k for k in range(g4.n_nodes) if g4.lane_id(k) == "b" and not g4.reversed[k])
+    assert [g4.lane_id(j) for j in g4.joins(b_fwd)] == ["a"]
 
 
 @pytest.mark.parametrize(("cot", "offset", "expected"), [

@@ -367,11 +367,14 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
 def _join_heading(graph: LaneGraph, nodes: tuple[int, ...], feet_m: np.ndarray, route_h: np.ndarray,
                   yaw0: float) -> np.ndarray | None:
     """(T,) heading of the lane the route's first taper ends in, at the projection of each route foot
-    point (clamped to that lane, whose start may lie ahead of the plan's), unwrapped next to the route's
-    own heading; None when no route lane ends inside another."""
+    point (the route's own heading where the foot lies before or past that lane), unwrapped next to the
+    route's heading; None when no route lane ends inside another."""
     target = next((j[0] for n in nodes if (j := graph.joins(n))), None)
     if target is None:
         return None
     ref = graph.reference(target)
-    h = ref.seg_heading_rad[project(ref, feet_m).segment]
+    pr = project(ref, feet_m)
+    h = ref.seg_heading_rad[pr.segment]
+    # where the foot lies before or past that lane, it says nothing: the road runs as the route does
+    h = np.where((pr.s_m <= 0.0) | (pr.s_m >= ref.length_m), route_h, h)
     return np.unwrap(route_h - yaw0) + (h - route_h + math.pi) % (2 * math.pi) - math.pi

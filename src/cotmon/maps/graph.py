@@ -253,8 +253,11 @@ class LaneGraph:
                     seg = int(pr.segment[0])
                     inside = c.fork_end_margin_m <= pr.s_m[0] <= ref.length_m - c.fork_end_margin_m
                     along = float(ref.seg_unit[seg] @ self.end_tan[node]) >= c.fork_min_dot
-                    # it must arrive from beside the lane, not run on top of it (a duplicate centre line)
-                    if pr.dist_m[0] <= g and inside and along and pr.dist_m[1] > g:
+                    # it must arrive from beside the lane, not run on top of it (a duplicate centre line),
+                    # and the other lane must not start on this one (a successor the lane runs on into)
+                    beside = pr.dist_m[1] > g
+                    starts_on_me = project(self.reference(node), self.start_m[other][None, :]).dist_m[0] <= g
+                    if pr.dist_m[0] <= g and inside and along and beside and not starts_on_me:
                         hits.append(int(other))
                 out = tuple(hits)
             self._join[node] = out

@@ -105,16 +105,18 @@ def test_a_rig_frame_map_gives_its_lane_width(monitor):
     assert v.label == "inconsistent"
 
 
-@pytest.mark.parametrize(("neighbours", "width"), [
-    ((3.0, -3.0), 3.0),  # lanes of one road, 3.0 m apart
-    ((-3.4,), 3.4),  # a neighbour on one side only: 2.4 m is short of 0.75 of its width
-    ((), 3.6),  # nothing alongside: the default
-    ((8.0,), 3.6),  # too far to be the next lane
+@pytest.mark.parametrize(("neighbours", "points", "width"), [
+    ((3.0, -3.0), 50, 3.0),  # lanes of one road, 3.0 m apart
+    ((-3.4,), 50, 3.4),  # a neighbour on one side only: 2.4 m is short of 0.75 of its width
+    ((), 50, 3.6),  # nothing alongside: the default
+    ((8.0,), 50, 3.6),  # too far to be the next lane
+    ((3.0,), 2, 3.0),  # a neighbour drawn as one long segment
 ])
-def test_a_map_without_edges_takes_its_lane_width_from_the_lanes_alongside(monitor, neighbours, width):
+def test_a_map_without_edges_takes_its_lane_width_from_the_lanes_alongside(monitor, neighbours, points, width):
     x = np.linspace(-20, 150, 50)
+    xn = np.linspace(-20, 150, points)
     lanes = (Lane(id="0", center=np.c_[x, np.zeros(50)]),
-             *(Lane(id=f"n{k}", center=np.c_[x, np.full(50, y)]) for k, y in enumerate(neighbours)),
+             *(Lane(id=f"n{k}", center=np.c_[xn, np.full(points, y)]) for k, y in enumerate(neighbours)),
              Lane(id="ahead", center=np.c_[x + 170, np.zeros(50)]))  # the lane after it is no neighbour
     shifted = by_speed(12, -2.4 * smoothstep(T, 1, 4))
     v = label(monitor, "Keep lane", shifted, map=MapData(frame="rig", lanes=lanes))

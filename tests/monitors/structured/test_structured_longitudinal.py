@@ -574,3 +574,25 @@ def test_holding_back_for_a_gap_says_nothing_about_standing(monitor):
 ])
 def test_proceeding_slowly_moves_on_at_a_low_pace(monitor, cot, speeds, label):
     assert_label(monitor, cot, speeds, label)
+
+
+@pytest.mark.parametrize("cot", [
+    "Slowly moving traffic ahead, so change lanes to the left",
+    "Moving slowly in heavy traffic, keep lane",
+    "Accelerate gently, going slowly at first",
+    "Keep distance to the lead vehicle since it is moving slowly ahead",
+    "Continue slowly following the lead vehicle",
+    "Pass slowly on the left of the parked truck",
+])
+def test_slowly_describing_traffic_or_following_is_no_slow_pace_claim(cot):
+    assert "proceed_slowly" not in [m for m, _, _ in claims(cot)]
+
+
+@pytest.mark.parametrize("cot", ["Hold position in the current lane", "Hold our position in our current lane"])
+def test_holding_position_in_a_named_lane_keeps_the_lane(monitor, cot):
+    assert [m for m, _, _ in claims(cot)] == ["keep_lane"]
+    assert_label(monitor, cot, const(12), "consistent")
+
+
+def test_proceeding_slowly_passes_a_plan_that_is_slowing(monitor):
+    assert_label(monitor, "Proceed slowly past the school", np.maximum(15 - 1.0 * T, 10), "consistent")

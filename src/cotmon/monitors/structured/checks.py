@@ -421,12 +421,13 @@ def check_proceed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> li
 
 
 def check_proceed_slowly(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
-    """Moving on, at a low pace: proceed's own checks, and the plan must not settle at a driving speed
-    (slowing down to a low pace while proceeding fits; pressing on at road speed does not)."""
+    """Moving on, at a low pace: proceed's own checks, and the plan must end at a low pace or be slowing
+    toward one (easing off while proceeding fits; pressing on at road speed does not)."""
     s = f.speed
-    pace = must_happen(c.describe(), f"ends at a low pace (≤ {cfg.slowly_max_speed_mps:.1f} m/s)", _speeds(f),
-                       _ratio(s.v_end_mps / cfg.slowly_max_speed_mps))
-    return [*check_proceed(c, p, f, cfg), pace]
+    expected = f"ends at a low pace (≤ {cfg.slowly_max_speed_mps:.1f} m/s) or slows"
+    slowing = s.v0_mps - s.v_end_mps >= cfg.slow_min_drop_mps
+    r = 0.0 if slowing else s.v_end_mps / cfg.slowly_max_speed_mps
+    return [*check_proceed(c, p, f, cfg), must_happen(c.describe(), expected, _speeds(f), _ratio(r))]
 
 
 def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:

@@ -218,39 +218,48 @@ def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float
     if first is None:
         return cfg.default_lane_width_m
     start = pair.trajectory.xy_world_m[0] if pair.map.frame == "world" else np.zeros(2)  # type: ignore[index]
-    i = int(np.argmin(np.hypot(*(first.center - start).T)))
-    c = first.center[i]
     if first.left_edge is not None and first.right_edge is not None:
+        c = first.center[np.argmin(np.hypot(*(first.center - start).T))]
         left = np.min(np.hypot(*(first.left_edge - c).T))
         right = np.min(np.hypot(*(first.right_edge - c).T))
         width = float(left + right)
     else:
-        width = _neighbour_spacing_m(pair.map.lanes, first, i, cfg)
+        width = _neighbour_spacing_m(pair.map.lanes, first, np.asarray(start, dtype=np.float64), cfg)
     return width if cfg.min_lane_width_m <= width <= cfg.max_lane_width_m else cfg.default_lane_width_m
 
 
-def _neighbour_spacing_m(lanes, first, i: int, cfg: StructuredConfig) -> float:
-    """Distance from the route's start point to the nearest other lane centre that runs parallel there
-    (within lane_max_heading_mismatch_deg, either way) and passes beside it, its foot point not clamped to
-    an end (a lane before or after it); inf if there is none."""
+def _neighbour_spacing_m(lanes, first, start_m: np.ndarray, cfg: StructuredConfig) -> float:
+    """Distance from the start's foot on the route's first lane to the nearest other lane centre that runs
+    parallel there (within lane_max_heading_mismatch_deg, either way), passes beside it (the foot not
+    clamped to that lane's first or last point) and lies a plausible lane width away; inf if none does.
+    One vectorised pass over every segment of the map."""
     here = Reference.from_xy(first.center)
-    if not here.n_segments:
+    others = [np.asarray(la.center, dtype=np.float64) for la in lanes if la.id != first.id and len(la.center) >= 2]
+    if not here.n_segments or not others:
         return math.inf
-    p = first.center[i][None, :]
-    h = float(here.seg_heading_rad[project(here, p).segment[0]])
-    cos_max = math.cos(math.radians(cfg.lane_max_heading_mismatch_deg))
-    best = math.inf
-    for other in lanes:
-        if other.id == first.id or len(other.center) < 2:
-            continue
-        ref = Reference.from_xy(other.center)
-        if not ref.n_segments:
-            continue
-        pr = project(ref, p)
-        beside = 0.0 < float(pr.s_m[0]) < ref.length_m
-        if beside and abs(math.cos(float(ref.seg_heading_rad[pr.segment[0]]) - h)) >= cos_max:
-            best = min(best, float(pr.dist_m[0]))
-    return best
+    pr = project(here, start_m[None, :])
+    k = int(pr.segment[0])
+    foot = here.seg_start_m[k] + here.seg_unit[k] * (pr.s_m[0] - here.seg_s0_m[k])
+    h = float(here.seg_heading_rad[k])
+    a = np.concatenate([c[:-1] for c in others])
+    b = np.concatenate([c[1:] for c in others])
+    n_seg = np.array([len(c) - 1 for c in others])
+    last = np.cumsum(n_seg) - 1
+    is_first = np.zeros(len(a), bool)
+    is_first[last - n_seg + 1] = True
+    is_last = np.zeros(len(a), bool)
+    is_last[last] = True
+    v = b - a
+    length2 = np.einsum("ij,ij->i", v, v)
+    ok = length2 > 0
+    t = np.where(ok, np.einsum("ij,ij->i", foot - a, v) / np.where(ok, length2, 1.0), 0.0)
+    clamped_out = ((t <= 0) & is_first) | ((t >= 1) & is_last)
+    t = np.clip(t, 0.0, 1.0)
+    dist = np.hypot(*(a + t[:, None] * v - foot).T)
+    parallel = np.abs(np.cos(np.arctan2(v[:, 1], v[:, 0]) - h)) >= math.cos(math.radians(cfg.lane_max_heading_mismatch_deg))
+    plausible = (dist >= cfg.min_lane_width_m) & (dist <= cfg.max_lane_width_m)
+    candidates = dist[ok & parallel & ~clamped_out & plausible]
+    return float(candidates.min()) if candidates.size else math.inf
 
 
 def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float, cfg: StructuredConfig,
