@@ -46,6 +46,7 @@ def offset_models(xy: np.ndarray, h: np.ndarray, cfg: StructuredConfig, dt_s: fl
 def main(root: str) -> None:
     cfg = StructuredConfig()
     errors: dict[str, list[float]] = {}
+    kappa_miss: list[float] = []  # |plan median curvature - route mean curvature| on gentle lane-keeping routes
     for pair in open_dataset(root).select("all"):
         pair = with_scene(pair)
         if pair.map is None:
@@ -58,6 +59,12 @@ def main(root: str) -> None:
         if float(ego.kinematics.step_len_m.sum()) < 20:
             continue
         truth = np.asarray(lane.offset_m) - lane.offset_m[0]
+        h, ds = ego.kinematics.heading_rad, ego.kinematics.step_len_m
+        route_turn = float(lane.route_heading_rad[-1] - lane.route_heading_rad[0])
+        if abs(np.degrees(route_turn)) < cfg.virtual_lane_uncertain_deg and abs(truth[-1]) < 1.0:
+            moving = ds > cfg.min_step_for_curvature_m
+            plan_kappa = float(np.median(np.diff(h)[moving] / ds[moving]))
+            kappa_miss.append(abs(plan_kappa - route_turn / max(float(lane.s_m[-1]), 1.0)))
         models = offset_models(ego.xy_m, ego.kinematics.heading_rad, cfg, ego.kinematics.dt_s)
         for name, offset in models.items():
             errors.setdefault(name, []).append(abs(offset[-1] - truth[-1]))
@@ -66,6 +73,11 @@ def main(root: str) -> None:
     for name, e in errors.items():
         a = np.asarray(e)
         print(f"  {name:32s} median {np.median(a):.2f} m  p75 {np.percentile(a, 75):.2f} m  over 1 m: {(a > 1).sum()}/{n}")
+    k = np.asarray(kappa_miss) * 1000
+    if k.size:
+        print(f"{k.size} of them keep their lane on a gentle route (under {cfg.virtual_lane_uncertain_deg:.0f}° of turning, "
+              f"final offset under 1 m); the plan's median curvature misses the route's by {np.median(k):.2f}/km "
+              f"(median), {np.percentile(k, 75):.2f}/km (p75)")
 
 
 if __name__ == "__main__":
