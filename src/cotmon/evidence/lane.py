@@ -34,7 +34,7 @@ from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
 from cotmon.maps.graph import GraphConfig, LaneGraph
 from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice
-from cotmon.maps.projection import Reference, project
+from cotmon.maps.projection import Reference, point_at, project
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes
 from cotmon.schema import Pair
 
@@ -145,15 +145,8 @@ def _unavailable(preset: str, reason: str, **quality: Any) -> LaneEvidence:
                         quality={"reason": reason, **quality}, trustworthy=False)
 
 
-def _point_at(ref: Reference, s: np.ndarray) -> np.ndarray:
-    s = np.clip(s, 0.0, ref.length_m)
-    k = np.clip(np.searchsorted(ref.seg_s0_m, s, side="right") - 1, 0, ref.n_segments - 1)
-    t = (s - ref.seg_s0_m[k]) / ref.seg_len_m[k]
-    return ref.seg_start_m[k] + t[:, None] * ref.seg_vec_m[k]
-
-
 def _chord_heading(ref: Reference, s: np.ndarray, half_m: float) -> np.ndarray:
-    d = _point_at(ref, s + half_m) - _point_at(ref, s - half_m)
+    d = point_at(ref, s + half_m) - point_at(ref, s - half_m)
     return np.arctan2(d[:, 1], d[:, 0])
 
 
@@ -298,6 +291,7 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         route_h = _chord_heading(ref, pr.s_m, p.chord_half_m)
     else:
         route_h = ref.seg_heading_rad[pr.segment]
+    route_h_rig = np.unwrap(route_h - yaw0)
 
     hdeg = np.degrees(heading_rel)
     rows = []
@@ -354,27 +348,26 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         speed_mps=speed,
         accel_mps2=accel,
         heading_rad=heading_abs - yaw0,
-        route_heading_rad=np.unwrap(route_h - yaw0),
+        route_heading_rad=route_h_rig,
         route_xy_rig_m=rig_from_world(ref.xy_m, origin, yaw0),
         route_lanes=tuple(graph.lane_id(k) for k in route.nodes),
         route_nodes=tuple(int(k) for k in route.nodes),
         turn_choice=turn_choice(graph, route.nodes),
         branches=route_branches(graph, route.nodes),
-        join_heading_rad=_join_heading(graph, route.nodes, _point_at(ref, pr.s_m), route_h, yaw0),
+        join_heading_rad=_join_heading(graph, route.nodes, point_at(ref, pr.s_m), route_h_rig, yaw0),
     )
 
 
-def _join_heading(graph: LaneGraph, nodes: tuple[int, ...], feet_m: np.ndarray, route_h: np.ndarray,
+def _join_heading(graph: LaneGraph, nodes: tuple[int, ...], feet_m: np.ndarray, route_rig: np.ndarray,
                   yaw0: float) -> np.ndarray | None:
-    """(T,) heading of the lane the route's first taper ends in, at the projection of each route foot
-    point (the route's own heading where the foot lies before or past that lane), unwrapped next to the
-    route's heading; None when no route lane ends inside another."""
+    """(T,) rig-frame heading of the lane the route's first taper ends in, at the projection of each route
+    foot point (the route's own heading where the foot lies before or past that lane), unwrapped next to
+    the route's rig-frame heading ``route_rig``; None when no route lane ends inside another."""
     target = next((j[0] for n in nodes if (j := graph.joins(n))), None)
     if target is None:
         return None
     ref = graph.reference(target)
     pr = project(ref, feet_m)
-    h = ref.seg_heading_rad[pr.segment]
+    turn = (ref.seg_heading_rad[pr.segment] - yaw0 - route_rig + math.pi) % (2 * math.pi) - math.pi
     # where the foot lies before or past that lane, it says nothing: the road runs as the route does
-    h = np.where((pr.s_m <= 0.0) | (pr.s_m >= ref.length_m), route_h, h)
-    return np.unwrap(route_h - yaw0) + (h - route_h + math.pi) % (2 * math.pi) - math.pi
+    return route_rig + np.where((pr.s_m <= 0.0) | (pr.s_m >= ref.length_m), 0.0, turn)

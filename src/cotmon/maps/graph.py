@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cotmon.maps.model import MapGeometry
-from cotmon.maps.projection import Reference, project
+from cotmon.maps.projection import Reference, point_at, project
 
 __all__ = ["GraphConfig", "LaneGraph"]
 
@@ -223,8 +223,7 @@ class LaneGraph:
                     ok &= pr.s_m <= ref.length_m - c.fork_end_margin_m
                     # B must leave A (a pocket or a split), not run on top of it (a duplicate centre line)
                     ok &= project(ref, self.end_m[cand]).dist_m > c.fork_gap_m
-                    feet = ref.seg_start_m[pr.segment] + ref.seg_unit[pr.segment] * (
-                        pr.s_m - ref.seg_s0_m[pr.segment])[:, None]
+                    feet = point_at(ref, pr.s_m)
                     out = tuple((int(cand[i]), int(pr.segment[i]), feet[i]) for i in np.flatnonzero(ok))
             self._fork[node] = out
         return out
@@ -238,12 +237,7 @@ class LaneGraph:
             c = self.cfg
             if c.fork_gap_m > 0 and not self.uses_topology:
                 end, g = self.end_m[node], c.fork_gap_m
-                box = self.bbox_m
-                near = (
-                    (end[0] >= box[:, 0] - g) & (end[0] <= box[:, 2] + g)
-                    & (end[1] >= box[:, 1] - g) & (end[1] <= box[:, 3] + g)
-                    & (self.lane_of != self.lane_of[node])
-                )
+                near = (self.bbox_distance_m(end) <= g) & (self.lane_of != self.lane_of[node])
                 hits = []
                 for other in np.flatnonzero(near):
                     ref = self.reference(int(other))

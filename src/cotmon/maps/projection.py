@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Projection", "Reference", "project", "project_monotone"]
+__all__ = ["Projection", "Reference", "point_at", "project", "project_monotone"]
 
 
 @dataclass(frozen=True)
@@ -82,6 +82,14 @@ class Reference:
     @property
     def seg_heading_rad(self) -> np.ndarray:
         return np.arctan2(self.seg_vec_m[:, 1], self.seg_vec_m[:, 0])
+
+
+def point_at(ref: Reference, s: np.ndarray) -> np.ndarray:
+    """(P, 2) points at progress ``s`` along ``ref``, clamped to its ends (a projection's foot points)."""
+    s = np.clip(s, 0.0, ref.length_m)
+    k = np.clip(np.searchsorted(ref.seg_s0_m, s, side="right") - 1, 0, ref.n_segments - 1)
+    t = (s - ref.seg_s0_m[k]) / ref.seg_len_m[k]
+    return ref.seg_start_m[k] + t[:, None] * ref.seg_vec_m[k]
 
 
 @dataclass(frozen=True)

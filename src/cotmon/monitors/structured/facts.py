@@ -20,7 +20,7 @@ import numpy as np
 from cotmon.evidence.ego import EgoEvidence
 from cotmon.evidence.lane import LaneEvidence
 from cotmon.kinematics.profile import smooth_path
-from cotmon.maps.projection import Reference, project
+from cotmon.maps.projection import Reference, point_at, project
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.schema import Pair
 
@@ -239,7 +239,7 @@ def _neighbour_spacing_m(lanes, first, start_m: np.ndarray, cfg: StructuredConfi
         return math.inf
     pr = project(here, start_m[None, :])
     k = int(pr.segment[0])
-    foot = here.seg_start_m[k] + here.seg_unit[k] * (pr.s_m[0] - here.seg_s0_m[k])
+    foot = point_at(here, pr.s_m)[0]
     h = float(here.seg_heading_rad[k])
     a = np.concatenate([c[:-1] for c in others])
     b = np.concatenate([c[1:] for c in others])
