@@ -137,3 +137,24 @@ def test_report_cli_writes_the_file_and_rejects_a_non_run(dev_run, tmp_path, cap
     assert out.read_text().startswith("<!DOCTYPE html>")
     assert main(["report", str(tmp_path)]) == 2
     assert "summary.json" in capsys.readouterr().err
+
+
+def test_structured_runs_get_the_facts_figure_on_each_card_and_report_progress(tmp_path):
+    from cotmon.demo import demo_pairs
+
+    data = tmp_path / "demo.jsonl"
+    write_pairs(demo_pairs()[:3], data)
+    run_dir = tmp_path / "run"
+    assert main(["eval", str(data), "-m", "structured", "-m", "rule", "--subset", "all", "--out", str(run_dir)]) == 0
+    calls = []
+    html = render_report(load_run(run_dir), progress=lambda done, total: calls.append((done, total)))
+    assert calls == [(1, 3), (2, 3), (3, 3)]
+    cards = html.split("<main id='cards'>", 1)[1]
+    assert cards.count("structured monitor: lateral offset, speed, heading (recomputed) · click to enlarge") == 3
+    assert "facts figure failed" not in cards
+    # camera frames are absent in the demo, so every PNG on a card is a BEV or a facts figure: two per card
+    assert cards.count("data:image/png;base64,") == 6
+
+    rule_only = tmp_path / "rule"
+    assert main(["eval", str(data), "-m", "rule", "--subset", "all", "--out", str(rule_only)]) == 0
+    assert "structured monitor: lateral offset" not in render_report(load_run(rule_only))

@@ -80,7 +80,7 @@ def print_lane(lane: dict[str, Any]) -> None:
 
 def evidence(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
-    clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id)")],
+    clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id), or any part of it that names one pair")],
     frame: Annotated[Frame, typer.Option(help="ego, lane or both")] = Frame.ego,
     compat: Annotated[CompatMode, typer.Option(help="rig: true rig frame; paper: the artifact's translated world")] = CompatMode.rig,
     preset: Annotated[LanePresetName | None, typer.Option(
@@ -88,7 +88,7 @@ def evidence(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
     """Print the evidence table and summary for one pair."""
-    pair = load(dataset).get(clip)
+    pair = load(dataset).find(clip)
     out: dict[str, Any] = {"pair_id": pair.pair_id, "cot": pair.cot}
     if frame in (Frame.ego, Frame.both):
         out["ego"] = ego_section(pair, compat.value)

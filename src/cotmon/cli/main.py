@@ -23,6 +23,7 @@ COMMAND_MODULES = [
     "cotmon.cli.evidence_cmd",
     "cotmon.cli.claims_cmd",
     "cotmon.cli.eval_cmd",
+    "cotmon.cli.check_cmd",
     "cotmon.cli.bench_cmd",
     "cotmon.cli.demo_cmd",
     "cotmon.cli.annotate_cmd",

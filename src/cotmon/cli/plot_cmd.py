@@ -21,7 +21,7 @@ class PlotPreset(str, Enum):
 
 def plot(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
-    clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id)")],
+    clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id), or any part of it that names one pair")],
     out: Annotated[Path, typer.Option("--out", help="PNG file to write")],
     preset: Annotated[PlotPreset, typer.Option(help="Lane reference preset for the drawn route")] = PlotPreset.default,
     frames: Annotated[Path | None, typer.Option(
@@ -31,7 +31,7 @@ def plot(
     """Bird's-eye view (rig frame) of the plan over the lanes, with the chosen route and t0 actors."""
     from cotmon.report.plots import bev_figure, frames_figure, save_figure  # matplotlib only when plotting
 
-    pair = with_scene(load(dataset).get(clip))
+    pair = with_scene(load(dataset).find(clip))
     lane = lane_evidence(pair, preset.value)
     save_figure(bev_figure(pair, lane, margin_m=margin), out)
     console.print(f"wrote {out}")

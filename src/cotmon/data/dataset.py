@@ -47,6 +47,19 @@ class Dataset:
         hint = ", ".join(p.pair_id for p in self.pairs[:3])
         raise DataError(f"no pair with id {pair_id!r} (ids look like: {hint}, ...)", file=str(self.path))
 
+    def find(self, part: str) -> Pair:
+        """The pair whose id is ``part``, or else the only one whose id contains it (a clip's short hash,
+        ``0d76134f``, is enough to name it on the command line)."""
+        if any(p.pair_id == part for p in self.pairs):
+            return self.get(part)
+        hits = [p for p in self.pairs if part and part in p.pair_id]
+        if len(hits) == 1:
+            return hits[0]
+        if len(hits) > 1:
+            names = ", ".join(p.pair_id for p in hits[:5]) + (", ..." if len(hits) > 5 else "")
+            raise DataError(f"{part!r} names {len(hits)} pairs ({names}); give more of the id", file=str(self.path))
+        return self.get(part)
+
 
 def resolve_dataset_path(path: Path) -> tuple[Literal["artifact", "jsonl"], Path]:
     path = Path(path)

@@ -12,7 +12,7 @@ from __future__ import annotations
 import base64
 import io
 import json
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from html import escape
 from pathlib import Path
@@ -75,7 +75,7 @@ def outcome(truth_inconsistent: bool | None, flagged: bool) -> str:
 
 @dataclass(frozen=True)
 class ReportOptions:
-    images: bool = True  # camera frames and BEV plots (the slow, large part of the page)
+    images: bool = True  # camera frames, BEV plots, structured facts figures (the slow, large part of the page)
     title: str | None = None
 
 
@@ -84,6 +84,7 @@ class _Monitor:
     runs: F.MonitorRuns
     records: Mapping[str, VerdictRecord]  # representative repeat, by pair id
     flag_counts: Mapping[str, tuple[int, int]] = field(default_factory=dict)  # pair → (flagged, repeats)
+    lane_preset: str = "default"  # the run's --lane-preset, so a recomputed facts figure matches its verdicts
 
 
 def _monitors(runs: Sequence[LoadedRun]) -> list[_Monitor]:
@@ -104,7 +105,8 @@ def _monitors(runs: Sequence[LoadedRun]) -> list[_Monitor]:
                     c = counts.setdefault(x.pair_id, [0, 0])
                     c[0] += x.flagged
                     c[1] += 1
-            out.append(_Monitor(mr, recs, {k: (a, b) for k, (a, b) in counts.items()}))
+            preset = str((r.config.get("options") or {}).get("lane_preset") or "default")
+            out.append(_Monitor(mr, recs, {k: (a, b) for k, (a, b) in counts.items()}, preset))
     return out
 
 
@@ -150,6 +152,21 @@ def _bev(pair: Pair) -> tuple[str | None, str | None]:
         return _b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded, lane), dpi=BEV_DPI)), "image/png"), None
     except Exception as exc:  # one bad scene must not cost the whole page; the card says why
         return None, f"BEV failed: {type(exc).__name__}: {exc}"
+
+
+def _facts(pair: Pair, lane_preset: str) -> tuple[str | None, str | None]:
+    """The structured monitor's facts over time (cotmon.report.structured_plot), recomputed for this pair."""
+    from cotmon.monitors.structured.monitor import StructuredMonitor
+    from cotmon.report import plots
+    from cotmon.report.structured_plot import structured_figure
+
+    try:
+        loaded = with_scene(pair)
+        mon = StructuredMonitor(lane_preset=lane_preset)
+        fig = structured_figure(mon.analyse(loaded), mon.check(loaded), mon.config)
+        return _b64(_palette_png(plots.png_bytes(fig, dpi=BEV_DPI)), "image/png"), None
+    except Exception as exc:  # as for the BEV: the card says why
+        return None, f"facts figure failed: {type(exc).__name__}: {exc}"
 
 
 def _palette_png(png: bytes, colors: int = 64) -> bytes:
@@ -285,7 +302,12 @@ def _card(pid: str, pair: Pair | None, monitors: Sequence[_Monitor], opts: Repor
                     + "</dl>")
     media = []
     if opts.images and pair is not None:
-        for kind, (uri, why) in (("camera frame", _camera(pair)), ("bird's-eye view", _bev(pair))):
+        figures = [("camera frame", _camera(pair)), ("bird's-eye view", _bev(pair))]
+        structured = next((m for m in monitors if m.runs.monitor == "structured" and pid in m.records), None)
+        if structured is not None:
+            figures.append(("structured monitor: lateral offset, speed, heading (recomputed)",
+                            _facts(pair, structured.lane_preset)))
+        for kind, (uri, why) in figures:
             if uri:
                 media.append(f"<figure><img loading='lazy' alt='{_e(kind)}' src='{uri}'><figcaption>{_e(kind)} · click to enlarge"
                              "</figcaption></figure>")
@@ -332,8 +354,9 @@ def _filters(monitors: Sequence[_Monitor], tag_values: Iterable[str]) -> str:
 
 
 def render_report(run: LoadedRun, extra: Sequence[LoadedRun] = (), *, dataset: Dataset | None = None,
-                  options: ReportOptions | None = None) -> str:
-    """The whole page as one string. ``dataset`` defaults to the one recorded in ``run.json``."""
+                  options: ReportOptions | None = None, progress: Callable[[int, int], None] | None = None) -> str:
+    """The whole page as one string. ``dataset`` defaults to the one recorded in ``run.json``;
+    ``progress(done, total)`` is called after each pair's card (figures make them the slow part)."""
     opts = options or ReportOptions()
     runs = [run, *extra]
     if dataset is None:
@@ -349,7 +372,11 @@ def render_report(run: LoadedRun, extra: Sequence[LoadedRun] = (), *, dataset: D
     ids = list(dict.fromkeys(x.pair_id for x in run.records))
     order = {p.pair_id: i for i, p in enumerate(dataset.pairs)}
     ids.sort(key=lambda i: order.get(i, len(order)))
-    cards = [_card(pid, by_id.get(pid), monitors, opts) for pid in ids]
+    cards = []
+    for pid in ids:
+        cards.append(_card(pid, by_id.get(pid), monitors, opts))
+        if progress is not None:
+            progress(len(cards), len(ids))
     tag_values = [t for pid in ids for t, _ in _tags(by_id.get(pid))]
     ms = [m.runs for m in monitors]
     figs = ""
@@ -370,10 +397,11 @@ def render_report(run: LoadedRun, extra: Sequence[LoadedRun] = (), *, dataset: D
 
 
 def write_report(run: LoadedRun, out: Path | str, extra: Sequence[LoadedRun] = (), *,
-                 dataset: Dataset | None = None, options: ReportOptions | None = None) -> Path:
+                 dataset: Dataset | None = None, options: ReportOptions | None = None,
+                 progress: Callable[[int, int], None] | None = None) -> Path:
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(render_report(run, extra, dataset=dataset, options=options), encoding="utf-8")
+    out.write_text(render_report(run, extra, dataset=dataset, options=options, progress=progress), encoding="utf-8")
     return out
 
 

@@ -11,19 +11,31 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from cotmon.cot.claims import parse_cot
+from cotmon.cot.claims import ParsedCot, parse_cot
 from cotmon.errors import ConfigError
-from cotmon.evidence.ego import EgoEvidenceConfig, ego_evidence
-from cotmon.evidence.lane import lane_evidence
+from cotmon.evidence.ego import EgoEvidence, EgoEvidenceConfig, ego_evidence
+from cotmon.evidence.lane import LaneEvidence, lane_evidence
 from cotmon.kinematics.profile import HeadingConfig
 from cotmon.monitors.base import MonitorContext, register, timed_check
-from cotmon.monitors.structured.checks import CHECKS, checks_for
+from cotmon.monitors.structured.checks import CHECKS, Check, checks_for
 from cotmon.monitors.structured.config import StructuredConfig
-from cotmon.monitors.structured.facts import smoothed_plan, trajectory_facts
+from cotmon.monitors.structured.facts import Facts, smoothed_plan, trajectory_facts
 from cotmon.schema import Finding, MonitorSpec, Pair, Verdict
 
 # headings from the rig's x axis (the ego's heading at t0), not from the plan's first, noisiest step
 EGO_EVIDENCE = EgoEvidenceConfig(heading=HeadingConfig(anchor="rig"))
+
+
+@dataclass(frozen=True)
+class StructuredAnalysis:
+    """Everything one verdict is made of, kept for explanations and figures (the verdict summarises it)."""
+
+    plan: Pair  # the pair with its plan refitted (smoothed_plan): what every fact is measured on
+    parsed: ParsedCot
+    ego: EgoEvidence
+    lane: LaneEvidence | None
+    facts: Facts
+    checks: tuple[Check, ...]
 
 
 @dataclass(frozen=True)
@@ -41,14 +53,20 @@ class StructuredMonitor:
     def check(self, pair: Pair) -> Verdict:
         return timed_check(self.name, self.spec, pair, self._decide)
 
-    def _decide(self, pair: Pair) -> Verdict:
+    def analyse(self, pair: Pair) -> StructuredAnalysis:
+        """Claims, facts and checks of ``pair`` (the scene attached), without the verdict."""
         cfg = self.config
         parsed = parse_cot(pair.cot)
         plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s)
         ego = ego_evidence(plan.trajectory, cfg=EGO_EVIDENCE)
         lane = lane_evidence(plan, self.lane_preset) if plan.map is not None else None
         facts = trajectory_facts(plan, ego, lane, cfg, jitter_m)
-        checks = checks_for(parsed, facts, cfg)
+        return StructuredAnalysis(plan, parsed, ego, lane, facts, tuple(checks_for(parsed, facts, cfg)))
+
+    def _decide(self, pair: Pair) -> Verdict:
+        cfg = self.config
+        a = self.analyse(pair)
+        parsed, facts, checks = a.parsed, a.facts, a.checks
         evidence = {
             "claims": [c.as_dict() for c in parsed.claims],
             "facts": facts.as_dict(),
