@@ -49,3 +49,14 @@ def test_demo_command_runs_end_to_end_quickly(tmp_path, capsys):
     assert "synthetic pairs" in out and "Ego evidence" in out and str(tmp_path) in out
     lines = (tmp_path / "demo_pairs.jsonl").read_text().splitlines()
     assert len(lines) == len(demo_pairs()) and json.loads(lines[0])["schema_version"]
+
+
+def test_the_demo_ends_with_a_check_command_that_works(tmp_path, capsys):
+    assert main(["demo", "--out", str(tmp_path / "d")]) == 0
+    hint = next(line for line in capsys.readouterr().out.splitlines() if "cotmon check" in line)
+    args = hint.split("cotmon ", 1)[1].split()
+    png = tmp_path / "check.png"
+    args[args.index("--plot") + 1] = str(png)
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    assert "verdict: inconsistent" in out and png.read_bytes().startswith(b"\x89PNG")

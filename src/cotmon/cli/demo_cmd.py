@@ -62,6 +62,9 @@ def demo(
         + (f", summary {run_dir / SUMMARY_FILE}, verdicts {run_dir / VERDICTS_FILE}" if names else "")
         + f"\ndemo finished in {time.perf_counter() - t0:.1f} s"
     )
+    # one line, never wrapped, so that it can be pasted
+    console.print(f"one verdict, explained and drawn: cotmon check {pairs_file} --clip lane-change-left-mismatch1 "
+                  "--plot check.png", soft_wrap=True)
 
 
 def _explain_online_monitors() -> None:
