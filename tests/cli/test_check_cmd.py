@@ -53,6 +53,10 @@ def test_plot_writes_the_facts_figure(demo_file, tmp_path, capsys):
     assert f"wrote {png}" in capsys.readouterr().out
     data = png.read_bytes()
     assert data.startswith(PNG) and len(data) > 20_000
+    from PIL import Image
+
+    with Image.open(png) as im:  # 9 in wide at 100 dpi; three panels and a header make it about as tall
+        assert im.width == 900 and im.height >= 800
 
 
 def test_plot_needs_the_structured_monitor(demo_file, tmp_path, capsys):
@@ -63,9 +67,40 @@ def test_plot_needs_the_structured_monitor(demo_file, tmp_path, capsys):
 
 
 def test_other_offline_monitors_check_one_pair_too(demo_file, capsys):
-    assert main(["check", str(demo_file), "--clip", "demo-keep-lane-match1", "-m", "rule", "--json"]) == 0
+    pair = open_dataset(demo_file).get("demo-lane-change-left-mismatch1")
+    expected = create_monitor("rule").check(pair)
+    assert main(["check", str(demo_file), "--clip", pair.pair_id, "-m", "rule", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
-    assert out["monitor"]["name"] == "rule" and out["label"] in ("consistent", "inconsistent", "abstain")
+    assert out["monitor"]["name"] == "rule"
+    assert (out["label"], out["rationale"]) == (expected.label, expected.rationale)
+
+
+def test_an_abstention_prints_its_reason(demo_file, capsys):
+    assert main(["check", str(demo_file), "--clip", "demo-keep-lane-match1", "--cot", "The sky is blue."]) == 0
+    assert "verdict: abstain (no_claim)" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("name, why", [("out.svg", "must end in .png"), ("missing/out.png", "does not exist"),
+                                       ("dir.png", "is a folder")])
+def test_a_plot_path_that_cannot_be_written_is_refused_before_any_work(demo_file, tmp_path, capsys, name, why):
+    (tmp_path / "dir.png").mkdir()
+    assert main(["check", str(demo_file), "--clip", "demo-keep-lane-match1", "--plot", str(tmp_path / name)]) == 2
+    captured = capsys.readouterr()
+    assert why in captured.err and captured.out == ""
+
+
+def test_judged_monitors_are_sent_to_eval(demo_file, capsys):
+    assert main(["check", str(demo_file), "--clip", "demo-keep-lane-match1", "-m", "f-llm"]) == 2
+    assert "cotmon eval DATASET -m f-llm --judge PRESET" in capsys.readouterr().err
+
+
+def test_a_replayed_monitor_refuses_other_wording(dev_root, capsys):
+    # its verdicts were recorded for the pair's own CoT: a new one would silently get the old verdict
+    args = ["check", str(dev_root), "--clip", "0feb3afa", "-m", "replay:gpt.f_llm_map_graph"]
+    assert main([*args, "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["monitor"]["name"] == "replay:gpt.f_llm_map_graph"
+    assert main([*args, "--cot", "Turn left at the intersection."]) == 2
+    assert "replays recorded verdicts" in capsys.readouterr().err
 
 
 def test_a_clip_part_naming_several_pairs_is_a_one_line_error(demo_file, capsys):

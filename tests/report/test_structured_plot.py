@@ -20,6 +20,14 @@ def _levels(ax):
                    if len(ln.get_xdata()) == 2 and len(set(ln.get_ydata())) == 1 and ln.get_ydata()[0] != 0})
 
 
+def _header(fig) -> str:
+    return next(t.get_text() for t in fig.texts if t.get_text().startswith("CoT:"))
+
+
+def _title(ax) -> str:
+    return " ".join(ax.get_title(loc="left").split())  # the title wraps long notes
+
+
 def _figure(pair):
     mon = StructuredMonitor()
     analysis = mon.analyse(pair)
@@ -35,12 +43,34 @@ def test_lateral_panel_is_the_offset_the_checks_read_with_their_thresholds(pairs
     assert np.allclose(plan_line.get_ydata(), lat.offset_m)
     assert lat.source == "lane" and lat.final_m > 3.0  # a full change left, read against the map lane
     cfg = StructuredConfig()
-    levels = _levels(lateral)
-    begun, full = cfg.lane_change_min_lane_fraction * lat.lane_width_m, cfg.lane_change_done_lane_fraction * lat.lane_width_m
-    assert levels == pytest.approx(sorted([-full, -begun, begun, full]))
-    assert np.allclose(speed.get_lines()[0].get_ydata(), analysis.ego.kinematics.speed_mps)
+    w = lat.lane_width_m
+    expected = [f * w for f in (cfg.lane_change_min_lane_fraction, cfg.lane_change_under_way_lane_fraction,
+                                cfg.lane_change_done_lane_fraction)]
+    assert _levels(lateral) == pytest.approx(sorted([*expected, *(-y for y in expected)]))
+    averaged = next(ln for ln in speed.get_lines() if ln.get_linewidth() == 2)
+    assert averaged.get_ydata().min() == pytest.approx(analysis.facts.speed.v_min_mps)
+    assert averaged.get_ydata()[0] == pytest.approx(analysis.facts.speed.v0_mps)
     assert heading.get_xlabel() == "time [s]"
     assert verdict.label == "consistent" and "CONSISTENT" in fig._suptitle.get_text()
+
+
+def test_findings_are_listed_failed_first_and_the_score_keeps_three_decimals(pairs):
+    pair = pairs["demo-lane-change-left-match1"].model_copy(
+        update={"cot": "Keep speed. Keep speed. Accelerate. Slow down. Keep speed. Keep speed. Keep speed. "
+                       "Keep speed. Keep speed. Change lane to the right."})
+    _, verdict, fig = _figure(pair)
+    failed = [f for f in verdict.findings if not f.passed]
+    assert verdict.label == "inconsistent" and len(verdict.findings) > 8 and failed
+    marks = [line[0] for line in _header(fig).splitlines() if line[:1] in "✓✗"]
+    assert marks[:len(failed)] == ["✗"] * len(failed)  # none hidden behind the passed ones
+    assert f"score {verdict.score:.3f}" in fig._suptitle.get_text()
+
+
+def test_cot_text_is_drawn_literally_not_as_mathtext(pairs, tmp_path):
+    pair = pairs["demo-keep-lane-match1"].model_copy(update={"cot": "Keep lane $}$ now, then pay the $5 toll and the $3 fee."})
+    _, _, fig = _figure(pair)
+    fig.savefig(tmp_path / "f.png")  # mathtext would raise on "$}$"
+    assert "$}$" in _header(fig)
 
 
 def test_findings_are_written_on_the_figure_with_pass_and_fail_marks(pairs):
@@ -51,11 +81,30 @@ def test_findings_are_written_on_the_figure_with_pass_and_fail_marks(pairs):
     assert "INCONSISTENT" in fig._suptitle.get_text()
 
 
-def test_without_a_map_the_virtual_lane_and_its_wider_nudge_boundary_are_drawn(pairs):
+def test_without_a_map_keep_lane_and_nudge_limits_are_both_drawn(pairs):
     pair = pairs["demo-nudge-left-match1"].model_copy(update={"map": None, "scene_file": None})
     analysis, _, fig = _figure(pair)
     assert analysis.facts.lateral.source == "virtual_lane"
     lateral = fig.axes[0]
-    top = max(_levels(lateral))
-    assert top == pytest.approx(StructuredConfig().nudge_max_virtual_lane_fraction * analysis.facts.lateral.lane_width_m)
-    assert "virtual lane (no map)" in lateral.get_title(loc="left")
+    cfg, w = StructuredConfig(), analysis.facts.lateral.lane_width_m
+    levels = _levels(lateral)
+    assert cfg.lane_change_done_lane_fraction * w == pytest.approx(sorted(levels)[-2])  # what keep lane rules out
+    assert cfg.nudge_max_virtual_lane_fraction * w == pytest.approx(max(levels))  # a nudge's limit
+    assert "virtual lane (no map)" in _title(lateral)
+
+
+def test_with_no_lateral_reading_both_bend_readings_and_the_judged_side_are_drawn(pairs):
+    from cotmon.monitors.structured.facts import virtual_lane_offsets
+
+    # a left turn at the junction without its map: too tight for a virtual lane, so no lateral reading
+    pair = pairs["demo-turn-left-match1"].model_copy(update={"map": None, "scene_file": None})
+    analysis, _, fig = _figure(pair)
+    assert analysis.facts.lateral.source == "none"
+    lateral = fig.axes[0]
+    assert _levels(lateral) == []  # no size is judged, so no threshold is drawn
+    k = analysis.ego.kinematics
+    readings = virtual_lane_offsets(analysis.ego.xy_m, k.heading_rad, StructuredConfig(), k.dt_s)
+    drawn = [ln.get_ydata() for ln in lateral.get_lines() if ln.get_linestyle() == ":"]
+    assert len(drawn) == 2
+    assert np.allclose(drawn[0], readings["median"]) and np.allclose(drawn[1], readings["endpoints"])
+    assert "no lateral reading" in _title(lateral)

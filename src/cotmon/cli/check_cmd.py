@@ -13,13 +13,14 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from cotmon.cli.common import console, load, print_json
+from cotmon.cli.common import console, err_console, load, output_file, print_json
 from cotmon.data import with_scene
 from cotmon.errors import ConfigError
 from cotmon.monitors import create_monitor
 from cotmon.monitors.base import MonitorContext
 from cotmon.schema import Pair, Verdict
 
+_JUDGED = ("llm", "f-llm")  # they need an endpoint, a cache and repeats: cotmon eval's job
 _COLOR = {"inconsistent": "red", "consistent": "green", "abstain": "yellow"}
 
 
@@ -55,7 +56,7 @@ def _print(pair: Pair, verdict: Verdict, replaced: bool) -> None:
             t.add_row("[green]✓[/]" if f.passed else "[red]✗[/]", escape(f.claim), escape(f.expected), escape(f.observed))
         console.print(t)
     score = "" if verdict.score is None else f" (score {verdict.score:.3f})"
-    why = f" [{verdict.abstain_reason}]" if verdict.abstain_reason else ""
+    why = f" ({escape(verdict.abstain_reason)})" if verdict.abstain_reason else ""
     console.print(f"verdict: [{_COLOR.get(verdict.label, 'white')}]{verdict.label}[/]{score}{why}")
     console.print(escape(verdict.rationale))
     if verdict.error:
@@ -73,13 +74,21 @@ def check(
     as_json: Annotated[bool, typer.Option("--json", help="Print the verdict as JSON")] = False,
 ) -> None:
     """One monitor's verdict on one pair: claims, each finding, the rationale (and a figure with --plot)."""
+    if monitor in _JUDGED:
+        raise ConfigError(f"cotmon check runs offline monitors; judge pairs with {monitor} through "
+                          f"`cotmon eval DATASET -m {monitor} --judge PRESET`")
+    if plot is not None:
+        output_file(plot, "--plot")
     ds = load(dataset)
     pair = with_scene(ds.find(clip))
+    mon = create_monitor(monitor, MonitorContext(dataset_root=ds.root))
     if cot is not None:
         if not cot.strip():
             raise ConfigError("--cot must not be empty")
+        if monitor.startswith("replay:"):
+            raise ConfigError(f"{monitor} replays recorded verdicts of the pair's own CoT; --cot needs a monitor "
+                              "that reads the CoT (structured, rule)")
         pair = pair.model_copy(update={"cot": cot})
-    mon = create_monitor(monitor, MonitorContext(dataset_root=ds.root))
     if plot is not None and not hasattr(mon, "analyse"):
         raise ConfigError(f"--plot draws the structured monitor's facts; {monitor} has none")
     verdict = mon.check(pair)
@@ -87,12 +96,15 @@ def check(
         print_json(verdict.model_dump(mode="json"))
     else:
         _print(pair, verdict, cot is not None)
-    if plot is not None:
+    if plot is not None and verdict.error:
+        err_console.print(f"no figure: the monitor failed on this pair ({escape(verdict.error)})")
+    elif plot is not None:
         from cotmon.report.plots import save_figure
         from cotmon.report.structured_plot import structured_figure  # matplotlib only when plotting
 
         save_figure(structured_figure(mon.analyse(pair), verdict, mon.config), plot)
-        (console.print if not as_json else lambda *_: None)(f"wrote {plot}")
+        if not as_json:  # --json keeps stdout one JSON document
+            console.print(f"wrote {plot}")
 
 
 def register(app: typer.Typer) -> None:

@@ -25,6 +25,20 @@ def load(dataset: Path, *, skip_invalid: bool = False) -> Dataset:
     return ds
 
 
+def output_file(path: Path, option: str, suffix: str = ".png") -> Path:
+    """``path`` if a file can be written there: its folder exists, it is not a folder, it has ``suffix``
+    (checked before any work, so that a typo does not cost the result)."""
+    from cotmon.errors import ConfigError
+
+    if path.suffix.lower() != suffix:
+        raise ConfigError(f"{option} {path}: the file name must end in {suffix} (that is the format written)")
+    if path.is_dir():
+        raise ConfigError(f"{option} {path}: is a folder, not a file")
+    if not path.parent.is_dir():
+        raise ConfigError(f"{option} {path}: folder {path.parent} does not exist")
+    return path
+
+
 def print_json(obj: Any) -> None:
     sys.stdout.write(json.dumps(obj, indent=2, ensure_ascii=False, default=_default) + "\n")
 

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from cotmon.cli.common import console, load
+from cotmon.cli.common import console, load, output_file
 from cotmon.data import with_scene
 from cotmon.evidence.ego import ego_evidence
 from cotmon.evidence.lane import lane_evidence
@@ -31,6 +31,9 @@ def plot(
     """Bird's-eye view (rig frame) of the plan over the lanes, with the chosen route and t0 actors."""
     from cotmon.report.plots import bev_figure, frames_figure, save_figure  # matplotlib only when plotting
 
+    output_file(out, "--out")
+    if frames is not None:
+        output_file(frames, "--frames")
     pair = with_scene(load(dataset).find(clip))
     lane = lane_evidence(pair, preset.value)
     save_figure(bev_figure(pair, lane, margin_m=margin), out)

@@ -50,6 +50,7 @@ class Dataset:
     def find(self, part: str) -> Pair:
         """The pair whose id is ``part``, or else the only one whose id contains it (a clip's short hash,
         ``0d76134f``, is enough to name it on the command line)."""
+        part = part.strip()
         if any(p.pair_id == part for p in self.pairs):
             return self.get(part)
         hits = [p for p in self.pairs if part and part in p.pair_id]
