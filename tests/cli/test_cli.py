@@ -77,3 +77,13 @@ def test_eval_validity_reports_mirrored_and_vacuity_rates(dev_root, tmp_path):
     v = json.loads((out / "summary.json").read_text())["validity"]["structured"]
     assert v["mirrored"]["n"] >= 5 and v["mirrored"]["rate_of_accepted"] == 1.0
     assert v["vacuity"]["passed"] and v["vacuity"]["n_trajectories"] >= 24
+
+
+def test_eval_validity_names_the_mirrored_cots_it_did_not_flag(dev_root, tmp_path, capsys):
+    out = tmp_path / "v"
+    assert main(["eval", str(dev_root), "-m", "structured", "--validity", "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    missed = json.loads((out / "summary.json").read_text())["validity"]["structured"]["mirrored"]["missed"]
+    line = next((ln for ln in printed.splitlines() if "mirrored CoT not flagged" in ln), None)
+    assert (line is not None) == bool(missed)
+    assert all(pid in printed for pid in missed)

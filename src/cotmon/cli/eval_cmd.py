@@ -102,6 +102,8 @@ def print_validity(summary: RunSummary) -> None:
             + ("passed" if vac["passed"] else f"FAILED for {len(vac['vacuous'])} of {vac['n_cots']} CoTs")
             + f" against {vac['n_trajectories']} synthetic trajectories"
         )
+        if mir.get("missed"):  # the pairs to look at: `cotmon check DATASET --clip ID --cot "<mirrored CoT>"`
+            console.print(f"  mirrored CoT not flagged: {', '.join(mir['missed'])}")
 
 
 def eval_(
