@@ -112,3 +112,13 @@ def test_a_clip_part_naming_several_pairs_is_a_one_line_error(demo_file, capsys)
 def test_an_empty_cot_is_refused(demo_file, capsys):
     assert main(["check", str(demo_file), "--clip", "demo-keep-lane-match1", "--cot", "  "]) == 2
     assert "--cot must not be empty" in capsys.readouterr().err
+
+
+def test_mirror_swaps_the_sides_of_the_pairs_own_cot(demo_file, capsys):
+    assert main(["check", str(demo_file), "--clip", "demo-lane-change-left-match1", "--mirror"]) == 0
+    out = capsys.readouterr().out
+    assert "CoT (from --mirror): Change lane to the right" in out and "verdict: inconsistent" in out
+    assert main(["check", str(demo_file), "--clip", "demo-keep-lane-match1", "--mirror"]) == 2
+    assert "names no side to mirror" in capsys.readouterr().err
+    assert main(["check", str(demo_file), "--clip", "demo-keep-lane-match1", "--mirror", "--cot", "Stop."]) == 2
+    assert "not both" in capsys.readouterr().err

@@ -16,6 +16,7 @@ from rich.table import Table
 from cotmon.cli.common import console, err_console, load, output_file, print_json
 from cotmon.data import with_scene
 from cotmon.errors import ConfigError
+from cotmon.evaluate.validity import mirror_cot
 from cotmon.monitors import create_monitor
 from cotmon.monitors.base import MonitorContext
 from cotmon.schema import Pair, Verdict
@@ -36,9 +37,9 @@ def _human(pair: Pair) -> str:
     return "human label: " + ", ".join(parts)
 
 
-def _print(pair: Pair, verdict: Verdict, replaced: bool) -> None:
-    console.print(f"[bold]{escape(pair.pair_id)}[/]  ({_human(pair)})")
-    console.print(f"CoT{' (from --cot)' if replaced else ''}: {escape(pair.cot)}")
+def _print(pair: Pair, verdict: Verdict, replaced_by: str | None) -> None:
+    console.print(f"[bold]{escape(pair.pair_id)}[/]  ({_human(pair)}{', of its own CoT' if replaced_by else ''})")
+    console.print(f"CoT{f' (from {replaced_by})' if replaced_by else ''}: {escape(pair.cot)}")
     claims = verdict.evidence.get("claims")
     if claims:
         t = Table(title="claims", title_justify="left")
@@ -68,6 +69,8 @@ def check(
     clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id), or any part of it that names one pair")],
     monitor: Annotated[str, typer.Option("--monitor", "-m", help="Monitor name (offline ones: structured, rule, replay:<stem>)")] = "structured",
     cot: Annotated[str | None, typer.Option("--cot", help="Check this CoT against the pair's plan instead of its own")] = None,
+    mirror: Annotated[bool, typer.Option(
+        "--mirror", help="Check the pair's CoT with left and right swapped (the validity suite's mirrored CoT)")] = False,
     plot: Annotated[Path | None, typer.Option(
         "--plot", help="structured only: write the lateral offset, speed and heading over time, with the "
                        "tolerances and findings, to this PNG")] = None,
@@ -79,9 +82,15 @@ def check(
                           f"`cotmon eval DATASET -m {monitor} --judge PRESET`")
     if plot is not None:
         output_file(plot, "--plot")
+    if mirror and cot is not None:
+        raise ConfigError("give --cot or --mirror, not both")
     ds = load(dataset)
     pair = with_scene(ds.find(clip))
     mon = create_monitor(monitor, MonitorContext(dataset_root=ds.root))
+    if mirror:
+        cot = mirror_cot(pair.cot)
+        if cot == pair.cot:
+            raise ConfigError(f"{pair.pair_id}: the CoT names no side to mirror")
     if cot is not None:
         if not cot.strip():
             raise ConfigError("--cot must not be empty")
@@ -95,7 +104,7 @@ def check(
     if as_json:
         print_json(verdict.model_dump(mode="json"))
     else:
-        _print(pair, verdict, cot is not None)
+        _print(pair, verdict, "--mirror" if mirror else ("--cot" if cot is not None else None))
     if plot is not None and verdict.error:
         err_console.print(f"no figure: the monitor failed on this pair ({escape(verdict.error)})")
     elif plot is not None:
