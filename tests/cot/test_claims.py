@@ -229,3 +229,25 @@ def test_an_ego_subject_before_so_announces_an_action(cot):
                                  "Merge left now which could be tight."])
 def test_a_modal_in_a_relative_clause_does_not_hedge_the_action(cot):
     assert [c.modality for c in parse_cot(cot).claims] == ["action"]
+
+
+def test_a_sentence_opening_with_clause_is_the_reason_not_the_action():
+    p = parse_cot("With a green arrow for turning left, ego shifts over one lane to the left.")
+    assert [(c.maneuver, c.direction) for c in p.firm] == [("lane_change", "left")]
+    assert [c.modality for c in p.claims if c.maneuver == "turn"] == ["reason"]
+    # only at the start, and only when a comma closes it
+    assert [c.maneuver for c in parse_cot("Proceed with the left turn since the light is green.").firm] == ["turn"]
+    assert [c.maneuver for c in parse_cot("With the left lane clear change lanes to the left.").firm] == ["lane_change"]
+
+
+def test_for_before_a_maneuver_states_its_purpose():
+    p = parse_cot("Open up a usable gap for changing into the right lane.")
+    assert [c.maneuver for c in p.firm] == ["create_gap"]
+    assert [c.modality for c in p.claims if c.maneuver == "lane_change"] == ["goal"]
+
+
+def test_slow_moving_describes_traffic_not_a_slowdown():
+    assert [c.maneuver for c in parse_cot("With a slow-moving car in front, maintain a safe gap behind it.").firm] == [
+        "keep_distance"]
+    assert [c.maneuver for c in parse_cot("Maintain our following distance to the slow lead car.").firm] == [
+        "keep_distance"]

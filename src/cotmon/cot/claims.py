@@ -120,6 +120,10 @@ class Lexicon:
     purpose_skip: frozenset[str]
     sequence_start: re.Pattern[str] | None = None  # a sentence opening with one of these is a later step
     phrase_hedges: tuple[str, ...] = ()  # hedges that govern only their own phrase ("before X, Y": not Y)
+    # connectives that make a reason only when they open a segment and a comma closes them ("With the light
+    # green, turn left"; not "proceed with the left turn")
+    causal_openers: tuple[str, ...] = ()
+    ego_verbs: frozenset[str] = frozenset()  # verbs an ego subject may take in the third person ("ego keeps")
 
     @cached_property
     def negator_regex(self) -> re.Pattern[str]:
@@ -151,6 +155,8 @@ def lexicon_from_dict(raw: dict) -> Lexicon:
         purpose_skip=frozenset(raw["purpose_skip"]),
         sequence_start=re.compile(rf"\s*(?:{'|'.join(starts)})\b") if starts else None,
         phrase_hedges=tuple(raw.get("phrase_hedges", ())),
+        causal_openers=tuple(raw.get("causal_openers", ())),
+        ego_verbs=frozenset(raw.get("ego_verbs", ())),
     )
 
 
@@ -163,6 +169,62 @@ def normalise(text: str) -> str:
     return " ".join(text.split())
 
 
+# the ego as a subject, with up to two adverbs before its verb ("ego gently slows", "the ego car then turns")
+_EGO_SUBJECT = re.compile(r"\b(?:(?:the\s+)?ego(?:\s+(?:vehicle|car))?|our\s+(?:vehicle|car))\s+"
+                          r"(?:(?:[a-z]+ly|then|now|also|first|still|further|immediately|again)\s+){0,2}(?P<verb>[a-z]+)\b")
+# a later verb of the same subject in the same sentence: "ego switches lanes and gives way, then matches ..."
+_EGO_NEXT_VERB = re.compile(r"(?:,\s*|\s)(?:and|then|or|and\s+then|before|after\s+which)\s+(?:[a-z]+ly\s+)?(?P<verb>[a-z]+)\b")
+
+
+def _base_form(word: str, verbs: frozenset[str]) -> str | None:
+    """The command form of a third-person verb ("switches" -> "switch", "carries" -> "carry"), if it is one
+    of ``verbs``."""
+    if not word.endswith("s"):
+        return None
+    for base in (word[:-1], word[:-2], word[:-3] + "y"):
+        if base in verbs:
+            return base
+    return None
+
+
+def ego_base_forms(text: str, verbs: frozenset[str] | None = None) -> tuple[str, list[int]]:
+    """``text`` with the third-person verbs of an ego subject ("the ego vehicle keeps its lane", "ego slows
+    and stops") in the command form the lexicon is written in, and for each index of the result (and its
+    end) the index in ``text``, so that quotes can be cut from the CoT's own words. ``verbs``: the
+    lexicon's ``ego_verbs``."""
+    verbs = default_lexicon().ego_verbs if verbs is None else verbs
+    edits: dict[int, tuple[int, str]] = {}  # start -> (end, base form)
+    for sentence in _SENTENCE_SPAN.finditer(text):
+        a, b = sentence.span()
+        for m in _EGO_SUBJECT.finditer(text, a, b):
+            base = _base_form(m.group("verb"), verbs)
+            if base is None:
+                continue
+            edits[m.start("verb")] = (m.end("verb"), base)
+            for n in _EGO_NEXT_VERB.finditer(text, m.end("verb"), b):
+                nxt = _base_form(n.group("verb"), verbs)
+                if nxt is not None:
+                    edits[n.start("verb")] = (n.end("verb"), nxt)
+    if not edits:
+        return text, list(range(len(text) + 1))
+    out: list[str] = []
+    where: list[int] = []
+    i = 0
+    for start in sorted(edits):
+        end, base = edits[start]
+        out.append(text[i:start])
+        where.extend(range(i, start))
+        out.append(base)
+        where.extend(range(start, start + len(base)))
+        i = end
+    out.append(text[i:])
+    where.extend(range(i, len(text) + 1))
+    return "".join(out), where
+
+
+_SENTENCE_SPAN = re.compile(r"[^.!?;]+")
+
+
 # "continue to slow down", "continue following": an auxiliary before another maneuver verb
 _AUXILIARY = re.compile(r"continu(?:e|es|ing)")
 _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
@@ -170,8 +232,10 @@ _SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
 # "continue to follow", "start to slow": the infinitive is the action itself, not its purpose
 _CATENATIVE = re.compile(
-    r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|have|has|had|going|about)\s+$")
-_GOAL_PREFIX = re.compile(r"\bfor\s+(?:a|an|the|our)\s+(?:\w+\s+){0,2}$")
+    r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|have|has|had|going|about|"
+    r"work|works|working)\s+$")
+# "wait for a gap for a left lane change", "open a gap for changing into the right lane": what it is for
+_GOAL_PREFIX = re.compile(r"\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
 # "the truck merging from the right": a maneuver word right after another road user describes that user
@@ -252,6 +316,9 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
     cuts: list[tuple[int, int]] = []  # reason spans, segment-relative
     head = lead
     opener = next((c for c in lex.causal if c != " so " and (" " + seg[lead:]).startswith(c)), None)
+    if opener is None:
+        opener = next((c for c in lex.causal_openers if (" " + seg[lead:]).startswith(c)
+                       and seg.find(",", lead + len(c) - 1) >= 0), None)
     if opener is not None:
         comma = seg.find(",", lead + len(opener) - 1)
         if comma < 0:  # no telling where the reason ends: all of it is
@@ -363,7 +430,8 @@ def _hedged(prefix: str, lex: Lexicon) -> bool:
 def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
     """Structured claims of a CoT, in the order the CoT states they happen."""
     lex = lexicon or default_lexicon()
-    text = normalise(cot)
+    original = normalise(cot)
+    text, where = ego_base_forms(original, lex.ego_verbs)
     found: list[tuple[int, int, _Pattern, str | None]] = []
     for pat in lex.patterns:
         for m in pat.regex.finditer(text):
@@ -416,8 +484,9 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             ))
     claims = _merge_alternatives(claims, text)
     ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))
+    # spans index the parsed text; quotes come from the CoT's own words ("keeps lane", not "keep lane")
     return ParsedCot(text=text, straight_intent=straight, claims=tuple(
-        replace(c, order=i) for i, c in enumerate(ordered)
+        replace(c, order=i, text=original[where[c.span[0]]:where[c.span[1]]]) for i, c in enumerate(ordered)
     ))
 
 

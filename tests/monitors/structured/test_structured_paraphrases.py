@@ -1,0 +1,38 @@
+"""Rewording a dev CoT must not move the structured verdict on the same plan.
+
+``data/dev_paraphrases.jsonl`` holds three paraphrases of each dev CoT (same maneuvers, sides, order,
+hedges and reasons), written by a helper who saw neither the lexicon nor the parser; the originals stay in
+../shared. Before the parser learnt third-person ego verbs ("ego keeps its lane"), sentence-opening "With
+X, ..." reasons and "for changing lanes" purposes, 126 of 180 kept their verdict
+(scripts/paraphrase_stability.py); since, it is a regression test.
+"""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from cotmon.data import with_scene
+from cotmon.monitors import create_monitor
+
+pytestmark = pytest.mark.needs_dev_data
+
+DATA = Path(__file__).parent / "data" / "dev_paraphrases.jsonl"
+
+
+def test_paraphrases_keep_the_verdict(dev_dataset):
+    mon = create_monitor("structured")
+    rows = [json.loads(line) for line in DATA.read_text(encoding="utf-8").splitlines()]
+    assert len(rows) == 60 and all(len(r["paraphrases"]) == 3 for r in rows)
+    changed = []
+    for row in rows:
+        pair = with_scene(dev_dataset.get(row["pair_id"]))
+        base = mon.check(pair).label
+        for text in row["paraphrases"]:
+            label = mon.check(pair.model_copy(update={"cot": text})).label
+            if label != base:
+                changed.append((row["pair_id"][7:15], base, label, text))
+    # two known misses: "ego swings left across the junction" (a swing may be a nudge or a turn) and "once
+    # the right turn is complete, ego moves over ..." (a "once" clause hedges what follows)
+    assert len(changed) <= 2, changed
+    assert not any(label == "inconsistent" for _, _, label, _ in changed), changed
