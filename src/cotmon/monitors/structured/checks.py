@@ -52,6 +52,11 @@ def _m(x: float) -> str:
     return f"{x:.1f} m"
 
 
+def _limit(x: float) -> str:
+    """A tolerance as configured (0.25 m, not the 0.2 m one decimal would print), to two decimals at most."""
+    return f"{x:.2f}".rstrip("0").rstrip(".") + " m"
+
+
 def _side(x: float) -> str:
     return f"{abs(x):.1f} m {'left' if x >= 0 else 'right'}"
 
@@ -148,7 +153,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     if c.direction is None:
         moved = max(lat.max_left_m, lat.max_right_m)
         need = cfg.nudge_min_m if c.maneuver != "lane_change" else cfg.lane_change_min_lane_fraction * lat.lane_width_m
-        out.append(must_happen(c.describe(), f"a lateral move of at least {_m(need)}", f"largest lateral excursion {_m(moved)}",
+        out.append(must_happen(c.describe(), f"a lateral move of at least {_limit(need)}", f"largest lateral excursion {_m(moved)}",
                          _ratio(need / max(moved, 1e-3) if moved < need else 0.0)))
         return out
     d = c.direction
@@ -164,7 +169,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         gained = max(lat.final_toward(d), toward)
         moving = lat.end_lat_vel_mps if d == "left" else -lat.end_lat_vel_mps
         begun = gained >= need or moving >= cfg.lane_change_begun_mps
-        out.append(must_happen(c.describe(), f"at least begins a lane change {d} (≥ {_m(need)}, or moving {d} at the end)",
+        out.append(must_happen(c.describe(), f"at least begins a lane change {d} (≥ {_limit(need)}, or moving {d} at the end)",
                          f"ends {_side(lat.final_m)}, peak {_m(toward)} {d}, {moving:+.1f} m/s {d}ward at the end",
                          0.0 if begun else _ratio(need / max(gained, 1e-3))))
         done = cfg.lane_change_done_lane_fraction * lat.lane_width_m
@@ -178,7 +183,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
                              f"turns {_turning(f):+.0f}°", _ratio(h / cfg.lane_change_max_heading_deg)))
     else:
         need = cfg.nudge_min_m
-        out.append(must_happen(c.describe(), f"moves at least {_m(need)} {d}", f"peak {_m(toward)} {d}",
+        out.append(must_happen(c.describe(), f"moves at least {_limit(need)} {d}", f"peak {_m(toward)} {d}",
                          _ratio(need / max(toward, 1e-3) if toward < need else 0.0)))
         if c.maneuver == "nudge" and lat.source in ("lane", "virtual_lane"):
             # without a map the boundary is wider (nudge_max_virtual_lane_fraction): the virtual lane is off
@@ -186,7 +191,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
             fraction = cfg.lane_change_done_lane_fraction if lat.source == "lane" else cfg.nudge_max_virtual_lane_fraction
             full = fraction * lat.lane_width_m
             stays = 0.0 if lat.returned else max(lat.final_toward(d), 0.0)
-            out.append(Check(c.describe(), f"an in-lane nudge, not a lane change (< {_m(full)} sustained)",
+            out.append(Check(c.describe(), f"an in-lane nudge, not a lane change (< {_limit(full)} sustained)",
                              f"ends {_side(lat.final_m)}{', returned' if lat.returned else ''}", _ratio(stays / full)))
     return out
 
