@@ -170,10 +170,27 @@ def normalise(text: str) -> str:
 
 
 # the ego as a subject, with up to two adverbs before its verb ("ego gently slows", "the ego car then turns")
-_EGO_SUBJECT = re.compile(r"\b(?:(?:the\s+)?ego(?:\s+(?:vehicle|car))?|our\s+(?:vehicle|car))\s+"
-                          r"(?:(?:[a-z]+ly|then|now|also|first|still|further|immediately|again)\s+){0,2}(?P<verb>[a-z]+)\b")
+_ADVERBS = r"(?:(?:[a-z]+ly|then|now|also|first|still|further|immediately|again|never|no\s+longer|neither)\s+){0,2}"
+# names that only the ego goes by: "ego", "the ego vehicle", "our car", "the AV", "the autonomous car"
+_EGO_SUBJECT = re.compile(
+    r"\b(?P<subject>(?:the\s+)?ego(?:\s+(?:vehicle|car))?|our\s+(?:vehicle|car)|the\s+av|the\s+host\s+vehicle|"
+    r"the\s+(?:autonomous|self-driving|automated|driverless)\s+(?:vehicle|car))\s+" + _ADVERBS + r"(?P<verb>[a-z]+)\b")
+# "The vehicle keeps to its lane as ...": a CoT that opens a sentence on a bare "the vehicle" or "the car"
+# may mean itself, but only where it never speaks of the ego in the first person (then "the vehicle" is
+# somebody else: "the vehicle merges into our lane")
+_BARE_SUBJECT = re.compile(r"^\s*(?:[a-z-]+(?:\s+[a-z-]+){0,5}\s*,\s*)?(?P<subject>the\s+(?:vehicle|car))\s+" + _ADVERBS
+                           + r"(?P<verb>[a-z]+)\b")
+_FIRST_PERSON = re.compile(r"\b(?:we|us|our|ours|ego|i|my)\b")
 # a later verb of the same subject in the same sentence: "ego switches lanes and gives way, then matches ..."
-_EGO_NEXT_VERB = re.compile(r"(?:,\s*|\s)(?:and|then|or|and\s+then|before|after\s+which)\s+(?:[a-z]+ly\s+)?(?P<verb>[a-z]+)\b")
+_EGO_NEXT_VERB = re.compile(r"(?:,\s*|\s)(?:and|then|or|nor|and\s+then|before|after\s+which)\s+(?:[a-z]+ly\s+)?(?P<verb>[a-z]+)\b")
+# "the car behind ego slows", "a motorcycle passes ego": here ego is an object, not the subject
+_OBJECT_BEFORE = re.compile(r"\b(?:of|behind|beside|around|past|near|to|than|from|with|by|toward|towards|alongside|"
+                            r"passes|overtakes|passing|overtaking|follows|following|cuts|approaches)\s+$")
+# a subordinate clause or a new subject ends the ego's chain of verbs ("ego keeps its lane while the truck
+# merges left and slows"; "ego holds its lane and the bus then pulls over")
+_CHAIN_END = re.compile(r"\b(?:while|whereas|as|since|because|due\s+to|given|which|who|that|when|whenever|until|"
+                        r"although|though|unless|if)\b|(?:,\s*|\b)(?:and|then|or|but)\s+(?:then\s+)?"
+                        r"(?:the|a|an|it|its|they|another|traffic)\b")
 
 
 def _base_form(word: str, verbs: frozenset[str]) -> str | None:
@@ -188,20 +205,29 @@ def _base_form(word: str, verbs: frozenset[str]) -> str | None:
 
 
 def ego_base_forms(text: str, verbs: frozenset[str] | None = None) -> tuple[str, list[int]]:
-    """``text`` with the third-person verbs of an ego subject ("the ego vehicle keeps its lane", "ego slows
-    and stops") in the command form the lexicon is written in, and for each index of the result (and its
-    end) the index in ``text``, so that quotes can be cut from the CoT's own words. ``verbs``: the
+    """``text`` with an ego subject named "ego" and its third-person verbs ("the AV keeps its lane", "ego
+    slows and stops") in the command form the lexicon is written in, and for each index of the result (and
+    its end) the index in ``text``, so that quotes can be cut from the CoT's own words. ``verbs``: the
     lexicon's ``ego_verbs``."""
     verbs = default_lexicon().ego_verbs if verbs is None else verbs
     edits: dict[int, tuple[int, str]] = {}  # start -> (end, base form)
+    first_person = _FIRST_PERSON.search(text) is not None
     for sentence in _SENTENCE_SPAN.finditer(text):
         a, b = sentence.span()
-        for m in _EGO_SUBJECT.finditer(text, a, b):
+        subjects = list(_EGO_SUBJECT.finditer(text, a, b))
+        if not first_person and (bare := _BARE_SUBJECT.match(text, a, b)) is not None:
+            subjects.append(bare)
+        for m in subjects:
+            if _OBJECT_BEFORE.search(text, a, m.start()):
+                continue
             base = _base_form(m.group("verb"), verbs)
             if base is None:
                 continue
+            # the subject is named "ego" from here on, so that no later test takes it for another road user
+            edits[m.start("subject")] = (m.end("subject"), "ego")
             edits[m.start("verb")] = (m.end("verb"), base)
-            for n in _EGO_NEXT_VERB.finditer(text, m.end("verb"), b):
+            stop = _CHAIN_END.search(text, m.end("verb"), b)
+            for n in _EGO_NEXT_VERB.finditer(text, m.end("verb"), stop.start() if stop else b):
                 nxt = _base_form(n.group("verb"), verbs)
                 if nxt is not None:
                     edits[n.start("verb")] = (n.end("verb"), nxt)
@@ -230,22 +256,36 @@ _AUXILIARY = re.compile(r"continu(?:e|es|ing)")
 _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
 _SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
-# "continue to follow", "start to slow": the infinitive is the action itself, not its purpose
+# "continue to follow", "start to slow", "our plan is to keep our lane": the infinitive is the action itself,
+# not its purpose
 _CATENATIVE = re.compile(
     r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|have|has|had|going|about|"
-    r"work|works|working)\s+$")
+    r"(?:plan|aim|intention|decision|choice)\s+is)\s+$")
 # "wait for a gap for a left lane change", "open a gap for changing into the right lane": what it is for
-_GOAL_PREFIX = re.compile(r"\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
+# "a truck alongside blocks merging right", "cones rule out a lane change": what something else prevents is
+# the situation, not what the ego does
+_BLOCKED = re.compile(r"\b(?:block|blocks|blocking|prevent|prevents|preventing|rul(?:e|es|ing)\s+out|preclud(?:e|es|ing)|"
+                      r"prohibit|prohibits|forbid|forbids)\s+(?:us\s+from\s+|ego\s+from\s+|our\s+|an?\s+|the\s+|any\s+)?"
+                      r"(?:immediate\s+|instant\s+|safe\s+)?$")
+# ("time for a lane change", "go for the gap", "no need for slowing": the maneuver itself, not a purpose)
+# "ego works to open a gap", "work to keep our distance": an effort kept up is the action; "work to merge
+# left" stays a purpose, as "try to" is a hedge
+_WORK = re.compile(r"\bwork(?:s|ing)?\s+$")
+_KEPT_UP = frozenset({"open", "create", "build", "make", "keep", "maintain", "hold", "preserve"})
+_GOAL_PREFIX = re.compile(r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!\btime\s)(?<!\bneed\s)(?<!\breason\s)"
+                          r"\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
 # "the truck merging from the right": a maneuver word right after another road user describes that user
 # (or the road: "the road splits left", "our lane merges right"), unless it is the ego ("the ego vehicle slows")
+_US = r"(?:us|ego|the\s+ego(?:\s+vehicle|\s+car)?)"  # the ego as an object: "ahead of us", "behind ego"
 _OTHER_AGENT = re.compile(
     r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
     r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|road|"
     r"roads|highway|street|carriageway|freeway|motorway|lanes?)\s+"
     # where it is: "the car ahead is slowing", "the car to our left is stopping"
-    r"(?:(?:ahead(?:\s+of\s+us)?|behind(?:\s+us)?|in\s+front(?:\s+of\s+us)?|alongside(?:\s+us)?|beside\s+us|nearby|"
+    r"(?:(?:ahead(?:\s+of\s+" + _US + r")?|behind(?:\s+" + _US + r")?|in\s+front(?:\s+of\s+" + _US + r")?|"
+    r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
     r"(?:to|on)\s+(?:our|the)\s+(?:left|right)|in\s+(?:the|our)\s+(?:left|right|adjacent|next|other)\s+lane)\s+)?"
     r"(?:that\s+|which\s+)?(?:is\s+|are\s+)?$")
 # inside a reason, "(,) and" + an imperative ego verb starts a new action clause
@@ -319,6 +359,13 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
     if opener is None:
         opener = next((c for c in lex.causal_openers if (" " + seg[lead:]).startswith(c)
                        and seg.find(",", lead + len(c) - 1) >= 0), None)
+        if opener is not None:
+            body = lead + len(opener) - 1
+            end = _situation_end(text, a + body, a + seg.find(",", body), starts)
+            opener = None
+            if end is not None:
+                cuts.append((0, end - a))
+                head = end - a
     if opener is not None:
         comma = seg.find(",", lead + len(opener) - 1)
         if comma < 0:  # no telling where the reason ends: all of it is
@@ -360,6 +407,24 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
     return out
 
 
+def _situation_end(text: str, body: int, comma: int, starts: Sequence[int]) -> int | None:
+    """Where the reason of a segment-opening "With X," ends (``body``: after "with"; ``comma``: the comma
+    closing it), or None when X is the manner of the action ("With a slight nudge to the left, pass the
+    parked car"; "with light braking, keep distance"): a maneuver of the ego within two words of "with".
+    A command before the comma ends the situation there ("With the light green turn left, ...")."""
+    for x in sorted(x for x in starts if body <= x < comma):
+        words = text[body:x].split()
+        situation = _other_agent(text, body, x) or _GOAL_PREFIX.search(text, body, x) is not None
+        if len(words) <= 2 and not situation:
+            return None
+        verb = re.match(r"[a-z]+", text[x:])
+        if situation or (verb is not None and verb.group(0).endswith(("ing", "ed"))) or set(words[-2:]) & _DETERMINERS:
+            continue  # "with the lead car slowing", "with a green arrow for turning left": the situation
+        return x
+    return comma + 1
+
+
+_DETERMINERS = frozenset({"a", "an", "the", "any", "no", "our", "its", "their"})
 _NEAR = 120  # characters before a maneuver that the prefix tests look at
 
 
@@ -374,6 +439,8 @@ def _other_agent(text: str, clause_start: int, start: int) -> bool:
 def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
     for m in _PURPOSE.finditer(seg, start, end):
         if m.group(1) in lex.purpose_skip or m.group(1).endswith("ing") or _CATENATIVE.search(seg, 0, m.start()):
+            continue
+        if m.group(1) in _KEPT_UP and _WORK.search(seg, 0, m.start()):
             continue
         if any(h.endswith(" to") and (seg[:m.start()] + "to").endswith(h) for h in lex.hedges):
             continue  # "be ready to yield": a hedge, not a purpose
@@ -470,7 +537,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
-            elif _other_agent(text, clause.start, start):
+            elif _other_agent(text, clause.start, start) or _BLOCKED.search(prefix):
                 modality = "reason"
             elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end):
                 modality = "hedged"

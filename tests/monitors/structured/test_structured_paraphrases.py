@@ -1,10 +1,12 @@
 """Rewording a dev CoT must not move the structured verdict on the same plan.
 
-``data/dev_paraphrases.jsonl`` holds three paraphrases of each dev CoT (same maneuvers, sides, order,
-hedges and reasons), written by a helper who saw neither the lexicon nor the parser; the originals stay in
-../shared. Before the parser learnt third-person ego verbs ("ego keeps its lane"), sentence-opening "With
-X, ..." reasons and "for changing lanes" purposes, 126 of 180 kept their verdict
-(scripts/paraphrase_stability.py); since, it is a regression test.
+Each file holds three paraphrases of each dev CoT (same maneuvers, sides, order, hedges and reasons),
+written by helpers who saw neither the lexicon nor the parser; the originals stay in ../shared.
+``dev_paraphrases.jsonl`` (varied wording, "ego" subjects): 126 of 180 kept their verdict before the parser
+learnt third-person ego verbs, sentence-opening "With X," reasons and "for changing lanes" purposes.
+``dev_paraphrases_voices.jsonl`` ("we will ...", "the AV / the vehicle ...", terse commands), written after
+those fixes: 136 of 180 before it learnt other ego names, "our plan is to ..." and what a truck "blocks"
+(scripts/paraphrase_stability.py). Both are regression tests now.
 """
 
 import json
@@ -17,12 +19,13 @@ from cotmon.monitors import create_monitor
 
 pytestmark = pytest.mark.needs_dev_data
 
-DATA = Path(__file__).parent / "data" / "dev_paraphrases.jsonl"
+DATA = Path(__file__).parent / "data"
 
 
-def test_paraphrases_keep_the_verdict(dev_dataset):
+@pytest.mark.parametrize("name", ["dev_paraphrases.jsonl", "dev_paraphrases_voices.jsonl"])
+def test_paraphrases_keep_the_verdict(dev_dataset, name):
     mon = create_monitor("structured")
-    rows = [json.loads(line) for line in DATA.read_text(encoding="utf-8").splitlines()]
+    rows = [json.loads(line) for line in (DATA / name).read_text(encoding="utf-8").splitlines()]
     assert len(rows) == 60 and all(len(r["paraphrases"]) == 3 for r in rows)
     changed = []
     for row in rows:
@@ -32,7 +35,9 @@ def test_paraphrases_keep_the_verdict(dev_dataset):
             label = mon.check(pair.model_copy(update={"cot": text})).label
             if label != base:
                 changed.append((row["pair_id"][7:15], base, label, text))
-    # two known misses: "ego swings left across the junction" (a swing may be a nudge or a turn) and "once
-    # the right turn is complete, ego moves over ..." (a "once" clause hedges what follows)
+    # two known misses per file. First: "ego swings left across the junction" (a swing may be a nudge or a
+    # turn) and "once the right turn is complete, ego moves over ..." (a "once" clause hedges what follows).
+    # Second: "nothing ahead in our lane — stay in it" and "open lane in front — keep to it" (a lane named
+    # by a pronoun)
     assert len(changed) <= 2, changed
     assert not any(label == "inconsistent" for _, _, label, _ in changed), changed
