@@ -55,6 +55,9 @@ def test_words_that_are_not_ego_verbs_are_left_alone():
     # one that does means somebody else by it
     ("The vehicle merges into our lane, so slow down.", [("slow", None, "slow down")]),
     ("Keep lane. The vehicle ahead slows down.", [("keep_lane", None, "keep lane")]),
+    # and so does one that gives the ego commands
+    ("The vehicle merges from the right; yield to it.", [("yield", None, "yield")]),
+    ("The vehicle merges from the right, so slow down.", [("slow", None, "slow down")]),
 ])
 def test_other_names_of_the_ego(cot, expected):
     assert firm(cot) == expected

@@ -176,11 +176,13 @@ _EGO_SUBJECT = re.compile(
     r"\b(?P<subject>(?:the\s+)?ego(?:\s+(?:vehicle|car))?|our\s+(?:vehicle|car)|the\s+av|the\s+host\s+vehicle|"
     r"the\s+(?:autonomous|self-driving|automated|driverless)\s+(?:vehicle|car))\s+" + _ADVERBS + r"(?P<verb>[a-z]+)\b")
 # "The vehicle keeps to its lane as ...": a CoT that opens a sentence on a bare "the vehicle" or "the car"
-# may mean itself, but only where it never speaks of the ego in the first person (then "the vehicle" is
-# somebody else: "the vehicle merges into our lane")
+# may mean itself, but only where it neither speaks of the ego in the first person nor gives it commands
+# (then "the vehicle" is somebody else: "the vehicle merges into our lane"; "the vehicle merges from the
+# right; yield to it")
 _BARE_SUBJECT = re.compile(r"^\s*(?:[a-z-]+(?:\s+[a-z-]+){0,5}\s*,\s*)?(?P<subject>the\s+(?:vehicle|car))\s+" + _ADVERBS
                            + r"(?P<verb>[a-z]+)\b")
 _FIRST_PERSON = re.compile(r"\b(?:we|us|our|ours|ego|i|my)\b")
+_COMMAND = re.compile(r"\s*(?:then\s+|now\s+|please\s+|so\s+)?(?P<verb>[a-z]+)\b")
 # a later verb of the same subject in the same sentence: "ego switches lanes and gives way, then matches ..."
 _EGO_NEXT_VERB = re.compile(r"(?:,\s*|\s)(?:and|then|or|nor|and\s+then|before|after\s+which)\s+(?:[a-z]+ly\s+)?(?P<verb>[a-z]+)\b")
 # "the car behind ego slows", "a motorcycle passes ego": here ego is an object, not the subject
@@ -211,11 +213,13 @@ def ego_base_forms(text: str, verbs: frozenset[str] | None = None) -> tuple[str,
     lexicon's ``ego_verbs``."""
     verbs = default_lexicon().ego_verbs if verbs is None else verbs
     edits: dict[int, tuple[int, str]] = {}  # start -> (end, base form)
-    first_person = _FIRST_PERSON.search(text) is not None
+    self_named = _FIRST_PERSON.search(text) is not None or any(
+        (c := _COMMAND.match(text, *m.span())) is not None and c.group("verb") in verbs
+        for m in _CLAUSE_SPAN.finditer(text))
     for sentence in _SENTENCE_SPAN.finditer(text):
         a, b = sentence.span()
         subjects = list(_EGO_SUBJECT.finditer(text, a, b))
-        if not first_person and (bare := _BARE_SUBJECT.match(text, a, b)) is not None:
+        if not self_named and (bare := _BARE_SUBJECT.match(text, a, b)) is not None:
             subjects.append(bare)
         for m in subjects:
             if _OBJECT_BEFORE.search(text, a, m.start()):
@@ -249,6 +253,7 @@ def ego_base_forms(text: str, verbs: frozenset[str] | None = None) -> tuple[str,
 
 
 _SENTENCE_SPAN = re.compile(r"[^.!?;]+")
+_CLAUSE_SPAN = re.compile(r"[^.!?;,]+")  # where a command may start
 
 
 # "continue to slow down", "continue following": an auxiliary before another maneuver verb
