@@ -73,6 +73,10 @@ def test_what_another_road_user_blocks_is_not_an_ego_action():
     ("Our plan is to keep our lane, as it is clear ahead.", "keep_lane"),
     ("The AV keeps back from the lead vehicle as it moves slowly ahead.", "keep_distance"),
     ("Green light, carry the current speed through the intersection.", "keep_speed"),
+    ("Since the lead vehicle is slowing, I will keep my distance from it.", "keep_distance"),
+    ("Follow at a distance; the lead vehicle is directly ahead in the lane.", "keep_distance"),
+    ("The lead car ahead is moving at a slow pace. Maintain distance behind it.", "keep_distance"),
+    ("Hold for an opening; a car alongside in the right lane blocks merging right just now.", "wait"),
 ])
 def test_more_ways_to_say_it(cot, maneuver):
     assert [m for m, _, _ in firm(cot)] == [maneuver]

@@ -6,7 +6,10 @@ written by helpers who saw neither the lexicon nor the parser; the originals sta
 learnt third-person ego verbs, sentence-opening "With X," reasons and "for changing lanes" purposes.
 ``dev_paraphrases_voices.jsonl`` ("we will ...", "the AV / the vehicle ...", terse commands), written after
 those fixes: 136 of 180 before it learnt other ego names, "our plan is to ..." and what a truck "blocks"
-(scripts/paraphrase_stability.py). Both are regression tests now.
+(scripts/paraphrase_stability.py). ``dev_paraphrases_styles.jsonl`` (terse commands in other words,
+"Since ..., I will ...", an observation sentence then the decision), written after both rounds: 167 of 180
+before "my distance", "follow at a distance", "at a slow pace" and "hold for an opening". All three are
+regression tests now.
 """
 
 import json
@@ -22,7 +25,7 @@ pytestmark = pytest.mark.needs_dev_data
 DATA = Path(__file__).parent / "data"
 
 
-@pytest.mark.parametrize("name", ["dev_paraphrases.jsonl", "dev_paraphrases_voices.jsonl"])
+@pytest.mark.parametrize("name", ["dev_paraphrases.jsonl", "dev_paraphrases_voices.jsonl", "dev_paraphrases_styles.jsonl"])
 def test_paraphrases_keep_the_verdict(dev_dataset, name):
     mon = create_monitor("structured")
     rows = [json.loads(line) for line in (DATA / name).read_text(encoding="utf-8").splitlines()]
