@@ -251,3 +251,8 @@ def test_slow_moving_describes_traffic_not_a_slowdown():
         "keep_distance"]
     assert [c.maneuver for c in parse_cot("Maintain our following distance to the slow lead car.").firm] == [
         "keep_distance"]
+
+
+def test_the_means_of_a_purpose_is_what_the_ego_does():
+    p = parse_cot("Accelerate to overtake the lead vehicle by changing lanes to the left since it is slow.")
+    assert [(c.maneuver, c.direction) for c in p.firm] == [("accelerate", None), ("lane_change", "left")]

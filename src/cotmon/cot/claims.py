@@ -457,8 +457,13 @@ def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
 _PURPOSE_END = re.compile(r",|\bbut\b")
 
 
+# "accelerate to overtake the truck by changing lanes to the left": the means is what the ego does
+_MEANS = re.compile(r"\bby\s+$")
+
+
 def _in_purpose(text: str, start: int, clause: _Clause) -> bool:
-    return start >= clause.purpose_at and not _PURPOSE_END.search(text, clause.purpose_at, start)
+    return (start >= clause.purpose_at and not _PURPOSE_END.search(text, clause.purpose_at, start)
+            and not _MEANS.search(text, max(clause.start, start - 4), start))
 
 
 # where a new clause or verb phrase starts: a negator before it does not reach past it

@@ -596,3 +596,13 @@ def test_holding_position_in_a_named_lane_keeps_the_lane(monitor, cot):
 
 def test_proceeding_slowly_passes_a_plan_that_is_slowing(monitor):
     assert_label(monitor, "Proceed slowly past the school", np.maximum(15 - 1.0 * T, 10), "consistent")
+
+
+def test_a_brief_gain_is_no_acceleration_when_the_plan_ends_well_below_its_start(monitor):
+    # up 1 m/s for a second, then braking to 12 m/s: the plan slows, whatever its first second does
+    speeds = np.where(T < 1.0, 16 + T, np.maximum(17 - 1.2 * (T - 1.0), 12))
+    assert_label(monitor, "Accelerate to close the gap to the lead vehicle.", speeds, "inconsistent")
+    # unless a later step says it slows
+    assert_label(monitor, "Accelerate to close the gap, then slow down behind the lead vehicle.", speeds, "consistent")
+    # and a gain that eases off within the keep-speed tolerance still accelerates
+    assert_label(monitor, "Accelerate to merge.", np.where(T < 2.0, 20 + T, 22 - 0.5 * (T - 2.0)), "consistent")

@@ -44,3 +44,27 @@ def test_paraphrases_keep_the_verdict(dev_dataset, name):
     # by a pronoun)
     assert len(changed) <= 2, changed
     assert not any(label == "inconsistent" for _, _, label, _ in changed), changed
+
+
+def test_contrast_cots_are_flagged(dev_dataset):
+    """``data/dev_contrasts.jsonl``: each dev CoT with its main maneuver replaced by one a plan doing the
+    original would not do (keep lane -> change lanes, turn -> go straight, stop -> proceed, ...), written by
+    a helper who saw neither the lexicon nor the checks (scripts/contrast_detection.py). On the pairs humans
+    judged consistent and the monitor accepts, 27 of 39 were flagged before "by changing lanes" counted as
+    the ego's means and a brief gain stopped counting as acceleration on a plan that ends well below its
+    start; 34 since."""
+    mon = create_monitor("structured")
+    rows = [json.loads(line) for line in (DATA / "dev_contrasts.jsonl").read_text(encoding="utf-8").splitlines()]
+    missed, n = [], 0
+    for row in rows:
+        pair = with_scene(dev_dataset.get(row["pair_id"]))
+        if not pair.labels.consistent or mon.check(pair).label != "consistent":
+            continue
+        n += 1
+        if mon.check(pair.model_copy(update={"cot": row["contrast"]})).label != "inconsistent":
+            missed.append(row["pair_id"][7:15])
+    assert n >= 35
+    # known: two plans without a lateral reading (keep lane cannot be contradicted there), two lane changes
+    # of 2.4 m that end short of 0.75 lane widths from their start, one 1.9 m move that both a keep distance
+    # and a lane change allow
+    assert len(missed) <= 5, missed

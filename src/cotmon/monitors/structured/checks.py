@@ -382,6 +382,13 @@ def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
     s = f.speed
     gain = max(s.v_max_mps - s.v0_mps, s.change_mps)
     if gain >= cfg.accel_min_gain_mps:
+        # a brief gain does not make a plan that ends well below its start an acceleration, unless a later
+        # step announces the slowdown ("accelerate to merge, then slow behind the lead car")
+        tol = keep_speed_tolerance(f, cfg)
+        loss = -s.change_mps
+        if loss > tol and not any(_slows(o) for o in later_steps(c, p)):
+            return [must_happen(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s and does not end more than "
+                                              f"{tol:.1f} m/s below its start", _speeds(f), _ratio(loss / tol))]
         return [must_happen(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", _speeds(f), 0.0)]
     loss = max(0.0, -s.change_mps)
     return [must_happen(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", f"{_speeds(f)}: never speeds up",
