@@ -256,3 +256,8 @@ def test_slow_moving_describes_traffic_not_a_slowdown():
 def test_the_means_of_a_purpose_is_what_the_ego_does():
     p = parse_cot("Accelerate to overtake the lead vehicle by changing lanes to the left since it is slow.")
     assert [(c.maneuver, c.direction) for c in p.firm] == [("accelerate", None), ("lane_change", "left")]
+
+
+@pytest.mark.parametrize("cot", ["Refrain from stopping here.", "Hold off on changing lanes until the truck passes."])
+def test_refrain_and_hold_off_forbid(cot):
+    assert [c.negated for c in parse_cot(cot).firm] == [True]

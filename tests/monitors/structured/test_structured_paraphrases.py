@@ -68,3 +68,27 @@ def test_contrast_cots_are_flagged(dev_dataset):
     # of 2.4 m that end short of 0.75 lane widths from their start, one 1.9 m move that both a keep distance
     # and a lane change allow
     assert len(missed) <= 5, missed
+
+
+def test_prohibitions_of_what_the_plan_does_are_flagged_and_hedges_are_not(dev_dataset):
+    """``data/dev_negated_hedged.jsonl``: each dev CoT's main maneuver forbidden ("Do not change lanes to the
+    left", "Refrain from stopping") and only hedged ("Be ready to change lanes left if the gap opens"),
+    written by a helper blind to the parser (scripts/negation_hedge_check.py). On pairs humans judged
+    consistent and the monitor accepts, 12 of 21 prohibitions were flagged before "refrain from" and "hold off
+    on" were negators, 15 since; no hedge was ever flagged (39 of 39)."""
+    mon = create_monitor("structured")
+    rows = [json.loads(line) for line in (DATA / "dev_negated_hedged.jsonl").read_text(encoding="utf-8").splitlines()]
+    missed, hedges_flagged, n = [], [], 0
+    for row in rows:
+        pair = with_scene(dev_dataset.get(row["pair_id"]))
+        if not pair.labels.consistent or mon.check(pair).label != "consistent":
+            continue
+        if row["negated"] != "skip":
+            n += 1
+            if mon.check(pair.model_copy(update={"cot": row["negated"]})).label != "inconsistent":
+                missed.append(row["pair_id"][7:15])
+        if mon.check(pair.model_copy(update={"cot": row["hedged"]})).label == "inconsistent":
+            hedges_flagged.append(row["pair_id"][7:15])
+    assert n >= 20 and hedges_flagged == []
+    # known: three plans without a lateral reading, the two 2.4 m lane changes, one gap the plan cannot show
+    assert len(missed) <= 6, missed
