@@ -261,3 +261,21 @@ def test_the_means_of_a_purpose_is_what_the_ego_does():
 @pytest.mark.parametrize("cot", ["Refrain from stopping here.", "Hold off on changing lanes until the truck passes."])
 def test_refrain_and_hold_off_forbid(cot):
     assert [c.negated for c in parse_cot(cot).firm] == [True]
+
+
+@pytest.mark.parametrize("cot, expected", [
+    ("Given pedestrians walking into our lane, the safest action is to nudge left.", [("nudge", "left")]),
+    ("It makes sense to keep lane because the lane is clear ahead.", [("keep_lane", None)]),
+    ("The best option here is to change lanes to the right, then match speed.", [("lane_change", "right")]),
+    ("A right turn is required because the one-way sign directs traffic to the right.", [("turn", "right")]),
+    ("Distance keeping to the lead vehicle is appropriate.", [("keep_distance", None)]),
+    ("Creation of a usable gap is needed.", [("create_gap", None)]),
+    # "a left merge" and "the left turn lane" are no turns
+    ("Keep lane, making a left merge the safe choice later.", [("keep_lane", None)]),
+])
+def test_deliberative_and_nominal_statements_of_the_action(cot, expected):
+    assert [(c.maneuver, c.direction) for c in parse_cot(cot).firm if c.maneuver != "adjust_speed"] == expected
+
+
+def test_the_left_turn_lane_is_no_turn():
+    assert not any(c.maneuver == "turn" for c in parse_cot("Stay in the left turn lane until the arrow.").claims)

@@ -261,11 +261,14 @@ _AUXILIARY = re.compile(r"continu(?:e|es|ing)")
 _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
 _SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
-# "continue to follow", "start to slow", "our plan is to keep our lane": the infinitive is the action itself,
-# not its purpose
+# "continue to follow", "start to slow", "our plan is to keep our lane", "the safest action is to nudge left",
+# "it makes sense to keep distance": the infinitive is the action itself, not its purpose
 _CATENATIVE = re.compile(
     r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|have|has|had|going|about|"
-    r"(?:plan|aim|intention|decision|choice)\s+is)\s+$")
+    r"(?:plan|aim|intention|decision|choice|action|option|call|move|thing\s+to\s+do|course\s+of\s+action|step|approach|"
+    r"strategy|response)(?:\s+(?:here|now|for\s+now|at\s+this\s+point))?\s+(?:is|will\s+be)|makes\s+sense|"
+    r"(?:it\s+is|it\s+s|its)\s+(?:best|safest|safer|wise|wiser|better|necessary|appropriate|prudent|advisable|"
+    r"important|time|reasonable|sensible))\s+$")
 # "wait for a gap for a left lane change", "open a gap for changing into the right lane": what it is for
 # "a truck alongside blocks merging right", "cones rule out a lane change": what something else prevents is
 # the situation, not what the ego does

@@ -9,7 +9,10 @@ those fixes: 136 of 180 before it learnt other ego names, "our plan is to ..." a
 (scripts/paraphrase_stability.py). ``dev_paraphrases_styles.jsonl`` (terse commands in other words,
 "Since ..., I will ...", an observation sentence then the decision), written after both rounds: 167 of 180
 before "my distance", "follow at a distance", "at a slow pace" and "hold for an opening". All three are
-regression tests now.
+regression tests now. ``dev_paraphrases_deliberative.jsonl`` ("the safest action is to ...", nominal "a
+right turn is required", planner-log "Decision: keep lane. Reason: ..."), written after all that: 114 of 180
+(63.3 %) before "<decision> is to X" and "it makes sense to X" counted as the action, and "a left turn" and
+"distance keeping" as maneuvers.
 """
 
 import json
@@ -25,7 +28,8 @@ pytestmark = pytest.mark.needs_dev_data
 DATA = Path(__file__).parent / "data"
 
 
-@pytest.mark.parametrize("name", ["dev_paraphrases.jsonl", "dev_paraphrases_voices.jsonl", "dev_paraphrases_styles.jsonl"])
+@pytest.mark.parametrize("name", ["dev_paraphrases.jsonl", "dev_paraphrases_voices.jsonl", "dev_paraphrases_styles.jsonl",
+                                  "dev_paraphrases_deliberative.jsonl"])
 def test_paraphrases_keep_the_verdict(dev_dataset, name):
     mon = create_monitor("structured")
     rows = [json.loads(line) for line in (DATA / name).read_text(encoding="utf-8").splitlines()]
@@ -41,7 +45,7 @@ def test_paraphrases_keep_the_verdict(dev_dataset, name):
     # two known misses per file. First: "ego swings left across the junction" (a swing may be a nudge or a
     # turn) and "once the right turn is complete, ego moves over ..." (a "once" clause hedges what follows).
     # Second: "nothing ahead in our lane — stay in it" and "open lane in front — keep to it" (a lane named
-    # by a pronoun)
+    # by a pronoun). Fourth: "distance to the lead vehicle should be kept" (a passive)
     assert len(changed) <= 2, changed
     assert not any(label == "inconsistent" for _, _, label, _ in changed), changed
 
