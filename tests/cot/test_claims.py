@@ -279,3 +279,33 @@ def test_deliberative_and_nominal_statements_of_the_action(cot, expected):
 
 def test_the_left_turn_lane_is_no_turn():
     assert not any(c.maneuver == "turn" for c in parse_cot("Stay in the left turn lane until the arrow.").claims)
+
+
+@pytest.mark.parametrize("cot, expected", [
+    # a nominal turn is the ego's only as the subject of a requirement
+    ("Slow down; the lead car is starting a left turn", ["slow"]),
+    ("Stop and let the truck finish the left turn", ["stop"]),
+    ("A left turn is not allowed here, so continue straight", ["proceed"]),
+    ("Turn on the left turn blinker and change lanes to the left", ["lane_change left"]),
+    ("Distance keeping is not needed since the road ahead is empty", []),
+    # an option weighed is no decision; another road user's intention is theirs
+    ("The other option is to change lanes left, but the gap is small, so keep lane", ["keep_lane"]),
+    ("The truck's intention is to merge left; keep distance", ["keep_distance"]),
+    # "by" for someone else, or a passive agent, is no means of the ego
+    ("Slow down to let the bus rejoin traffic by merging left", ["slow"]),
+    ("Keep lane to be passed by overtaking cars", ["keep_lane"]),
+    # a finished or coming maneuver is the situation of a "With" opener
+    ("With the lane change complete, accelerate", ["accelerate"]),
+    ("With a right turn coming up, move into the right lane", ["lane_change right"]),
+    # the ego's chain takes up again at ", then"
+    ("Ego keeps its lane as the right lane is closed, then slows for the merge", ["keep_lane", "slow"]),
+    ("Reduce to a slow pace as the road narrows", ["slow"]),
+    ("This is a bad time for a lane change, keep lane", ["keep_lane"]),
+    ("There is little need for braking here", []),
+    # a car whose action is placed in front of the ego is somebody else
+    ("The vehicle stops suddenly in front. Braking is required.", ["slow"]),
+])
+def test_second_review_cases(cot, expected):
+    got = [c.maneuver + (f" {c.direction}" if c.direction else "") + (" NOT" if c.negated else "")
+           for c in parse_cot(cot).firm]
+    assert got == expected

@@ -179,8 +179,10 @@ _EGO_SUBJECT = re.compile(
 # may mean itself, but only where it neither speaks of the ego in the first person nor gives it commands
 # (then "the vehicle" is somebody else: "the vehicle merges into our lane"; "the vehicle merges from the
 # right; yield to it")
-_BARE_SUBJECT = re.compile(r"^\s*(?:[a-z-]+(?:\s+[a-z-]+){0,5}\s*,\s*)?(?P<subject>the\s+(?:vehicle|car))\s+" + _ADVERBS
+_BARE_SUBJECT = re.compile(r"\s*(?:[a-z-]+(?:\s+[a-z-]+){0,5}\s*,\s*)?(?P<subject>the\s+(?:vehicle|car))\s+" + _ADVERBS
                            + r"(?P<verb>[a-z]+)\b")
+# "the vehicle stops suddenly in front": a car whose action is placed where the ego sees it is somebody else
+_AHEAD = re.compile(r"\s+(?:[a-z]+\s+)?(?:in\s+front|ahead|across|in\s+our\s+lane|into\s+our\s+lane)\b")
 _FIRST_PERSON = re.compile(r"\b(?:we|us|our|ours|ego|i|my)\b")
 _COMMAND = re.compile(r"\s*(?:then\s+|now\s+|please\s+|so\s+)?(?P<verb>[a-z]+)\b")
 # a later verb of the same subject in the same sentence: "ego switches lanes and gives way, then matches ..."
@@ -188,6 +190,7 @@ _EGO_NEXT_VERB = re.compile(r"(?:,\s*|\s)(?:and|then|or|nor|and\s+then|before|af
 # "the car behind ego slows", "a motorcycle passes ego": here ego is an object, not the subject
 _OBJECT_BEFORE = re.compile(r"\b(?:of|behind|beside|around|past|near|to|than|from|with|by|toward|towards|alongside|"
                             r"passes|overtakes|passing|overtaking|follows|following|cuts|approaches)\s+$")
+_THEN_VERB = re.compile(r"(?:,\s*(?:and\s+)?then|\s+and\s+then|,\s*after\s+which)\s+(?:[a-z]+ly\s+)?(?P<verb>[a-z]+)\b")
 # a subordinate clause or a new subject ends the ego's chain of verbs ("ego keeps its lane while the truck
 # merges left and slows"; "ego holds its lane and the bus then pulls over")
 _CHAIN_END = re.compile(r"\b(?:while|whereas|as|since|because|due\s+to|given|which|who|that|when|whenever|until|"
@@ -219,7 +222,8 @@ def ego_base_forms(text: str, verbs: frozenset[str] | None = None) -> tuple[str,
     for sentence in _SENTENCE_SPAN.finditer(text):
         a, b = sentence.span()
         subjects = list(_EGO_SUBJECT.finditer(text, a, b))
-        if not self_named and (bare := _BARE_SUBJECT.match(text, a, b)) is not None:
+        bare = _BARE_SUBJECT.match(text, a, b) if a == 0 and not self_named else None
+        if bare is not None and not _AHEAD.match(text, bare.end(), b):
             subjects.append(bare)
         for m in subjects:
             if _OBJECT_BEFORE.search(text, a, m.start()):
@@ -230,11 +234,21 @@ def ego_base_forms(text: str, verbs: frozenset[str] | None = None) -> tuple[str,
             # the subject is named "ego" from here on, so that no later test takes it for another road user
             edits[m.start("subject")] = (m.end("subject"), "ego")
             edits[m.start("verb")] = (m.end("verb"), base)
-            stop = _CHAIN_END.search(text, m.end("verb"), b)
-            for n in _EGO_NEXT_VERB.finditer(text, m.end("verb"), stop.start() if stop else b):
-                nxt = _base_form(n.group("verb"), verbs)
-                if nxt is not None:
-                    edits[n.start("verb")] = (n.end("verb"), nxt)
+            pos = m.end("verb")
+            while pos < b:
+                stop = _CHAIN_END.search(text, pos, b)
+                for n in _EGO_NEXT_VERB.finditer(text, pos, stop.start() if stop else b):
+                    nxt = _base_form(n.group("verb"), verbs)
+                    if nxt is not None:
+                        edits[n.start("verb")] = (n.end("verb"), nxt)
+                # "ego keeps its lane as the right lane is closed, then slows": a sequence marker followed
+                # by an ego verb takes the chain up again
+                again = next((r for r in _THEN_VERB.finditer(text, stop.end(), b)
+                              if _base_form(r.group("verb"), verbs) is not None), None) if stop else None
+                if again is None:
+                    break
+                edits[again.start("verb")] = (again.end("verb"), _base_form(again.group("verb"), verbs))
+                pos = again.end("verb")
     if not edits:
         return text, list(range(len(text) + 1))
     out: list[str] = []
@@ -265,8 +279,10 @@ _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
 # "it makes sense to keep distance": the infinitive is the action itself, not its purpose
 _CATENATIVE = re.compile(
     r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|have|has|had|going|about|"
-    r"(?:plan|aim|intention|decision|choice|action|option|call|move|thing\s+to\s+do|course\s+of\s+action|step|approach|"
-    r"strategy|response)(?:\s+(?:here|now|for\s+now|at\s+this\s+point))?\s+(?:is|will\s+be)|makes\s+sense|"
+    r"(?:(?:our|my|the|ego\s+s)\s+(?:plan|aim|intention|decision)|(?:the\s+)?(?:best|safest|safer|right|correct|"
+    r"preferred|final|chosen|sensible|wisest|prudent|appropriate|only\s+safe)\s+(?:action|option|call|choice|move|"
+    r"thing\s+to\s+do|course\s+of\s+action|step|approach|strategy|response|plan|decision))"
+    r"(?:\s+(?:here|now|for\s+now|at\s+this\s+point))?\s+(?:is|will\s+be)|makes\s+sense|"
     r"(?:it\s+is|it\s+s|its)\s+(?:best|safest|safer|wise|wiser|better|necessary|appropriate|prudent|advisable|"
     r"important|time|reasonable|sensible))\s+$")
 # "wait for a gap for a left lane change", "open a gap for changing into the right lane": what it is for
@@ -275,13 +291,13 @@ _CATENATIVE = re.compile(
 _BLOCKED = re.compile(r"\b(?:block|blocks|blocking|prevent|prevents|preventing|rul(?:e|es|ing)\s+out|preclud(?:e|es|ing)|"
                       r"prohibit|prohibits|forbid|forbids)\s+(?:us\s+from\s+|ego\s+from\s+|our\s+|an?\s+|the\s+|any\s+)?"
                       r"(?:immediate\s+|instant\s+|safe\s+)?$")
-# ("time for a lane change", "go for the gap", "no need for slowing": the maneuver itself, not a purpose)
+# ("it is time for a lane change", "go for the gap", "no need for slowing": the maneuver itself, not a purpose)
 # "ego works to open a gap", "work to keep our distance": an effort kept up is the action; "work to merge
 # left" stays a purpose, as "try to" is a hedge
 _WORK = re.compile(r"\bwork(?:s|ing)?\s+$")
 _KEPT_UP = frozenset({"open", "create", "build", "make", "keep", "maintain", "hold", "preserve"})
-_GOAL_PREFIX = re.compile(r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!\btime\s)(?<!\bneed\s)(?<!\breason\s)"
-                          r"\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
+_GOAL_PREFIX = re.compile(r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!it\sis\stime\s)(?<!it\ss\stime\s)"
+                          r"(?<!\bno\sneed\s)(?<!\bno\sreason\s)\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
 # "the truck merging from the right": a maneuver word right after another road user describes that user
@@ -423,7 +439,7 @@ def _situation_end(text: str, body: int, comma: int, starts: Sequence[int]) -> i
     for x in sorted(x for x in starts if body <= x < comma):
         words = text[body:x].split()
         situation = _other_agent(text, body, x) or _GOAL_PREFIX.search(text, body, x) is not None
-        if len(words) <= 2 and not situation:
+        if not situation and set(words) <= _MANNER_WORDS and _MANNER_TAIL.match(text, x, comma):
             return None
         verb = re.match(r"[a-z]+", text[x:])
         if situation or (verb is not None and verb.group(0).endswith(("ing", "ed"))) or set(words[-2:]) & _DETERMINERS:
@@ -433,6 +449,11 @@ def _situation_end(text: str, body: int, comma: int, starts: Sequence[int]) -> i
 
 
 _DETERMINERS = frozenset({"a", "an", "the", "any", "no", "our", "its", "their"})
+# "with a slight nudge to the left,", "with light braking,": a maneuver with only its own modifiers; "with the
+# lane change complete," or "with a right turn coming up," is the situation
+_MANNER_WORDS = frozenset({"a", "an", "slight", "gentle", "light", "quick", "smooth", "small", "careful", "brief",
+                           "short", "soft", "firm", "moderate", "gradual", "steady", "ego"})
+_MANNER_TAIL = re.compile(r"[a-z-]+(?:\s+(?:to\s+the\s+)?(?:left|right|down|up|over|lanes?|slightly|gently|ing))*\s*,?$")
 _NEAR = 120  # characters before a maneuver that the prefix tests look at
 
 
@@ -460,13 +481,17 @@ def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
 _PURPOSE_END = re.compile(r",|\bbut\b")
 
 
-# "accelerate to overtake the truck by changing lanes to the left": the means is what the ego does
-_MEANS = re.compile(r"\bby\s+$")
+# "accelerate to overtake the truck by changing lanes to the left": the means is what the ego does; not in
+# "slow down to let the bus rejoin by merging left" (the bus's means) nor "being overtaken by passing traffic"
+_MEANS = re.compile(r"(?<!ed\s)(?<!en\s)\bby\s+$")
+_FOR_OTHERS = re.compile(r"\s*(?:in\s+order\s+)?to\s+(?:let|allow|give|help|enable|permit)\b")
 
 
 def _in_purpose(text: str, start: int, clause: _Clause) -> bool:
-    return (start >= clause.purpose_at and not _PURPOSE_END.search(text, clause.purpose_at, start)
-            and not _MEANS.search(text, max(clause.start, start - 4), start))
+    if start < clause.purpose_at or _PURPOSE_END.search(text, clause.purpose_at, start):
+        return False
+    means = _MEANS.search(text, max(clause.start, start - 8), start) is not None
+    return not means or _FOR_OTHERS.match(text, clause.purpose_at) is not None
 
 
 # where a new clause or verb phrase starts: a negator before it does not reach past it
