@@ -2,7 +2,10 @@
 
 import pytest
 
-from cotmon.cot.claims import ego_base_forms, normalise, parse_cot
+from cotmon.cot.claims import default_lexicon, normalise, parse_cot
+from cotmon.cot.subjects import ego_base_forms
+
+VERBS = default_lexicon().ego_verbs
 
 
 def firm(cot):
@@ -25,14 +28,14 @@ def test_ego_subject_verbs_become_claims_quoted_in_the_cots_own_words(cot, expec
 
 def test_other_road_users_keep_their_third_person_verbs():
     text = normalise("Ego keeps its lane; the car ahead slows and stops.")
-    scan, _ = ego_base_forms(text)
+    scan, _ = ego_base_forms(text, VERBS)
     assert scan == "ego keep its lane; the car ahead slows and stops."
     assert firm("The truck ahead slows down.") == []
 
 
 def test_the_index_map_cuts_quotes_from_the_original_text():
     text = normalise("Then ego switches lanes and carries on.")
-    scan, where = ego_base_forms(text)
+    scan, where = ego_base_forms(text, VERBS)
     assert scan == "then ego switch lanes and carry on."
     assert len(where) == len(scan) + 1 and where[-1] == len(text)
     start = scan.index("switch")
@@ -43,7 +46,7 @@ def test_the_index_map_cuts_quotes_from_the_original_text():
 def test_words_that_are_not_ego_verbs_are_left_alone():
     for cot in ("Ego's lane ends ahead, so merge left.", "Ego lanes are narrow here.", "The ego is slowing."):
         text = normalise(cot)
-        assert ego_base_forms(text)[0] == text
+        assert ego_base_forms(text, VERBS)[0] == text
 
 
 @pytest.mark.parametrize("cot, expected", [
