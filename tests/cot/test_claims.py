@@ -309,3 +309,8 @@ def test_second_review_cases(cot, expected):
     got = [c.maneuver + (f" {c.direction}" if c.direction else "") + (" NOT" if c.negated else "")
            for c in parse_cot(cot).firm]
     assert got == expected
+
+
+def test_a_contrasted_not_to_is_a_prohibition():
+    p = parse_cot("Our plan is to keep lane, not to change lanes.")
+    assert [(c.maneuver, c.negated) for c in p.firm] == [("keep_lane", False), ("lane_change", True)]

@@ -198,6 +198,7 @@ _BLOCKED = re.compile(r"\b(?:block|blocks|blocking|prevent|prevents|preventing|r
 # "ego works to open a gap", "work to keep our distance": an effort kept up is the action; "work to merge
 # left" stays a purpose, as "try to" is a hedge
 _WORK = re.compile(r"\bwork(?:s|ing)?\s+$")
+_CONTRAST_NOT = re.compile(r"(?:,|\band|\bbut)\s+not\s+$")
 _KEPT_UP = frozenset({"open", "create", "build", "make", "keep", "maintain", "hold", "preserve"})
 _GOAL_PREFIX = re.compile(r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!it\sis\stime\s)(?<!it\ss\stime\s)"
                           r"(?<!\bno\sneed\s)(?<!\bno\sreason\s)\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
@@ -374,6 +375,8 @@ def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
             continue
         if m.group(1) in _KEPT_UP and _WORK.search(seg, 0, m.start()):
             continue
+        if _CONTRAST_NOT.search(seg, 0, m.start()):
+            continue  # "our plan is to keep lane, not to change lanes": a prohibition, not a purpose
         if any(h.endswith(" to") and (seg[:m.start()] + "to").endswith(h) for h in lex.hedges):
             continue  # "be ready to yield": a hedge, not a purpose
         return m.start()
