@@ -314,3 +314,16 @@ def test_second_review_cases(cot, expected):
 def test_a_contrasted_not_to_is_a_prohibition():
     p = parse_cot("Our plan is to keep lane, not to change lanes.")
     assert [(c.maneuver, c.negated) for c in p.firm] == [("keep_lane", False), ("lane_change", True)]
+
+
+@pytest.mark.parametrize("cot, expected", [
+    ("Make a small leftward offset since cones are blocking the right side of our lane", ["nudge left"]),
+    ("Proceed with a left turn through the intersection since the signal is green", ["turn left"]),
+    ("Go left through the intersection because the left-turn light shows green", ["turn left"]),
+    ("Make room for a lane change to the right as a truck blocks an immediate merge", ["create_gap"]),
+    ("Carry on in this lane since the lane in front is unobstructed", ["keep_lane"]),
+    ("Stick with the current lane as the lane ahead is open", ["keep_lane"]),
+    ("Shift lanes to the right as the right side is clear", ["lane_change right"]),
+])
+def test_alpamayo_register_in_other_words(cot, expected):
+    assert [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm] == expected
