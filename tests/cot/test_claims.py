@@ -327,3 +327,15 @@ def test_a_contrasted_not_to_is_a_prohibition():
 ])
 def test_alpamayo_register_in_other_words(cot, expected):
     assert [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm] == expected
+
+
+@pytest.mark.parametrize("cot, expected", [
+    # a maneuver named as the subject of "is not possible / not safe / not allowed" is ruled out
+    ("A lane change is not possible; keep lane.", [("lane_change", True), ("keep_lane", False)]),
+    ("Changing lanes is not safe now, so keep lane.", [("lane_change", True), ("keep_lane", False)]),
+    ("Turning left is not allowed here, so go straight.", [("turn", True), ("proceed", False)]),
+    # "not required" commits to nothing
+    ("Stopping is not required since the light is green.", []),
+])
+def test_a_maneuver_said_to_be_impossible_is_ruled_out(cot, expected):
+    assert [(c.maneuver, c.negated) for c in parse_cot(cot).firm] == expected

@@ -432,6 +432,14 @@ def _conditional(text: str, end: int, clause_end: int) -> bool:
     return bool(_CONDITION_AFTER.search(after) or _MODAL_AFTER.match(after))
 
 
+# "a lane change is not possible", "overtaking is unsafe here": the maneuver, named as a subject, is ruled
+# out (a prohibition); "stopping is not required" only says it is not needed (no commitment either way)
+_RULED_OUT = re.compile(r"\s*(?:here\s+|now\s+|right\s+now\s+|currently\s+)?(?:is|are|would\s+be|seems|looks)\s+(?:"
+                        r"(?P<out>(?:not|no\s+longer|never)\s+(?:possible|allowed|permitted|safe|an\s+option|advisable|wise|"
+                        r"feasible|legal|viable|appropriate)|impossible|unsafe|illegal|prohibited|forbidden|not\s+an?\s+option)|"
+                        r"(?P<unneeded>(?:not|no\s+longer)\s+(?:required|needed|necessary|warranted)|unnecessary|unneeded))\b")
+
+
 def _hedged(prefix: str, lex: Lexicon) -> bool:
     window = " " + prefix[-40:]
     phrase = " " + _after_last(_PHRASE_END, prefix[-40:])
@@ -475,6 +483,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             clause = next(c for c in clauses if c.start <= start < c.end)
             prefix = text[max(clause.start, start - _NEAR):start]  # every prefix test looks at the end only
             negated = _negated(prefix, lex)
+            ruled = _RULED_OUT.match(text, end)
+            negated = negated or (ruled is not None and ruled.group("out") is not None)
             if clause.reason:
                 modality: Modality = "reason"
             elif _GOAL_PREFIX.search(prefix) or _in_purpose(text, start, clause):
@@ -483,7 +493,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "earlier"
             elif _other_agent(text, clause.start, start) or _BLOCKED.search(prefix):
                 modality = "reason"
-            elif _hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end):
+            elif (_hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end)
+                  or (ruled is not None and ruled.group("unneeded") is not None)):
                 modality = "hedged"
             else:
                 modality = "action"
