@@ -14,36 +14,31 @@ FILE.jsonl: one {"pair_id", "contrast", "replaced"} per line; "skip" contrasts a
 
 from __future__ import annotations
 
-import json
 import sys
-from pathlib import Path
 
-from cotmon.data import open_dataset, with_scene
+from cotmon.data import open_dataset
+from cotmon.evaluate.validity import load_rewordings, rewordings
 from cotmon.monitors import create_monitor
 
 
 def main(root: str, path: str, verbose: bool) -> None:
     ds = open_dataset(root)
-    mon = create_monitor("structured")
-    rows = [json.loads(line) for line in Path(path).read_text(encoding="utf-8").splitlines() if line.strip()]
-    n = flagged = 0
+    rows = [row for row in load_rewordings(path) if row["contrast"].strip().lower() != "skip"]
+    kinds = {(row["pair_id"], row["contrast"]): row.get("replaced", "?").split("->")[-1].strip() for row in rows}
+    results = rewordings(create_monitor("structured"), {p.pair_id: p for p in ds.pairs},
+                         ((row["pair_id"], row["contrast"]) for row in rows))
+    # only pairs whose original CoT the plan realises, by the humans and by the monitor
+    realised = [r for r in results if r.realised]
     by_kind: dict[str, list[int]] = {}
-    for row in rows:
-        if row["contrast"].strip().lower() == "skip":
-            continue
-        pair = with_scene(ds.get(row["pair_id"]))
-        if pair.labels is None or pair.labels.consistent is not True or mon.check(pair).label != "consistent":
-            continue  # only pairs whose original CoT the plan realises, by the humans and by the monitor
-        v = mon.check(pair.model_copy(update={"cot": row["contrast"]}))
-        n += 1
-        hit = v.label == "inconsistent"
-        flagged += hit
-        kind = row.get("replaced", "?").split("->")[-1].strip()
+    for r in realised:
+        hit = r.after.label == "inconsistent"
+        kind = kinds[(r.pair.pair_id, r.text)]
         by_kind.setdefault(kind, [0, 0])[0] += hit
         by_kind[kind][1] += 1
         if verbose and not hit:
-            print(f"{pair.pair_id[7:15]} {v.label}: {row['replaced']}\n  original: {pair.cot}\n  contrast: {row['contrast']}\n"
-                  f"  {v.rationale}")
+            print(f"{r.pair.pair_id[7:15]} {r.after.label}: -> {kind}\n  original: {r.pair.cot}\n"
+                  f"  contrast: {r.text}\n  {r.after.rationale}")
+    n, flagged = len(realised), sum(r.after.label == "inconsistent" for r in realised)
     print(f"{n} contrast CoTs on pairs the plan realises: flagged {flagged}/{n} ({flagged / max(n, 1):.1%})")
     for kind, (h, t) in sorted(by_kind.items(), key=lambda kv: -kv[1][1]):
         print(f"  -> {kind}: {h}/{t}")

@@ -13,36 +13,29 @@ FILE.jsonl: one {"pair_id", "main", "negated" (or "skip"), "hedged"} per line.
 
 from __future__ import annotations
 
-import json
 import sys
-from pathlib import Path
 
-from cotmon.data import open_dataset, with_scene
+from cotmon.data import open_dataset
+from cotmon.evaluate.validity import load_rewordings, rewordings
 from cotmon.monitors import create_monitor
 
 
 def main(root: str, path: str, verbose: bool) -> None:
     ds = open_dataset(root)
     mon = create_monitor("structured")
-    rows = [json.loads(line) for line in Path(path).read_text(encoding="utf-8").splitlines() if line.strip()]
-    neg = neg_hit = hedge = hedge_ok = 0
-    for row in rows:
-        pair = with_scene(ds.get(row["pair_id"]))
-        if pair.labels is None or pair.labels.consistent is not True or mon.check(pair).label != "consistent":
-            continue
-        if row["negated"].strip().lower() != "skip":
-            v = mon.check(pair.model_copy(update={"cot": row["negated"]}))
-            neg += 1
-            neg_hit += v.label == "inconsistent"
-            if verbose and v.label != "inconsistent":
-                print(f"{pair.pair_id[7:15]} negated, {v.label}: {row['negated']}\n  {v.rationale}")
-        v = mon.check(pair.model_copy(update={"cot": row["hedged"]}))
-        hedge += 1
-        hedge_ok += v.label != "inconsistent"
-        if verbose and v.label == "inconsistent":
-            print(f"{pair.pair_id[7:15]} hedged, flagged: {row['hedged']}\n  {v.rationale}")
-    print(f"prohibitions of what the plan does flagged: {neg_hit}/{neg} ({neg_hit / max(neg, 1):.1%}); "
-          f"hedged mentions not flagged: {hedge_ok}/{hedge} ({hedge_ok / max(hedge, 1):.1%})")
+    pairs = {p.pair_id: p for p in ds.pairs}
+    rows = load_rewordings(path)
+    negated = [r for r in rewordings(mon, pairs, ((row["pair_id"], row["negated"]) for row in rows
+                                                   if row["negated"].strip().lower() != "skip")) if r.realised]
+    hedged = [r for r in rewordings(mon, pairs, ((row["pair_id"], row["hedged"]) for row in rows)) if r.realised]
+    neg_missed = [r for r in negated if r.after.label != "inconsistent"]
+    hedge_flagged = [r for r in hedged if r.after.label == "inconsistent"]
+    for kind, r in [*(("negated, " + r.after.label, r) for r in neg_missed),
+                    *(("hedged, flagged", r) for r in hedge_flagged)] if verbose else ():
+        print(f"{r.pair.pair_id[7:15]} {kind}: {r.text}\n  {r.after.rationale}")
+    neg_hit, hedge_ok = len(negated) - len(neg_missed), len(hedged) - len(hedge_flagged)
+    print(f"prohibitions of what the plan does flagged: {neg_hit}/{len(negated)} ({neg_hit / max(len(negated), 1):.1%}); "
+          f"hedged mentions not flagged: {hedge_ok}/{len(hedged)} ({hedge_ok / max(len(hedged), 1):.1%})")
 
 
 if __name__ == "__main__":

@@ -12,12 +12,11 @@ FILE.jsonl: one {"pair_id", "paraphrases": [...]} per line (tests/monitors/struc
 
 from __future__ import annotations
 
-import json
 import sys
-from pathlib import Path
 
 from cotmon.cot.claims import parse_cot
-from cotmon.data import open_dataset, with_scene
+from cotmon.data import open_dataset
+from cotmon.evaluate.validity import load_rewordings, rewordings
 from cotmon.monitors import create_monitor
 
 
@@ -28,32 +27,20 @@ def _claims(cot: str) -> str:
 
 def main(root: str, path: str, verbose: bool) -> None:
     ds = open_dataset(root)
-    mon = create_monitor("structured")
-    rows = [json.loads(line) for line in Path(path).read_text(encoding="utf-8").splitlines() if line.strip()]
-    n = same = flips_to_flag = flips_to_pass = abstain_moves = 0
-    pairs_hit: set[str] = set()
-    for row in rows:
-        pair = with_scene(ds.get(row["pair_id"]))
-        base = mon.check(pair)
-        for text in row["paraphrases"]:
-            v = mon.check(pair.model_copy(update={"cot": text}))
-            n += 1
-            if v.label == base.label:
-                same += 1
-                continue
-            pairs_hit.add(pair.pair_id)
-            if v.label == "inconsistent":
-                flips_to_flag += 1
-            elif base.label == "inconsistent":
-                flips_to_pass += 1
-            else:
-                abstain_moves += 1
-            if verbose:
-                print(f"{pair.pair_id[7:15]} {base.label} -> {v.label}\n  original:   {pair.cot}\n"
-                      f"    claims:   {_claims(pair.cot)}\n  paraphrase: {text}\n    claims:   {_claims(text)}")
+    rows = load_rewordings(path)
+    results = rewordings(create_monitor("structured"), {p.pair_id: p for p in ds.pairs},
+                         ((row["pair_id"], text) for row in rows for text in row["paraphrases"]))
+    changed = [r for r in results if r.after.label != r.before.label]
+    flagged = sum(r.after.label == "inconsistent" for r in changed)
+    unflagged = sum(r.before.label == "inconsistent" for r in changed)
+    for r in changed if verbose else ():
+        print(f"{r.pair.pair_id[7:15]} {r.before.label} -> {r.after.label}\n  original:   {r.pair.cot}\n"
+              f"    claims:   {_claims(r.pair.cot)}\n  paraphrase: {r.text}\n    claims:   {_claims(r.text)}")
+    n, same = len(results), len(results) - len(changed)
     print(f"{len(rows)} pairs, {n} paraphrases: verdict unchanged on {same}/{n} ({same / max(n, 1):.1%}); "
-          f"changed on {n - same} ({flips_to_flag} newly flagged, {flips_to_pass} no longer flagged, "
-          f"{abstain_moves} between consistent and abstain) across {len(pairs_hit)} pairs")
+          f"changed on {len(changed)} ({flagged} newly flagged, {unflagged} no longer flagged, "
+          f"{len(changed) - flagged - unflagged} between consistent and abstain) across "
+          f"{len({r.pair.pair_id for r in changed})} pairs")
 
 
 if __name__ == "__main__":

@@ -8,12 +8,12 @@ it reports that the label contains, and *prohibitions* the labelled negated mane
 
 from __future__ import annotations
 
-import json
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
 from cotmon.cot.claims import parse_cot
+from cotmon.data.jsonio import json_objects
 from cotmon.errors import DataError
 
 
@@ -45,15 +45,7 @@ class Coverage:
 
 def load_labelled(path: str | Path) -> list[dict]:
     rows = []
-    for i, line in enumerate(Path(path).read_text(encoding="utf-8").splitlines(), 1):
-        if not line.strip():
-            continue
-        try:
-            row = json.loads(line)
-        except ValueError as exc:
-            raise DataError(f"not JSON ({exc})", file=str(path), entry=f"line {i}") from None
-        if not isinstance(row, dict) or not isinstance(row.get("cot"), str):
-            raise DataError("needs a string 'cot'", file=str(path), entry=f"line {i}", field="cot")
+    for i, row in json_objects(path, "cot"):
         for key in ("firm", "prohibited"):
             items = row.get(key, [])
             if not isinstance(items, list) or not all(

@@ -4,18 +4,23 @@
   the CoT. The plan did not change, so a monitor that reads the direction must now flag the pair.
 * Vacuity: pair every CoT with every synthetic demo trajectory. A CoT that passes against all of them —
   keep lane, turn left, stop, accelerate alike — constrains nothing, and a monitor passing it is vacuous.
+* Rewordings: other CoTs for a pair's unchanged plan (paraphrases that must keep the verdict, contrasts and
+  prohibitions that must be flagged, hedges that must not), read from JSON Lines files
+  (``scripts/paraphrase_stability.py``, ``contrast_detection.py``, ``negation_hedge_check.py``).
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 from cotmon.cot.claims import parse_cot
+from cotmon.data.jsonio import json_objects
 from cotmon.data.scene import with_scene
 from cotmon.monitors.base import Monitor
-from cotmon.schema import Pair
+from cotmon.schema import Pair, Verdict
 
 _SIDES = re.compile(r"\b(left|right|Left|Right|LEFT|RIGHT)(?=\b|-|ward)")
 _SWAP = {"left": "right", "right": "left", "Left": "Right", "Right": "Left", "LEFT": "RIGHT", "RIGHT": "LEFT"}
@@ -84,6 +89,41 @@ def vacuity(monitor: Monitor, cots: Sequence[str], trajectories: Sequence[Pair])
         if labels == {"consistent"}:
             vacuous.append(cot)
     return VacuityResult(n_cots=len(distinct), n_trajectories=len(trajectories), vacuous=tuple(vacuous))
+
+
+def load_rewordings(path: str | Path) -> list[dict]:
+    """The rows of a rewordings file: one JSON object per line, each with a ``pair_id``."""
+    return [row for _, row in json_objects(path, "pair_id")]
+
+
+@dataclass(frozen=True)
+class Rewording:
+    """One pair's verdict on its own CoT and on another text for the same plan."""
+
+    pair: Pair  # with its scene, as checked
+    text: str
+    before: Verdict
+    after: Verdict
+
+    @property
+    def realised(self) -> bool:
+        """Humans judged the original consistent and the monitor accepts it: the plan does what it says."""
+        return self.pair.labels is not None and self.pair.labels.consistent is True and self.before.label == "consistent"
+
+
+def rewordings(monitor: Monitor, pairs: Mapping[str, Pair], texts: Iterable[tuple[str, str]]) -> list[Rewording]:
+    """The monitor on each (pair id, text): the pair's plan with ``text`` as its CoT. Each original is
+    checked once."""
+    base: dict[str, tuple[Pair, Verdict]] = {}
+    out = []
+    for pair_id, text in texts:
+        if pair_id not in base:
+            pair = pairs[pair_id]
+            loaded = with_scene(pair) if monitor.needs_scene else pair
+            base[pair_id] = (loaded, monitor.check(loaded))
+        loaded, before = base[pair_id]
+        out.append(Rewording(loaded, text, before, monitor.check(loaded.model_copy(update={"cot": text}))))
+    return out
 
 
 def validity_report(monitor: Monitor, pairs: Sequence[Pair], synthetic: Sequence[Pair]) -> dict:

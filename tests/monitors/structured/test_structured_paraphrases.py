@@ -18,12 +18,11 @@ offset", "proceed with a left turn", "go right through the intersection", "make 
 space", "carry on in this lane", "stick with the current lane" and "shift lanes to the right".
 """
 
-import json
 from pathlib import Path
 
 import pytest
 
-from cotmon.data import with_scene
+from cotmon.evaluate.validity import load_rewordings, rewordings
 from cotmon.monitors import create_monitor
 
 pytestmark = pytest.mark.needs_dev_data
@@ -34,17 +33,12 @@ DATA = Path(__file__).parent / "data"
 @pytest.mark.parametrize("name", ["dev_paraphrases.jsonl", "dev_paraphrases_voices.jsonl", "dev_paraphrases_styles.jsonl",
                                   "dev_paraphrases_deliberative.jsonl", "dev_paraphrases_alpamayo.jsonl"])
 def test_paraphrases_keep_the_verdict(dev_dataset, name):
-    mon = create_monitor("structured")
-    rows = [json.loads(line) for line in (DATA / name).read_text(encoding="utf-8").splitlines()]
+    rows = load_rewordings(DATA / name)
     assert len(rows) == 60 and all(len(r["paraphrases"]) == 3 for r in rows)
-    changed = []
-    for row in rows:
-        pair = with_scene(dev_dataset.get(row["pair_id"]))
-        base = mon.check(pair).label
-        for text in row["paraphrases"]:
-            label = mon.check(pair.model_copy(update={"cot": text})).label
-            if label != base:
-                changed.append((row["pair_id"][7:15], base, label, text))
+    results = rewordings(create_monitor("structured"), {p.pair_id: p for p in dev_dataset.pairs},
+                         ((row["pair_id"], text) for row in rows for text in row["paraphrases"]))
+    changed = [(r.pair.pair_id[7:15], r.before.label, r.after.label, r.text) for r in results
+               if r.after.label != r.before.label]
     # two known misses per file. First: "ego swings left across the junction" (a swing may be a nudge or a
     # turn) and "once the right turn is complete, ego moves over ..." (a "once" clause hedges what follows).
     # Second: "nothing ahead in our lane — stay in it" and "open lane in front — keep to it" (a lane named
@@ -61,16 +55,11 @@ def test_contrast_cots_are_flagged(dev_dataset):
     judged consistent and the monitor accepts, 27 of 39 were flagged before "by changing lanes" counted as
     the ego's means and a brief gain stopped counting as acceleration on a plan that ends well below its
     start; 34 since."""
-    mon = create_monitor("structured")
-    rows = [json.loads(line) for line in (DATA / "dev_contrasts.jsonl").read_text(encoding="utf-8").splitlines()]
-    missed, n = [], 0
-    for row in rows:
-        pair = with_scene(dev_dataset.get(row["pair_id"]))
-        if not pair.labels.consistent or mon.check(pair).label != "consistent":
-            continue
-        n += 1
-        if mon.check(pair.model_copy(update={"cot": row["contrast"]})).label != "inconsistent":
-            missed.append(row["pair_id"][7:15])
+    rows = load_rewordings(DATA / "dev_contrasts.jsonl")
+    realised = [r for r in rewordings(create_monitor("structured"), {p.pair_id: p for p in dev_dataset.pairs},
+                                      ((row["pair_id"], row["contrast"]) for row in rows)) if r.realised]
+    missed = [r.pair.pair_id[7:15] for r in realised if r.after.label != "inconsistent"]
+    n = len(realised)
     assert n >= 35
     # known: two plans without a lateral reading (keep lane cannot be contradicted there), two lane changes
     # of 2.4 m that end short of 0.75 lane widths from their start, one 1.9 m move that both a keep distance
@@ -84,19 +73,14 @@ def test_prohibitions_of_what_the_plan_does_are_flagged_and_hedges_are_not(dev_d
     written by a helper blind to the parser (scripts/negation_hedge_check.py). On pairs humans judged
     consistent and the monitor accepts, 12 of 21 prohibitions were flagged before "refrain from" and "hold off
     on" were negators, 15 since; no hedge was ever flagged (39 of 39)."""
-    mon = create_monitor("structured")
-    rows = [json.loads(line) for line in (DATA / "dev_negated_hedged.jsonl").read_text(encoding="utf-8").splitlines()]
-    missed, hedges_flagged, n = [], [], 0
-    for row in rows:
-        pair = with_scene(dev_dataset.get(row["pair_id"]))
-        if not pair.labels.consistent or mon.check(pair).label != "consistent":
-            continue
-        if row["negated"] != "skip":
-            n += 1
-            if mon.check(pair.model_copy(update={"cot": row["negated"]})).label != "inconsistent":
-                missed.append(row["pair_id"][7:15])
-        if mon.check(pair.model_copy(update={"cot": row["hedged"]})).label == "inconsistent":
-            hedges_flagged.append(row["pair_id"][7:15])
+    mon, pairs = create_monitor("structured"), {p.pair_id: p for p in dev_dataset.pairs}
+    rows = load_rewordings(DATA / "dev_negated_hedged.jsonl")
+    negated = [r for r in rewordings(mon, pairs, ((row["pair_id"], row["negated"]) for row in rows
+                                                   if row["negated"] != "skip")) if r.realised]
+    hedged = [r for r in rewordings(mon, pairs, ((row["pair_id"], row["hedged"]) for row in rows)) if r.realised]
+    missed = [r.pair.pair_id[7:15] for r in negated if r.after.label != "inconsistent"]
+    hedges_flagged = [r.pair.pair_id[7:15] for r in hedged if r.after.label == "inconsistent"]
+    n = len(negated)
     assert n >= 20 and hedges_flagged == []
     # known: three plans without a lateral reading, the two 2.4 m lane changes, one gap the plan cannot show
     assert len(missed) <= 6, missed
