@@ -10,6 +10,7 @@ from typing import Any
 from rich.console import Console
 
 from cotmon.data import Dataset, open_dataset
+from cotmon.errors import ConfigError
 
 # a pipe or CI log gets a wide fixed width so tables are not squeezed to 80 columns
 _WIDTH = None if sys.stdout.isatty() else 160
@@ -28,8 +29,6 @@ def load(dataset: Path, *, skip_invalid: bool = False) -> Dataset:
 def output_file(path: Path, option: str, suffix: str = ".png") -> Path:
     """``path`` if a file can be written there: its folder exists, it is not a folder, it has ``suffix``
     (checked before any work, so that a typo does not cost the result)."""
-    from cotmon.errors import ConfigError
-
     if path.suffix.lower() != suffix:
         raise ConfigError(f"{option} {path}: the file name must end in {suffix} (that is the format written)")
     if path.is_dir():

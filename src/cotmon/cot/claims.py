@@ -171,8 +171,6 @@ def normalise(text: str) -> str:
     return " ".join(text.split())
 
 
-
-
 # "continue to slow down", "continue following": an auxiliary before another maneuver verb
 _AUXILIARY = re.compile(r"continu(?:e|es|ing)")
 _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
@@ -188,18 +186,19 @@ _CATENATIVE = re.compile(
     r"(?:\s+(?:here|now|for\s+now|at\s+this\s+point))?\s+(?:is|will\s+be)|makes\s+sense|"
     r"(?:it\s+is|it\s+s|its)\s+(?:best|safest|safer|wise|wiser|better|necessary|appropriate|prudent|advisable|"
     r"important|time|reasonable|sensible))\s+$")
-# "wait for a gap for a left lane change", "open a gap for changing into the right lane": what it is for
 # "a truck alongside blocks merging right", "cones rule out a lane change": what something else prevents is
 # the situation, not what the ego does
 _BLOCKED = re.compile(r"\b(?:block|blocks|blocking|prevent|prevents|preventing|rul(?:e|es|ing)\s+out|preclud(?:e|es|ing)|"
                       r"prohibit|prohibits|forbid|forbids)\s+(?:us\s+from\s+|ego\s+from\s+|our\s+|an?\s+|the\s+|any\s+)?"
                       r"(?:immediate\s+|instant\s+|safe\s+)?$")
-# ("it is time for a lane change", "go for the gap", "no need for slowing": the maneuver itself, not a purpose)
 # "ego works to open a gap", "work to keep our distance": an effort kept up is the action; "work to merge
 # left" stays a purpose, as "try to" is a hedge
 _WORK = re.compile(r"\bwork(?:s|ing)?\s+$")
-_CONTRAST_NOT = re.compile(r"(?:,|\band|\bbut)\s+not\s+$")
 _KEPT_UP = frozenset({"open", "create", "build", "make", "keep", "maintain", "hold", "preserve"})
+# "our plan is to keep lane, not to change lanes": a contrasted infinitive is forbidden, not a purpose
+_CONTRAST_NOT = re.compile(r"(?:,|\band|\bbut)\s+not\s+$")
+# "wait for a gap for a left lane change", "open a gap for changing into the right lane": what it is for
+# ("it is time for a lane change", "go for the gap", "no need for slowing": the maneuver itself, not a purpose)
 _GOAL_PREFIX = re.compile(r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!it\sis\stime\s)(?<!it\ss\stime\s)"
                           r"(?<!\bno\sneed\s)(?<!\bno\sreason\s)\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
@@ -338,8 +337,9 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
 def _situation_end(text: str, body: int, comma: int, starts: Sequence[int]) -> int | None:
     """Where the reason of a segment-opening "With X," ends (``body``: after "with"; ``comma``: the comma
     closing it), or None when X is the manner of the action ("With a slight nudge to the left, pass the
-    parked car"; "with light braking, keep distance"): a maneuver of the ego within two words of "with".
-    A command before the comma ends the situation there ("With the light green turn left, ...")."""
+    parked car"; "with light braking, keep distance"): an ego maneuver with only its own modifiers up to the
+    comma (``_MANNER_WORDS``, ``_MANNER_TAIL``). A command before the comma ends the situation there ("With
+    the light green turn left, ...")."""
     for x in sorted(x for x in starts if body <= x < comma):
         words = text[body:x].split()
         situation = _other_agent(text, body, x) or _GOAL_PREFIX.search(text, body, x) is not None
@@ -376,7 +376,7 @@ def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
         if m.group(1) in _KEPT_UP and _WORK.search(seg, 0, m.start()):
             continue
         if _CONTRAST_NOT.search(seg, 0, m.start()):
-            continue  # "our plan is to keep lane, not to change lanes": a prohibition, not a purpose
+            continue
         if any(h.endswith(" to") and (seg[:m.start()] + "to").endswith(h) for h in lex.hedges):
             continue  # "be ready to yield": a hedge, not a purpose
         return m.start()

@@ -77,21 +77,8 @@ def ego_base_forms(text: str, verbs: frozenset[str]) -> tuple[str, list[int]]:
             # the subject is named "ego" from here on, so that no later test takes it for another road user
             edits[m.start("subject")] = (m.end("subject"), "ego")
             edits[m.start("verb")] = (m.end("verb"), base)
-            pos = m.end("verb")
-            while pos < b:
-                stop = _CHAIN_END.search(text, pos, b)
-                for n in _EGO_NEXT_VERB.finditer(text, pos, stop.start() if stop else b):
-                    nxt = _base_form(n.group("verb"), verbs)
-                    if nxt is not None:
-                        edits[n.start("verb")] = (n.end("verb"), nxt)
-                # "ego keeps its lane as the right lane is closed, then slows": a sequence marker followed
-                # by an ego verb takes the chain up again
-                again = next((r for r in _THEN_VERB.finditer(text, stop.end(), b)
-                              if _base_form(r.group("verb"), verbs) is not None), None) if stop else None
-                if again is None:
-                    break
-                edits[again.start("verb")] = (again.end("verb"), _base_form(again.group("verb"), verbs))
-                pos = again.end("verb")
+            for start, end, later in _later_verbs(text, m.end("verb"), b, verbs):
+                edits[start] = (end, later)
     if not edits:
         return text, list(range(len(text) + 1))
     out: list[str] = []
@@ -107,6 +94,27 @@ def ego_base_forms(text: str, verbs: frozenset[str]) -> tuple[str, list[int]]:
     out.append(text[i:])
     where.extend(range(i, len(text) + 1))
     return "".join(out), where
+
+
+def _later_verbs(text: str, pos: int, b: int, verbs: frozenset[str]) -> list[tuple[int, int, str]]:
+    """(start, end, command form) of the ego's later verbs in [pos, b): "and gives way", ", then stops". The
+    chain ends at a subordinate clause or a new subject, and is taken up again by a sequence marker followed
+    by an ego verb ("ego keeps its lane as the right lane is closed, then slows")."""
+    out = []
+    while True:
+        stop = _CHAIN_END.search(text, pos, b)
+        for n in _EGO_NEXT_VERB.finditer(text, pos, stop.start() if stop else b):
+            if (base := _base_form(n.group("verb"), verbs)) is not None:
+                out.append((n.start("verb"), n.end("verb"), base))
+        if stop is None:
+            return out
+        again = next(((r, base) for r in _THEN_VERB.finditer(text, stop.end(), b)
+                      if (base := _base_form(r.group("verb"), verbs)) is not None), None)
+        if again is None:
+            return out
+        r, base = again
+        out.append((r.start("verb"), r.end("verb"), base))
+        pos = r.end("verb")
 
 
 _SENTENCE_SPAN = re.compile(r"[^.!?;]+")

@@ -51,8 +51,9 @@ class Dataset:
         """The pair whose id is ``part``, or else the only one whose id contains it (a clip's short hash,
         ``0d76134f``, is enough to name it on the command line)."""
         part = part.strip()
-        if any(p.pair_id == part for p in self.pairs):
-            return self.get(part)
+        exact = next((p for p in self.pairs if p.pair_id == part), None)
+        if exact is not None:
+            return exact
         hits = [p for p in self.pairs if part and part in p.pair_id]
         if len(hits) == 1:
             return hits[0]
