@@ -339,3 +339,32 @@ def test_alpamayo_register_in_other_words(cot, expected):
 ])
 def test_a_maneuver_said_to_be_impossible_is_ruled_out(cot, expected):
     assert [(c.maneuver, c.negated) for c in parse_cot(cot).firm] == expected
+
+
+@pytest.mark.parametrize("cot, expected", [
+    # measured on labelled set D (written without sight of the parser) before these were read
+    ("Change lanes back to the right since the ego has passed the slow car", [("lane_change right", False)]),
+    ("Change lanes left to pass, then return to the right lane", [("lane_change left", False), ("lane_change right", False)]),
+    ("Return to our original lane since the cyclist has been passed", [("lane_change", False)]),
+    ("Go around the double-parked van to the left since the lane is blocked", [("shift left", False)]),
+    ("Stop for the animal, then go around it to the left", [("stop", False), ("shift left", False)]),
+    ("Change lanes to the right, then take the exit ramp", [("lane_change right", False), ("shift", False)]),
+    ("Do not enter the intersection since the exit is blocked; wait behind the stop line",
+     [("proceed", True), ("wait", False)]),
+    # "on the left" after an object may say where the object is ("the parked car on the right"): no side
+    ("Go around the parked car on the right", [("shift", False)]),
+    # a bare "move back to the right" may only re-centre after a nudge: no lane change without "lane"
+    ("Move back to the right since the cyclist is passed", []),
+])
+def test_coming_back_going_around_and_entering(cot, expected):
+    assert [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm] == expected
+
+
+def test_a_clause_opening_with_if_hedges_its_maneuver_however_long_the_condition():
+    for cot in ("If the pedestrian steps into the crosswalk, yield",
+                "If the lead vehicle brakes hard in front of us, slow down",
+                "Since the crossing is busy, if the pedestrian steps out, yield"):
+        assert parse_cot(cot).firm == (), cot
+    # the condition reaches the clause after its comma only
+    assert [c.maneuver for c in parse_cot("If the lead vehicle brakes hard in front of us, slow down, then keep lane").firm] == [
+        "keep_lane"]

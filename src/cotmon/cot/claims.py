@@ -237,6 +237,9 @@ _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|whe
 # "do not proceed until the light turns green": a prohibition that lifts at an event holds now, and may lift
 # inside the horizon (Claim.until); an affirmed "hold position until the crosswalk is empty" commits the ego now
 _UNTIL = re.compile(r"\buntil\b")
+# "If the pedestrian steps into the crosswalk, yield": a clause that opens with a condition hedges the
+# maneuver right after its comma however long the condition is (the hedge window only reaches 40 characters)
+_IF_OPENED = re.compile(r"\s*(?:(?:and|but|so|or)\s+)?(?:only\s+)?(?:if|unless|in\s+case)\b[^,;]*,[^,;]*")
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
@@ -494,6 +497,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             elif _other_agent(text, clause.start, start) or _BLOCKED.search(prefix):
                 modality = "reason"
             elif (_hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end)
+                  or _IF_OPENED.fullmatch(text, clause.start, start)
                   or (ruled is not None and ruled.group("unneeded") is not None)):
                 modality = "hedged"
             else:

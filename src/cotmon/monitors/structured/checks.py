@@ -134,16 +134,28 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     return out
 
 
+_SIDE_MOVES = ("lane_change", "shift", "nudge")
+
+
+def _undoes_earlier_move(c: Claim, p: ParsedCot) -> bool:
+    """"Change lanes left to pass the truck, then return to the right lane": a step after a move to the other
+    side comes back from it, so the plan's motion the other way is the earlier step's, not a contradiction."""
+    return c.direction is not None and any(
+        not o.negated and o.step < c.step and o.maneuver in _SIDE_MOVES and o.direction == OTHER[c.direction]
+        for o in p.firm)
+
+
 def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """nudge / shift / lane change toward a side: move that way, not the other way; size by maneuver."""
     lat = f.lateral
     out = []
+    back = _undoes_earlier_move(c, p)
     if lat.source == "none":
         if c.maneuver == "lane_change" and not p.has("turn") and not p.has("u_turn"):
             h = abs(_turning(f))
             out.append(Check(c.describe(), f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
                              f"turns {_turning(f):+.0f}°", _ratio(h / cfg.lane_change_max_heading_deg)))
-        if c.direction is not None and lat.side_hint_m is not None:  # the side, where both readings agree
+        if c.direction is not None and lat.side_hint_m is not None and not back:  # where both readings agree
             hint = lat.side_hint_m
             wrong = hint < 0 if c.direction == "left" else hint > 0
             out.append(Check(c.describe(), f"moves {c.direction}",
@@ -161,7 +173,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     tol = _lat_tol(f, cfg)
     # the wrong way: judged on the first excursion, so a nudge that swings back past centre still counts
     wrong = away - toward if lat.first_side == d else away
-    if away > toward or lat.first_side == OTHER[d]:
+    if (away > toward or lat.first_side == OTHER[d]) and not back:
         out.append(Check(c.describe(), f"moves {d}", f"moves {_m(away)} {OTHER[d]} (only {_m(toward)} {d})",
                          _ratio(wrong / tol)))
     if c.maneuver == "lane_change":
