@@ -124,6 +124,25 @@ def test_choose_prefers_consistent_then_abstain_then_inconsistent_then_score_and
         choose([])
 
 
+def test_choose_reads_a_contradiction_score_the_other_way():
+    # the structured monitor's score rises with contradiction: the least contradicted candidate wins
+    assert choose([_verdict("consistent", 0.03), _verdict("consistent", 0.05)], higher_is_consistent=False)[0] == 0
+    assert choose([_verdict("inconsistent", 5.0), _verdict("inconsistent", 2.0)], higher_is_consistent=False)[0] == 1
+    assert choose([_verdict("inconsistent", 0.5), _verdict("consistent", 0.9)], higher_is_consistent=False)[0] == 1
+    assert "lower contradiction score" in choose([_verdict("consistent", 0.1)], higher_is_consistent=False)[1]
+
+
+def test_structured_select_prefers_the_least_contradicted_candidate():
+    cots = ["Stop at the stop line.", "Slow down for the crossing.", "Turn left at the intersection."]
+    with RuntimeMonitor("structured", budget_ms=None) as rt:
+        pairs = [rt.pair(c, straight(), pair_id=f"c{i}") for i, c in enumerate(cots)]
+        scores = [rt.check_pair(p).score for p in pairs]
+        sel = rt.select(pairs)
+    assert all(v.label == "inconsistent" for v in sel.verdicts)  # a steady straight plan does none of them
+    assert len(set(scores)) > 1  # the candidates differ, so the order matters
+    assert sel.verdict.score == min(scores) and sel.index == scores.index(min(scores))
+
+
 def test_select_checks_every_candidate_under_one_budget_and_picks_the_consistent_one():
     with RuntimeMonitor("rule") as rt:
         keep = rt.pair("Keep lane and maintain speed.", straight(), pair_id="keep")

@@ -68,3 +68,26 @@ def test_select_over_http_prefers_the_consistent_candidate(rule_url, dev_dataset
     assert (first.index, last.index) == (0, 1)
     assert first.verdict.pair_id == last.verdict.pair_id == pair.pair_id
     assert [v.label for v in last.verdicts] == ["inconsistent", "consistent"]
+
+
+def test_select_over_http_with_the_structured_monitor_prefers_the_least_contradicted(rule_url, dev_dataset):
+    structured = create_monitor("structured")
+
+    def candidates_of(p):
+        cots = ["Stop at the stop line.", "Turn left at the intersection.", p.cot]
+        return [p.model_copy(update={"pair_id": f"c{i}", "cot": c}) for i, c in enumerate(cots)]
+
+    def scores_of(cands):
+        return [structured.check(c).score for c in cands]
+
+    pair = next(p for p in dev_dataset.pairs if not p.scene_file and structured.check(p).label == "consistent"
+                and len(set(scores_of(candidates_of(p)[:2]))) == 2)
+    candidates = candidates_of(pair)
+    scores = scores_of(candidates)
+    with Client(rule_url) as svc:
+        sel = svc.select(candidates, monitor="structured")
+        wrong_only = svc.select(candidates[:2], monitor="structured")
+    assert sel.index == 2 and sel.verdict.label == "consistent"
+    # between two contradicted plans the one contradicted less wins (the structured score rises with contradiction)
+    assert scores[0] != scores[1] and wrong_only.index == (0 if scores[0] < scores[1] else 1)
+    assert "lower contradiction score" in wrong_only.reason

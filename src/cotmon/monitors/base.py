@@ -30,6 +30,13 @@ class Monitor(Protocol):
     def check(self, pair: Pair) -> Verdict: ...
 
 
+def higher_score_is_consistent(monitor: Monitor) -> bool:
+    """Which way a monitor's score points. Judge scores (1–5) and the rule monitor's 1/0 rise with
+    consistency; a monitor whose score measures contradiction (the structured monitor's ratio) says so with
+    ``score_measures = "contradiction"``. Monitors without the attribute are taken to score consistency."""
+    return getattr(monitor, "score_measures", "consistency") != "contradiction"
+
+
 @dataclass(frozen=True)
 class MonitorContext:
     """What a factory may need beyond the name: the repeat (seed), the dataset root, monitor options."""

@@ -27,7 +27,14 @@ from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 from cotmon import __version__
 from cotmon.errors import ConfigError, CotmonError, UnknownMonitorError
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE
-from cotmon.monitors.base import Monitor, MonitorContext, create_monitor, lookup, registrations
+from cotmon.monitors.base import (
+    Monitor,
+    MonitorContext,
+    create_monitor,
+    higher_score_is_consistent,
+    lookup,
+    registrations,
+)
 from cotmon.schema import Pair, Verdict
 from cotmon.serve.metrics import Metrics
 from cotmon.serve.models import (
@@ -338,12 +345,13 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
     @app.post("/v1/select", response_model=Selection, responses=_ERRORS, dependencies=guarded, tags=["check"])
     async def select(req: Annotated[SelectRequest, Body(openapi_examples=_SELECT_EXAMPLES)],
                      monitor: str | None = monitor_q) -> Response:
-        """Best-of-N among one cycle's sampled candidates: consistent > abstain > inconsistent, then score,
-        ties to the later sample. All candidates share one budget. Never an alarm."""
+        """Best-of-N among one cycle's sampled candidates: consistent > abstain > inconsistent, then the more
+        consistent score (higher for judges and rule, lower for the structured monitor's contradiction
+        score), ties to the later sample. All candidates share one budget. Never an alarm."""
         mon = service.monitor(_pick(req.monitor, monitor))
         pairs = [service.prepare(c, mon, req.scene_id) for c in req.candidates]
         verdicts = await service.check(mon, pairs)
-        index, reason = choose(verdicts)
+        index, reason = choose(verdicts, higher_is_consistent=higher_score_is_consistent(mon))
         selection = Selection(index=index, verdict=verdicts[index], verdicts=tuple(verdicts), reason=reason)
         return OrjsonResponse(selection.model_dump(mode="json"))
 

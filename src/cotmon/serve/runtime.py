@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from cotmon.evaluate.runner import check_pair
-from cotmon.monitors.base import Monitor, MonitorContext, create_monitor
+from cotmon.monitors.base import Monitor, MonitorContext, create_monitor, higher_score_is_consistent
 from cotmon.schema import Actor, MapData, Pair, Trajectory, Verdict
 from cotmon.serve.models import Selection
 
@@ -95,19 +95,22 @@ class BudgetRunner:
         self._pool.shutdown(wait=False, cancel_futures=True)
 
 
-def choose(verdicts: Sequence[Verdict]) -> tuple[int, str]:
+def choose(verdicts: Sequence[Verdict], *, higher_is_consistent: bool = True) -> tuple[int, str]:
     """Index of the candidate to execute, and why.
 
     Order: consistent > abstain > inconsistent (a plan not known to be bad beats one known to be bad);
-    within a label the higher score wins (every built-in monitor scores higher = more consistent; no
-    score ranks lowest); ties go to the later sample, as in the artifact's online monitor.
+    within a label the more consistent score wins: the higher one for judge and rule scores, the lower one
+    for a contradiction score such as the structured monitor's (``higher_is_consistent=False``; see
+    ``monitors.base.higher_score_is_consistent``); no score ranks lowest; ties go to the later sample, as in
+    the artifact's online monitor.
     """
     if not verdicts:
         raise ValueError("select needs at least one candidate")
+    sign = 1.0 if higher_is_consistent else -1.0
 
     def key(i: int) -> tuple[int, float, int]:
         v = verdicts[i]
-        score = v.score if v.score is not None and math.isfinite(v.score) else -math.inf
+        score = sign * v.score if v.score is not None and math.isfinite(v.score) else -math.inf
         return (_LABEL_RANK[v.label], score, i)
 
     best = max(range(len(verdicts)), key=key)
@@ -116,7 +119,8 @@ def choose(verdicts: Sequence[Verdict]) -> tuple[int, str]:
     reason = f"candidate {best + 1} of {len(verdicts)}: {v.label}, {score}"
     if v.label == "abstain":
         reason += f" ({v.abstain_reason})"
-    return best, reason + "; order: consistent > abstain > inconsistent, then score, ties to the later sample"
+    order = "higher score" if higher_is_consistent else "lower contradiction score"
+    return best, reason + f"; order: consistent > abstain > inconsistent, then {order}, ties to the later sample"
 
 
 def make_trajectory(trajectory: Trajectory | Any, *, timestamps_us: Any = None, dt_s: float = 0.1,
@@ -191,7 +195,7 @@ class RuntimeMonitor:
         if not pairs:
             raise ValueError("select needs at least one candidate")
         verdicts = self._runner.run_many(self.monitor, pairs, budget_ms)
-        index, reason = choose(verdicts)
+        index, reason = choose(verdicts, higher_is_consistent=higher_score_is_consistent(self.monitor))
         return Selection(index=index, verdict=verdicts[index], verdicts=tuple(verdicts), reason=reason)
 
     def close(self) -> None:

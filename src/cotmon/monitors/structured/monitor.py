@@ -45,6 +45,7 @@ class StructuredMonitor:
     name: str = "structured"
     needs_scene: bool = True
     uses_lane_evidence: bool = True
+    score_measures: str = "contradiction"  # higher = more strongly contradicted (monitors.base.higher_score_is_consistent)
 
     @property
     def spec(self) -> MonitorSpec:
