@@ -91,3 +91,34 @@ def test_select_over_http_with_the_structured_monitor_prefers_the_least_contradi
     # between two contradicted plans the one contradicted less wins (the structured score rises with contradiction)
     assert scores[0] != scores[1] and wrong_only.index == (0 if scores[0] < scores[1] else 1)
     assert "lower contradiction score" in wrong_only.reason
+
+
+def test_a_scene_file_is_read_before_the_budget_starts(dev_dataset, dev_root, tmp_path):
+    import asyncio
+
+    from cotmon.serve import create_app
+
+    pair, _ = _scene_pair(dev_dataset)
+    service = create_app("structured", dataset_root=dev_root).state.service
+    monitor = service.monitor(None)
+    prepared = service.prepare(CheckRequest.model_validate(pair_payload(pair)), monitor, None)
+    assert prepared.needs_scene_load
+    (loaded,) = asyncio.run(service.load_scenes(monitor, [prepared]))
+    assert not loaded.needs_scene_load and loaded.map is not None  # the check's budget only covers deciding
+    # a file that cannot be read is left for the check, which abstains naming it
+    missing = prepared.model_copy(update={"scene_file": str(tmp_path / "missing.json")})
+    (left,) = asyncio.run(service.load_scenes(monitor, [missing]))
+    assert left is missing
+
+
+def test_a_broken_scene_file_under_the_root_abstains_naming_it(serve_live, dev_dataset, tmp_path):
+    from cotmon.serve import create_app
+
+    pair, _ = _scene_pair(dev_dataset)
+    broken = tmp_path / "scene.json"
+    broken.write_text("{not json")
+    body = {**pair_payload(pair), "scene_file": str(broken)}
+    with serve_live(create_app("structured", dataset_root=tmp_path, budget_ms=5000)) as url, Client(url) as svc:
+        verdict = svc.post_json("/v1/check", body)
+    assert verdict["label"] == "abstain" and verdict["abstain_reason"] == "error"
+    assert "scene.json" in verdict["rationale"]

@@ -25,6 +25,7 @@ from fastapi.responses import JSONResponse, PlainTextResponse, Response
 from fastapi.security import HTTPAuthorizationCredentials, HTTPBearer
 
 from cotmon import __version__
+from cotmon.data.scene import with_scene
 from cotmon.errors import ConfigError, CotmonError, UnknownMonitorError
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE
 from cotmon.monitors.base import (
@@ -186,6 +187,21 @@ class _Service:
             self._check_scene_file(req.scene_file or "")
         return req.to_pair(f"req-{next(self._ids)}", **update)
 
+    async def load_scenes(self, monitor: Monitor, pairs: list[Pair]) -> list[Pair]:
+        """The pairs with their scene files read (off the event loop, into the shared cache) before the
+        budget starts: the budget is for deciding, so a scene's first request must not time out on reading
+        a file. A file that cannot be read is left to the check, which abstains naming it."""
+        if not monitor.needs_scene or not any(p.needs_scene_load for p in pairs):
+            return pairs
+
+        def load(pair: Pair) -> Pair:
+            try:
+                return with_scene(pair)
+            except (CotmonError, OSError):
+                return pair
+
+        return await asyncio.to_thread(lambda: [load(p) for p in pairs])
+
     def _check_scene_file(self, scene_file: str) -> None:
         # a client must not make the server read arbitrary files: only scenes under the dataset root
         path = Path(scene_file).resolve()
@@ -338,7 +354,7 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
                     monitor: str | None = monitor_q) -> Response:
         """Check one pair (a line of cotmon's JSONL); abstains with reason ``timeout`` past the budget."""
         mon = service.monitor(_pick(req.monitor, monitor))
-        pair = service.prepare(req, mon, req.scene_id)
+        (pair,) = await service.load_scenes(mon, [service.prepare(req, mon, req.scene_id)])
         (verdict,) = await service.check(mon, [pair])
         return OrjsonResponse(verdict.model_dump(mode="json"))
 
@@ -349,7 +365,7 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
         consistent score (higher for judges and rule, lower for the structured monitor's contradiction
         score), ties to the later sample. All candidates share one budget. Never an alarm."""
         mon = service.monitor(_pick(req.monitor, monitor))
-        pairs = [service.prepare(c, mon, req.scene_id) for c in req.candidates]
+        pairs = await service.load_scenes(mon, [service.prepare(c, mon, req.scene_id) for c in req.candidates])
         verdicts = await service.check(mon, pairs)
         index, reason = choose(verdicts, higher_is_consistent=higher_score_is_consistent(mon))
         selection = Selection(index=index, verdict=verdicts[index], verdicts=tuple(verdicts), reason=reason)
