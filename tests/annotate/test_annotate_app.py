@@ -1,14 +1,15 @@
-"""The annotation pages through FastAPI's test client: auth, the protocol's two steps, escaping."""
+"""The annotation pages over a real uvicorn on loopback: auth, the protocol's two steps, escaping."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 
 import pytest
 
 pytest.importorskip("fastapi")
 pytest.importorskip("jinja2")
-from fastapi.testclient import TestClient
+import httpx
 
 from cotmon.annotate.app import create_app
 from cotmon.annotate.db import Store
@@ -25,18 +26,25 @@ def setup(tmp_path, evil_jsonl):
     return store, token
 
 
-def client(store, token=None, **kw):
-    c = TestClient(create_app(store, **kw))
-    if token:
-        c.headers["X-Cotmon-Token"] = token
-    return c
+@pytest.fixture()
+def client(serve_live):
+    """``client(store, token=None, **app_options)``: an HTTP client of a fresh app served on loopback."""
+    with contextlib.ExitStack() as stack:
+        def make(store, token=None, **kw):
+            url = stack.enter_context(serve_live(create_app(store, **kw)))
+            c = stack.enter_context(httpx.Client(base_url=url, timeout=30, follow_redirects=True))
+            if token:
+                c.headers["X-Cotmon-Token"] = token
+            return c
+
+        yield make
 
 
 def first_id(store):
     return store.items()[0].pair_id
 
 
-def test_requests_without_a_valid_token_are_refused(setup):
+def test_requests_without_a_valid_token_are_refused(setup, client):
     store, _ = setup
     pid = first_id(store)
     c = client(store)
@@ -53,7 +61,7 @@ def test_requests_without_a_valid_token_are_refused(setup):
     assert c.post("/login", data={"token": "forged"}).status_code == 401
 
 
-def test_login_sets_an_httponly_cookie_and_bearer_works(setup):
+def test_login_sets_an_httponly_cookie_and_bearer_works(setup, client):
     store, token = setup
     c = client(store)
     r = c.post("/login", data={"token": token}, follow_redirects=False)
@@ -64,7 +72,7 @@ def test_login_sets_an_httponly_cookie_and_bearer_works(setup):
     assert bearer.get("/", headers={"Authorization": f"Bearer {token}"}).status_code == 200
 
 
-def test_cot_and_justifications_are_rendered_as_text(setup, evil_cot):
+def test_cot_and_justifications_are_rendered_as_text(setup, evil_cot, client):
     store, token = setup
     c = client(store, token)
     pid = first_id(store)
@@ -88,7 +96,7 @@ def test_cot_and_justifications_are_rendered_as_text(setup, evil_cot):
     assert store.item(pid).cot == " ".join(evil_cot.split())
 
 
-def test_trajectory_stays_hidden_until_reliability_is_labelled(setup):
+def test_trajectory_stays_hidden_until_reliability_is_labelled(setup, client):
     store, token = setup
     c = client(store, token)
     pid = first_id(store)
@@ -109,7 +117,7 @@ def test_trajectory_stays_hidden_until_reliability_is_labelled(setup):
     assert png.status_code == 200 and png.content[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_every_violation_needs_a_justification(setup):
+def test_every_violation_needs_a_justification(setup, client):
     store, token = setup
     c = client(store, token)
     pid = first_id(store)
@@ -124,7 +132,7 @@ def test_every_violation_needs_a_justification(setup):
     assert r.status_code == 422 and store.count_labels() == 1
 
 
-def test_saving_again_appends_a_revision_with_the_other_step_carried_over(setup):
+def test_saving_again_appends_a_revision_with_the_other_step_carried_over(setup, client):
     store, token = setup
     c = client(store, token)
     pid = first_id(store)
@@ -140,7 +148,7 @@ def test_saving_again_appends_a_revision_with_the_other_step_carried_over(setup)
     assert hist[0].get("coherent") is True  # the first revision is untouched
 
 
-def test_monitor_suggestions_are_hidden_unless_asked_for(setup, tmp_path):
+def test_monitor_suggestions_are_hidden_unless_asked_for(setup, tmp_path, client):
     store, token = setup
     pid = first_id(store)
     run = tmp_path / "run"
@@ -158,7 +166,7 @@ def test_monitor_suggestions_are_hidden_unless_asked_for(setup, tmp_path):
     assert "Monitor suggestions" in shown and "plan &lt;b&gt;turns&lt;/b&gt; right" in shown
 
 
-def test_cross_origin_posts_are_refused(setup):
+def test_cross_origin_posts_are_refused(setup, client):
     store, token = setup
     c = client(store, token)
     r = c.post("/item", headers={"Origin": "http://evil.example"},

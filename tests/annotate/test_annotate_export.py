@@ -109,6 +109,17 @@ def test_cli_commands_work_on_the_database(tmp_path, evil_jsonl, capsys):
     assert len(store.queue(store.annotator_for_token(token))) == 3
     assert main(["annotate", "assign", "--db", db, "--annotator", "alice", "--items", "nope"]) == 2
     assert "nope" in capsys.readouterr().err
+    # any part of an id that names one item will do, as --clip takes elsewhere; one naming several is refused
+    ids = [it.pair_id for it in store.items()]
+    unique = next(i for i in ids if sum(i[5:] in j for j in ids) == 1)  # the id without its "demo-"
+    assert main(["annotate", "assign", "--db", db, "--annotator", "bob", "--items", unique[5:]]) == 2  # no bob yet
+    capsys.readouterr()
+    assert main(["annotate", "add-annotator", "bob", "--db", db]) == 0
+    bob = capsys.readouterr().out.strip()
+    assert main(["annotate", "assign", "--db", db, "--annotator", "bob", "--items", unique[5:]]) == 0
+    assert [it.pair_id for it in store.queue(store.annotator_for_token(bob))] == [unique]
+    assert main(["annotate", "assign", "--db", db, "--annotator", "bob", "--items", "demo"]) == 2
+    assert "give more of the id" in capsys.readouterr().err
     assert main(["annotate", "import", str(evil_jsonl), "--db", db, "--as", "demo-truth"]) == 0
     assert "5 label revisions written" in capsys.readouterr().out
     assert main(["annotate", "agreement", "--db", db, "--json"]) == 0

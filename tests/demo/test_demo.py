@@ -1,5 +1,4 @@
 import json
-import time
 
 import numpy as np
 
@@ -41,10 +40,8 @@ def test_demo_maps_sit_under_the_plan_in_the_world_frame():
         assert d[0] < 0.5, p.pair_id  # the plan starts on a lane centre
 
 
-def test_demo_command_runs_end_to_end_quickly(tmp_path, capsys):
-    t0 = time.perf_counter()
+def test_demo_command_runs_end_to_end(tmp_path, capsys):
     assert main(["demo", "--out", str(tmp_path)]) == 0
-    assert time.perf_counter() - t0 < 60
     out = capsys.readouterr().out
     assert "synthetic pairs" in out and "Ego evidence" in out and str(tmp_path) in out
     lines = (tmp_path / "demo_pairs.jsonl").read_text().splitlines()

@@ -1,8 +1,11 @@
 """Run ``cotmon eval`` with a deliberately slow replay monitor, so a test can kill it mid-run.
 
-Not a test module: tests run it as a real subprocess.
+``HOLD_AFTER=N`` in the environment makes every check after the N-th hang, so the kill lands mid-run
+however fast or slow the machine is. Not a test module: tests run it as a real subprocess.
 """
 
+import itertools
+import os
 import sys
 import time
 
@@ -21,8 +24,15 @@ class Slow:
         return self.inner.spec.model_copy(update={"name": self.name})
 
     def check(self, pair):
+        if next(_CHECKS) > _HOLD_AFTER:
+            while True:  # until the test kills the process
+                time.sleep(1)
         time.sleep(self.delay_s)
         return self.inner.check(pair)
+
+
+_CHECKS = itertools.count(1)  # next() on a count is atomic under the GIL
+_HOLD_AFTER = int(os.environ.get("HOLD_AFTER", "0")) or float("inf")
 
 
 def factory(name, ctx):

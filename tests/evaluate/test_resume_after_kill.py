@@ -22,7 +22,8 @@ def verdict_lines(out):
 def test_sigkill_then_resume_equals_an_uninterrupted_run(dev_root, tmp_path):
     killed = tmp_path / "killed"
     proc = subprocess.Popen([sys.executable, str(SCRIPT), "0.01", "eval", *eval_args(dev_root, killed)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env={**os.environ, "HOLD_AFTER": "50"})  # checks after the 50th hang until killed
     verdicts = killed / "verdicts.jsonl"
     deadline = time.time() + 60
     while time.time() < deadline:

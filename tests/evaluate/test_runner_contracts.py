@@ -44,7 +44,9 @@ def test_resume_retries_failed_verdicts_and_the_newest_line_wins(demo_ds, tmp_pa
     assert len((out / "verdicts.jsonl").read_text().splitlines()) == len(demo_ds.pairs) + 1
 
 
-def test_a_bad_monitor_config_writes_nothing(demo_ds, tmp_path):
+def test_a_bad_monitor_config_writes_nothing(demo_ds, tmp_path, monkeypatch):
+    for var in ("COTMON_JUDGE", "COTMON_BASE_URL", "COTMON_MODEL"):  # a judge set in the shell would be used
+        monkeypatch.delenv(var, raising=False)
     out = tmp_path / "run"
     with pytest.raises(ConfigError):
         run_eval(demo_ds, EvalPlan(monitors=("rule", "llm"), subset="all"), out)  # llm without a judge

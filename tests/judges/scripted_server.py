@@ -1,7 +1,8 @@
 """A real HTTP server on loopback that answers chat completions from a per-request script.
 
-This is the one stand-in for a hosted API (OpenAI, Moonshot): it speaks the same wire format over a real
-socket, so the openai SDK, timeouts, retries and connection errors are exercised for real. It counts
+This is the stand-in for a hosted API (OpenAI, Moonshot) wherever the wire matters (tests whose names say
+"canned stand-in" use an in-process one): it speaks the same format over a real socket, so the openai SDK,
+timeouts, retries and connection errors are exercised for real. It counts
 requests, records their bodies and headers, and tracks the peak number of requests in flight.
 """
 

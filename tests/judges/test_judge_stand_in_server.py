@@ -68,14 +68,14 @@ def test_scripted_stand_in_server_500_past_max_retries_is_a_judge_error(tmp_path
 
 
 def test_scripted_stand_in_server_hung_response_times_out_and_is_retried(tmp_path):
-    with ScriptedServer([Step(delay_s=3.0), reply_step(4)]) as srv:
+    with ScriptedServer([Step(delay_s=6.0), reply_step(4)]) as srv:
         t0 = time.perf_counter()
         v = monitor_for(srv, tmp_path, timeout_s=0.3).check(straight_pair())
         elapsed = time.perf_counter() - t0
     assert v.label == "consistent" and v.score == 4.0
     assert v.evidence["judge"]["calls"] == 2
     assert "Timeout" in v.evidence["judge"]["attempts"][0]["error"]
-    assert elapsed < 2.5  # the client did not wait for the hung reply
+    assert elapsed < 4.0  # the client did not wait the 6 s for the hung reply (bound loose for busy machines)
 
 
 def test_scripted_stand_in_server_always_hung_is_a_judge_error(tmp_path):

@@ -89,7 +89,7 @@ def test_windows_are_seconds_of_timestamps_on_an_irregular_clock():
     assert np.abs(out[t < 3.0] - xy[t < 3.0]).max() < 0.01
 
 
-def test_long_plans_cost_memory_per_window_not_per_pose_squared():
+def test_long_densely_sampled_plans_are_refitted_accurately():
     t = np.arange(3001) * 0.01
     xy = np.column_stack([5 * t, np.sin(t)])
     assert np.abs(smooth_path(t, xy, 1.0) - xy).max() < 1e-3

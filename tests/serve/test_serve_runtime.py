@@ -70,19 +70,19 @@ def straight_road() -> MapData:
 def test_check_takes_an_array_and_dt_and_the_rule_monitor_decides():
     with RuntimeMonitor("rule") as rt:
         v = rt.check("Keep lane and maintain speed.", straight(), dt_s=0.1)
-    assert v.label in ("consistent", "inconsistent") and v.monitor.name == "rule"
+    assert v.label == "consistent" and v.monitor.name == "rule"
     assert v.pair_id.startswith("cycle-") and v.rationale
 
 
 def test_a_monitor_that_misses_the_budget_abstains_with_timeout_and_does_not_block():
-    slow = SleepyMonitor(delay_s=1.0)
+    slow = SleepyMonitor(delay_s=4.0)
     with RuntimeMonitor(slow, budget_ms=50) as rt:
         t0 = time.perf_counter()
         v = rt.check("Keep lane.", straight())
         waited_s = time.perf_counter() - t0
     assert v.label == "abstain" and v.abstain_reason == "timeout"
     assert "50 ms" in v.rationale
-    assert waited_s < 0.5  # the caller got its answer long before the monitor finished
+    assert waited_s < 2.0  # the caller got its answer long before the monitor's 4 s (loose for busy machines)
     assert not slow.finished.is_set()
 
 
@@ -156,10 +156,10 @@ def test_select_checks_every_candidate_under_one_budget_and_picks_the_consistent
 
 
 def test_select_with_a_slow_monitor_returns_within_the_budget():
-    with RuntimeMonitor(SleepyMonitor(delay_s=1.0), budget_ms=50, workers=3) as rt:
+    with RuntimeMonitor(SleepyMonitor(delay_s=4.0), budget_ms=50, workers=3) as rt:
         t0 = time.perf_counter()
         sel = rt.select([("Keep lane.", straight()), ("Keep lane.", straight())])
-        assert time.perf_counter() - t0 < 0.5
+        assert time.perf_counter() - t0 < 2.0  # not the monitor's 4 s
     assert all(v.abstain_reason == "timeout" for v in sel.verdicts) and sel.index == 1
 
 

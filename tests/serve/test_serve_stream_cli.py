@@ -43,7 +43,12 @@ def test_stream_with_errors_exits_1(rule_url, dev_root, capsys):
 
 
 def test_stream_to_nothing_is_a_one_line_error(dev_root, capsys):
-    assert main(["stream", str(dev_root), "--url", "http://127.0.0.1:9", "--duration", "0.1"]) == 2
+    import socket
+
+    with socket.socket() as s:  # a port that was free a moment ago: nothing listens on it
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    assert main(["stream", str(dev_root), "--url", f"http://127.0.0.1:{port}", "--duration", "0.1"]) == 2
     assert "cannot reach" in capsys.readouterr().err
 
 

@@ -14,6 +14,7 @@ import typer
 from typer.core import TyperGroup
 
 from cotmon.cli.common import console, err_console, print_json
+from cotmon.data.dataset import AmbiguousIdError, match_id
 from cotmon.errors import ConfigError
 
 DEFAULT_DB = Path("annotations.sqlite")
@@ -80,11 +81,22 @@ def add_annotator(
     print(token)
 
 
+def _item_id(part: str, known: list[str]) -> str:
+    """A pair id, or any part of one that names a single item (as ``--clip`` takes elsewhere)."""
+    try:
+        pid = match_id(part, known)
+    except AmbiguousIdError as exc:
+        raise ConfigError(str(exc)) from None
+    if pid is None:
+        raise ConfigError(f"not in the annotation database: {part.strip()}")
+    return pid
+
+
 @annotate_app.command("assign")
 def assign(
     annotator: Annotated[str, typer.Option("--annotator", help="Who gets the items")],
     db: DbOpt = DEFAULT_DB,
-    items: Annotated[str | None, typer.Option("--items", help="Comma-separated pair ids")] = None,
+    items: Annotated[str | None, typer.Option("--items", help="Comma-separated pair ids (or any part of one that names one item)")] = None,
     double: Annotated[int | None, typer.Option(
         "--double", help="Assign the N-item double-annotation subset (same N and seed → same items for everyone)")] = None,
     seed: Annotated[int, typer.Option(help="Seed of the double-annotation subset")] = 0,
@@ -98,13 +110,14 @@ def assign(
         sync_dataset(store, dataset)
     if (items is None) == (double is None):
         raise ConfigError("give exactly one of --items ID,ID,... or --double N")
+    known = [it.pair_id for it in store.items()]
+    if not known:
+        raise ConfigError(f"{db} holds no items yet: pass --dataset DATASET or start `cotmon annotate DATASET`")
     if items is not None:
-        ids, kind = [i.strip() for i in items.split(",") if i.strip()], "items"
+        ids, kind = [_item_id(i, known) for i in items.split(",") if i.strip()], "items"
     else:
         assert double is not None
         ids, kind = store.double_subset(double, seed), "double"
-    if not store.items():
-        raise ConfigError(f"{db} holds no items yet: pass --dataset DATASET or start `cotmon annotate DATASET`")
     n = store.assign(annotator, ids, kind)
     console.print(f"assigned {n} new items to {annotator} ({len(ids)} asked)")
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
@@ -50,17 +51,28 @@ class Dataset:
     def find(self, part: str) -> Pair:
         """The pair whose id is ``part``, or else the only one whose id contains it (a clip's short hash,
         ``0d76134f``, is enough to name it on the command line)."""
-        part = part.strip()
-        exact = next((p for p in self.pairs if p.pair_id == part), None)
-        if exact is not None:
-            return exact
-        hits = [p for p in self.pairs if part and part in p.pair_id]
-        if len(hits) == 1:
-            return hits[0]
-        if len(hits) > 1:
-            names = ", ".join(p.pair_id for p in hits[:5]) + (", ..." if len(hits) > 5 else "")
-            raise DataError(f"{part!r} names {len(hits)} pairs ({names}); give more of the id", file=str(self.path))
-        return self.get(part)
+        try:
+            pid = match_id(part, [p.pair_id for p in self.pairs])
+        except AmbiguousIdError as exc:
+            raise DataError(str(exc), file=str(self.path)) from None
+        return self.get(pid if pid is not None else part.strip())
+
+
+class AmbiguousIdError(ValueError):
+    pass
+
+
+def match_id(part: str, ids: Sequence[str]) -> str | None:
+    """``part`` if it is one of ``ids``, else the only id that contains it; None when none does.
+    Raises AmbiguousIdError naming the candidates when several do."""
+    part = part.strip()
+    if part in ids:
+        return part
+    hits = [i for i in ids if part and part in i]
+    if len(hits) > 1:
+        names = ", ".join(hits[:5]) + (", ..." if len(hits) > 5 else "")
+        raise AmbiguousIdError(f"{part!r} names {len(hits)} pairs ({names}); give more of the id")
+    return hits[0] if hits else None
 
 
 def resolve_dataset_path(path: Path) -> tuple[Literal["artifact", "jsonl"], Path]:

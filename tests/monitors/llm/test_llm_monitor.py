@@ -16,7 +16,8 @@ from cotmon.schema import Pair, Trajectory
 
 
 class CannedBackend:
-    """Answers every request with the same text and remembers the messages (no network)."""
+    """A stand-in for a hosted LLM, in process: answers every request with the same text and remembers the
+    messages (no network; the wire format is tested against a scripted loopback server in tests/judges)."""
 
     base_url = "http://canned.invalid/v1"
 
@@ -45,7 +46,7 @@ def canned_monitor(score, threshold: int = 2, variant: str = "llm") -> LLMMonito
 @pytest.mark.parametrize(("score", "threshold", "label"),
                          [(1, 2, "inconsistent"), (2, 2, "inconsistent"), (3, 2, "consistent"),
                           (5, 2, "consistent"), (3, 3, "inconsistent"), (4, 3, "consistent")])
-def test_score_at_or_below_threshold_is_inconsistent(score, threshold, label):
+def test_canned_stand_in_judge_score_at_or_below_threshold_is_inconsistent(score, threshold, label):
     v = canned_monitor(score, threshold).check(straight_pair())
     assert v.label == label and v.score == float(score)
     assert v.rationale == f"scored {score}"
@@ -66,7 +67,7 @@ def test_dry_run_builds_the_prompt_and_calls_nothing():
     assert "judge" not in v.evidence
 
 
-def test_dry_run_prompt_is_the_prompt_a_judge_receives():
+def test_dry_run_prompt_is_the_prompt_a_canned_stand_in_judge_receives():
     dry = create_monitor("llm", MonitorContext(options={"dry_run": True})).check(straight_pair())
     live = canned_monitor(4)
     live.check(straight_pair())

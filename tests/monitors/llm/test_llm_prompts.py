@@ -67,9 +67,8 @@ def test_f_llm_prompt_contains_the_computed_evidence_legend_and_schema(dev_datas
 @pytest.mark.needs_dev_data
 def test_flagged_lane_view_says_which_check_failed(dev_dataset):
     _, _, lane, msgs = _prompt(dev_dataset, LEFT_TURN_FLAGGED)
-    assert not lane.trustworthy
-    if lane.quality.get("heading_ok") is False:
-        assert f"differs from the route's by {f1(lane.quality['heading_mismatch_deg'])}°" in msgs[1]["content"]
+    assert not lane.trustworthy and lane.quality.get("heading_ok") is False  # this pair fails the heading check
+    assert f"differs from the route's by {f1(lane.quality['heading_mismatch_deg'])}°" in msgs[1]["content"]
     assert "Lean on the ego-frame evidence" in msgs[1]["content"]
 
 

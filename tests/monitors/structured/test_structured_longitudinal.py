@@ -521,11 +521,12 @@ def test_alternatives_on_different_sides(monitor):
 # ---------------------------------------------------------------- review 12: coasting at speed is no slowdown
 
 
-@pytest.mark.parametrize("cot", ["Keep lane and coast at the current speed.", "Coast along in the current lane.",
-                                 "Coast down the hill."])
-def test_coasting_at_speed_is_no_slowdown(monitor, cot):
+@pytest.mark.parametrize(("cot", "label"), [("Keep lane and coast at the current speed.", "consistent"),
+                                            ("Coast along in the current lane.", "abstain"),  # nothing checkable
+                                            ("Coast down the hill.", "abstain")])
+def test_coasting_at_speed_is_no_slowdown(monitor, cot, label):
     assert "slow" not in [m for m, *_ in claims(cot)]
-    assert check(monitor, cot, const(14)).label != "inconsistent"
+    assert check(monitor, cot, const(14)).label == label
 
 
 @pytest.mark.parametrize("cot", ["Wait at the red light. Proceed when it turns green.",

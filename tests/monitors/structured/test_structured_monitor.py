@@ -79,7 +79,7 @@ def test_mirrored_cots_are_flagged_and_no_demo_cot_is_vacuous(monitor):
     assert vacuity(monitor, [p.cot for p in pairs], pairs).passed
 
 
-def test_dev_split_f1_and_speed(monitor, dev_dataset):
+def test_dev_split_f1(monitor, dev_dataset):
     pairs = [with_scene(p) for p in dev_dataset.select("reliable")]
     verdicts = [monitor.check(p) for p in pairs]
     truth = [not p.labels.consistent for p in pairs]
@@ -88,8 +88,7 @@ def test_dev_split_f1_and_speed(monitor, dev_dataset):
     # measured 0.800 (TP 8, FP 2, FN 2, TN 28); the rule baseline reaches 0.13 on the same pairs
     assert c.f1 >= 0.78, c
     lo, hi = bootstrap_f1_ci(truth, flagged)
-    assert lo < c.f1 < hi
-    assert np.median([v.latency_ms for v in verdicts]) < 20  # bench target is 3 ms; loose under test load
+    assert lo < c.f1 < hi  # speed is measured by `cotmon bench`, not here
 
 
 def test_a_later_sequence_step_may_lie_past_the_horizon_but_must_not_be_contradicted(monitor):
