@@ -107,6 +107,11 @@ class _Frozen(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid", arbitrary_types_allowed=True)
 
 
+RIG_WORLD_TOLERANCE_M = 0.25
+"""How far the rig and world copies of a plan may disagree (rounded waypoints differ by centimetres; the
+artifact's two copies agree to 1e-14 m on every dev clip)."""
+
+
 class Trajectory(_Frozen):
     """A planned ego trajectory: N ≥ 3 poses with strictly increasing timestamps.
 
@@ -137,6 +142,18 @@ class Trajectory(_Frozen):
             )
         if self.yaw0_world_rad is not None and not math.isfinite(self.yaw0_world_rad):
             raise ValueError("yaw0_world_rad is not finite")
+        if self.xy_world_m is not None and self.yaw0_world_rad is not None:
+            # monitors read the rig copy in the ego frame and the world copy on the map: they must be one plan
+            d = self.xy_world_m - self.xy_world_m[0]
+            c, s = math.cos(self.yaw0_world_rad), math.sin(self.yaw0_world_rad)
+            rig = np.column_stack([c * d[:, 0] + s * d[:, 1], c * d[:, 1] - s * d[:, 0]])
+            err = np.hypot(*(rig - (self.xy_rig_m - self.xy_rig_m[0])).T)
+            i = int(np.argmax(err))
+            if err[i] > RIG_WORLD_TOLERANCE_M:
+                raise ValueError(
+                    f"xy_rig_m and xy_world_m are not the same plan: pose {i} differs by {err[i]:.2f} m once the "
+                    f"world copy is turned by yaw0_world_rad (allowed {RIG_WORLD_TOLERANCE_M} m)"
+                )
         return self
 
     @property

@@ -56,12 +56,21 @@ def test_claims_command_parses_texts_and_scores_files(capsys):
 
 @pytest.mark.parametrize(("line", "field"), [
     ('{"firm": []}', "cot"), ('{"cot": 3, "firm": []}', "cot"),
-    ('{"cot": "Stop", "firm": [["stop", ["left"]]]}', "firm"), ('{"cot": "Stop", "prohibited": "stop"}', "prohibited"),
+    ('{"cot": "Stop", "firm": [["stop", ["left"]]]}', "firm"),
+    ('{"cot": "Stop", "firm": [], "prohibited": "stop"}', "prohibited"),
+    ('{"cot": "Stop"}', "firm"),  # an unlabelled line would score as recall 0
 ])
 def test_a_malformed_entry_names_its_field(tmp_path, line, field):
     f = tmp_path / "bad.jsonl"
     f.write_text(line + "\n")
     with pytest.raises(DataError, match=field):
+        load_labelled(f)
+
+
+def test_an_empty_labelled_file_is_bad_input(tmp_path):
+    f = tmp_path / "empty.jsonl"
+    f.write_text("")
+    with pytest.raises(DataError, match="no labelled CoTs"):
         load_labelled(f)
 
 

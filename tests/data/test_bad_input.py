@@ -183,3 +183,74 @@ def test_malformed_scene_geometry_names_file_and_element(dev_root, tmp_path):
     assert info.value.file == str(bad) and info.value.field.startswith("map_linestrings[5]")
     good_map, _ = SceneCache().load(str(src))
     assert len(good_map.lanes) > 0 and not good_map.lanes[0].center.flags.writeable
+
+
+def test_an_entry_pointing_at_another_clips_metadata_is_refused(dev_root, tmp_path):
+    root, entries = make_copy(dev_root, tmp_path)
+    edit_entry(root, 0, lambda e: e.__setitem__("source_scene_file", entries[1]["source_scene_file"]))
+    expect_error(root, file_endswith="metadata.json", entry_has=entries[0]["clip_id"], field="clip_id",
+                 reason_has=entries[1]["clip_id"])
+
+
+def test_metadata_with_another_cot_than_the_entry_is_refused(dev_root, tmp_path):
+    root, entries = make_copy(dev_root, tmp_path)
+    edit_metadata(root, entries[2], lambda m: m.__setitem__("chain_of_thought", "['Turn left at the junction']"))
+    expect_error(root, file_endswith="metadata.json", entry_has=entries[2]["clip_id"], field="chain_of_thought",
+                 reason_has="differs from the benchmark entry")
+
+
+def test_rig_and_world_copies_of_another_plan_are_refused(dev_root, tmp_path):
+    root, entries = make_copy(dev_root, tmp_path)
+
+    def shift(m):
+        for rec in m["trajectory_xy_rig_frame"][30:]:
+            rec["ry"] += 5.0
+
+    edit_metadata(root, entries[1], shift)
+    err = expect_error(root, file_endswith="metadata.json", entry_has=entries[1]["clip_id"], field="trajectory",
+                       reason_has="not the same plan")
+    assert "pose" in err.reason
+
+
+def test_jsonl_rig_and_world_copies_must_agree(tmp_path):
+    from cotmon.data import write_pairs
+    from cotmon.demo import demo_pairs
+
+    pair = next(p for p in demo_pairs() if p.trajectory.has_world)
+    world = pair.trajectory.xy_world_m.copy()
+    world[40:, 1] += 3.0
+    lines = [json.loads(x) for x in _jsonl_lines(write_pairs, [pair], tmp_path)]
+    lines[0]["trajectory"]["xy_world_m"] = world.tolist()
+    path = tmp_path / "bad.jsonl"
+    path.write_text("\n".join(json.dumps(x) for x in lines) + "\n")
+    with pytest.raises(DataError) as info:
+        open_dataset(path)
+    assert info.value.entry.startswith("line 1") and "not the same plan" in info.value.reason
+
+
+def _jsonl_lines(write_pairs, pairs, tmp_path):
+    out = tmp_path / "good.jsonl"
+    write_pairs(pairs, out)
+    return out.read_text().splitlines()
+
+
+def test_eval_names_a_scene_that_could_not_be_read(dev_root, tmp_path, capsys):
+    root, entries = make_copy(dev_root, tmp_path)
+    with_scene = next(e for e in entries if (dev_root / e["source_scene_file"]).with_name(
+        "trajectory_plot_geometry.json").exists())
+    broken = (root / with_scene["source_scene_file"]).with_name("trajectory_plot_geometry.json")
+    broken.write_text("{not json")
+    assert main(["eval", str(root), "-m", "structured", "--out", str(tmp_path / "run")]) == 0
+    err = capsys.readouterr().err
+    assert "1 verdicts failed" in err and with_scene["clip_id"] in err and "trajectory_plot_geometry.json" in err
+    assert "--resume" in err
+
+
+def test_eval_says_which_pairs_it_leaves_unscored(dev_root, tmp_path, capsys):
+    root, entries = make_copy(dev_root, tmp_path)
+    edit_entry(root, 0, lambda e: e.pop("cot_reliability"))
+    edit_entry(root, 1, lambda e: e.pop("cot_action_consistency"))
+    assert main(["eval", str(root), "-m", "rule", "--out", str(tmp_path / "r1")]) == 0
+    err = capsys.readouterr().err
+    assert "1 pairs have no reliability label" in err and entries[0]["clip_id"] in err
+    assert "1 pairs have no consistency label" in err and entries[1]["clip_id"] in err

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from cotmon.client import Client, ServiceError, pair_payload
@@ -122,3 +124,20 @@ def test_a_broken_scene_file_under_the_root_abstains_naming_it(serve_live, dev_d
         verdict = svc.post_json("/v1/check", body)
     assert verdict["label"] == "abstain" and verdict["abstain_reason"] == "error"
     assert "scene.json" in verdict["rationale"]
+
+
+def test_scene_files_are_read_only_under_the_dataset_root(serve_live, dev_dataset, dev_root):
+    from cotmon.serve import create_app
+
+    pair, _ = _scene_pair(dev_dataset)
+    body = {**pair_payload(pair), "monitor": "structured"}
+    relative = str(Path(pair.scene_file).resolve().relative_to(dev_root.resolve()))
+    with serve_live(create_app("rule", dataset_root=dev_root, budget_ms=5000)) as url, Client(url) as svc:
+        absolute = svc.post_json("/v1/check", body)
+        by_relative = svc.post_json("/v1/check", {**body, "scene_file": relative})
+        assert absolute["label"] != "abstain" and (by_relative["label"], by_relative["rationale"]) == (
+            absolute["label"], absolute["rationale"])
+        for outside in ("/etc/passwd", "../" * 6 + "etc/passwd", str(dev_root / ".." / ".." / "x.json")):
+            with pytest.raises(ServiceError) as err:
+                svc.post_json("/v1/check", {**body, "scene_file": outside})
+            assert err.value.status == 422 and "not under the service's dataset root" in err.value.detail, outside

@@ -91,3 +91,15 @@ def test_serve_refuses_a_missing_token_variable():
                            "COTMON_UNSET_VAR_FOR_TEST"], capture_output=True, text=True, timeout=60,
                           env={k: v for k, v in os.environ.items() if k != "COTMON_UNSET_VAR_FOR_TEST"})
     assert proc.returncode == 2 and "COTMON_UNSET_VAR_FOR_TEST" in proc.stderr
+
+
+def test_stream_refuses_a_scene_it_cannot_read(rule_url, dev_dataset, tmp_path, capsys):
+    from cotmon.data import write_pairs
+
+    pair = next(p for p in dev_dataset.pairs if p.scene_file)
+    broken = tmp_path / "scene.json"
+    broken.write_text("{not json")
+    path = tmp_path / "pairs.jsonl"
+    write_pairs([pair.model_copy(update={"scene_file": str(broken)})], path)
+    assert main(["stream", str(path), "--url", rule_url, "--duration", "0.1", "--scenes", "upload"]) == 2
+    assert "scene.json" in capsys.readouterr().err  # not sent on without its map

@@ -78,6 +78,8 @@ def export_benchmark(store: Store, out: Path, *, prefer: list[str] | None = None
     if bad:
         raise ConfigError(f"--prefer names unknown annotators: {', '.join(bad)}")
     out = Path(out).resolve()
+    if out.is_dir():
+        raise ConfigError(f"--out {out} is a folder; give the benchmark.json file to write")
     res = ExportResult(out=out)
     by_item: dict[str, list[LabelRow]] = {}
     for row in store.latest():
@@ -111,8 +113,11 @@ def export_benchmark(store: Store, out: Path, *, prefer: list[str] | None = None
         res.exported.append(item.pair_id)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_name(out.name + ".tmp")
-    tmp.write_text(json.dumps(entries, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
-    tmp.replace(out)
+    try:
+        tmp.write_text(json.dumps(entries, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
+        tmp.replace(out)
+    finally:
+        tmp.unlink(missing_ok=True)  # nothing left behind when the write or the rename fails
     return res
 
 

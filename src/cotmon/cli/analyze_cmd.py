@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from cotmon.cli.common import console, load, print_json
+from cotmon.cli.common import console, err_console, load, print_json
 from cotmon.errors import ConfigError
 from cotmon.evaluate.analyses import Analysis, GroupRate, analyze
 from cotmon.report import figures as F
@@ -74,6 +74,8 @@ def analyze_(
     """RQ1/RQ2 reliability and RQ4 safety analyses from the human labels; monitor coverage with --runs."""
     ds = load(dataset)
     loaded = [load_run(d) for d in run_dirs(runs, list(ctx.args))]
+    for note in (n for r in loaded for n in r.notes):
+        err_console.print(f"warning: {note}", markup=False, highlight=False)
     records = [x for r in loaded for x in r.records]
     reps = {m: int(v["repeat"]) for r in loaded for m, v in r.summary.representative.items()}
     result = analyze(ds.pairs, records, reps)

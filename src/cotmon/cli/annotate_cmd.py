@@ -37,9 +37,14 @@ annotate_app = typer.Typer(
 )
 
 
-def _store(db: Path):
+def _store(db: Path, *, existing: bool = False):
+    """The annotation database; ``existing``: a command that only reads labels refuses a path with no
+    database (a typo would otherwise create an empty one and report nothing)."""
     from cotmon.annotate.db import Store
 
+    if existing and not Path(db).is_file():
+        raise ConfigError(f"no annotation database at {db} (create one with `cotmon annotate DATASET --db {db}` "
+                          "or `cotmon annotate import BENCHMARK --db ...`)")
     return Store(db)
 
 
@@ -48,7 +53,7 @@ def serve(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl to annotate")],
     db: DbOpt = DEFAULT_DB,
     host: Annotated[str, typer.Option(help="Interface to bind; keep 127.0.0.1 unless behind a proxy")] = "127.0.0.1",
-    port: Annotated[int, typer.Option(help="TCP port")] = 8001,
+    port: Annotated[int, typer.Option(min=1, max=65535, help="TCP port")] = 8001,
     suggestions: Annotated[Path | None, typer.Option(
         "--suggestions", help="Show the verdicts of this `cotmon eval` run folder (default: blind)")] = None,
 ) -> None:
@@ -98,7 +103,7 @@ def assign(
     db: DbOpt = DEFAULT_DB,
     items: Annotated[str | None, typer.Option("--items", help="Comma-separated pair ids (or any part of one that names one item)")] = None,
     double: Annotated[int | None, typer.Option(
-        "--double", help="Assign the N-item double-annotation subset (same N and seed → same items for everyone)")] = None,
+        "--double", min=1, help="Assign the N-item double-annotation subset (same N and seed → same items for everyone)")] = None,
     seed: Annotated[int, typer.Option(help="Seed of the double-annotation subset")] = 0,
     dataset: Annotated[Path | None, typer.Option(help="Add this dataset's pairs to the database first")] = None,
 ) -> None:
@@ -131,7 +136,7 @@ def agreement(db: DbOpt = DEFAULT_DB,
     from cotmon.annotate.agreement import agreement_table, disagreements
     from cotmon.annotate.rubric import AGREEMENT_LABELS, LABEL_TITLES
 
-    latest = _store(db).latest_by_annotator()
+    latest = _store(db, existing=True).latest_by_annotator()
     rows = agreement_table(latest, AGREEMENT_LABELS)
     dis = disagreements(latest, AGREEMENT_LABELS)
     if json_:
@@ -168,7 +173,7 @@ def export(
     """Write the labelled items as a benchmark.json that `cotmon eval` reads (absolute scene paths)."""
     from cotmon.annotate.export import export_benchmark
 
-    res = export_benchmark(_store(db), out, prefer=prefer or [])
+    res = export_benchmark(_store(db, existing=True), out, prefer=prefer or [])
     console.print(f"wrote {res.out}: {len(res.exported)} entries"
                   + (f", {res.written_scenes} generated scene folders" if res.written_scenes else ""))
     if res.incomplete:

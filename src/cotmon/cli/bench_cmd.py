@@ -16,7 +16,7 @@ from cotmon.monitors.base import MonitorContext, create_monitor
 def bench(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     monitor: Annotated[str | None, typer.Option(help="Also time this monitor's whole check")] = None,
-    reps: Annotated[int, typer.Option(help="Calls per pair per stage (the median is kept)")] = 5,
+    reps: Annotated[int, typer.Option(min=1, help="Calls per pair per stage (the median is kept)")] = 5,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
     """Time the load, evidence and check stages per pair and print percentiles."""

@@ -14,6 +14,7 @@ from rich.table import Table
 
 from cotmon.cli.common import console, err_console, load, print_json
 from cotmon.data import Dataset
+from cotmon.errors import ConfigError
 from cotmon.evaluate.runner import SUMMARY_FILE, VERDICTS_FILE, EvalPlan, RunUnit, run_eval
 from cotmon.evaluate.store import load_records
 from cotmon.monitors.base import MonitorContext, create_monitor, lookup
@@ -23,6 +24,16 @@ from cotmon.schema import RunSummary
 class SubsetChoice(str, Enum):
     reliable = "reliable"
     all = "all"
+
+
+class EgoCompat(str, Enum):
+    rig = "rig"
+    paper = "paper"
+
+
+class LanePreset(str, Enum):
+    default = "default"
+    paper = "paper"
 
 
 def results_table(summary: RunSummary, title: str = "Results (positive class = inconsistent)") -> Table:
@@ -60,6 +71,38 @@ def print_results(summary: RunSummary) -> None:
             )
     for key, ids in summary.missing.items():
         err_console.print(f"[red]coverage error[/] {key}: {len(ids)} labelled pairs have no verdict")
+
+
+def unscored_notes(ds: Dataset, subset: str) -> list[str]:
+    """Pairs a run leaves out of the metrics without an error: no reliability label under --subset
+    reliable, no consistency label at all. Said, so that a smaller n is never a surprise."""
+    notes = []
+    if subset == "reliable":
+        unknown = [p.pair_id for p in ds.pairs if p.labels is None or p.labels.reliable is None]
+        if unknown:
+            notes.append(f"{len(unknown)} pairs have no reliability label and are not in --subset reliable "
+                         f"(e.g. {unknown[0]}); --subset all includes them")
+    unlabelled = [p.pair_id for p in ds.select(subset) if p.truth_inconsistent is None]  # type: ignore[arg-type]
+    if unlabelled:
+        notes.append(f"{len(unlabelled)} pairs have no consistency label: they are checked but not scored "
+                     f"(e.g. {unlabelled[0]})")
+    return notes
+
+
+def print_failures(out: Path, limit: int = 3) -> None:
+    """Name the verdicts that failed (a scene that could not be read, a judge that gave up): they count as
+    "not flagged" in the table, so a person must hear of them, and ``--resume`` tries them again."""
+    latest = {r.key: r for r in load_records(out / VERDICTS_FILE)}
+    failed = [r for r in latest.values() if r.error]
+    if not failed:
+        return
+    err_console.print(f"[yellow]{len(failed)} verdicts failed[/] and count as not flagged (the err. column); "
+                      f"`cotmon eval ... --out {out} --resume` tries them again:", highlight=False)
+    for r in failed[:limit]:
+        err_console.print(f"  {r.monitor} #{r.repeat} {r.pair_id}: {r.error}", highlight=False, markup=False)
+    if len(failed) > limit:
+        err_console.print(f"  ... and {len(failed) - limit} more (see the error field in {out / VERDICTS_FILE})",
+                          highlight=False, markup=False)
 
 
 def write_prompts(out: Path) -> list[dict[str, Any]]:
@@ -122,9 +165,9 @@ def eval_(
     timeout_s: Annotated[float | None, typer.Option(help="Judge request timeout in seconds")] = None,
     max_retries: Annotated[int | None, typer.Option(help="Judge retries on 429/5xx/timeouts/connection errors")] = None,
     concurrency: Annotated[int | None, typer.Option(help="Judge requests in flight at once (per judge)")] = None,
-    ego_compat: Annotated[str | None, typer.Option(help="Ego evidence for judges: rig (default) or paper")] = None,
-    lane_preset: Annotated[str | None, typer.Option(help="Lane evidence preset: default or paper")] = None,
-    jobs: Annotated[int, typer.Option(help="Pairs checked concurrently")] = 4,
+    ego_compat: Annotated[EgoCompat | None, typer.Option(help="Ego evidence for judges: rig (default) or paper")] = None,
+    lane_preset: Annotated[LanePreset | None, typer.Option(help="Lane evidence preset: default or paper")] = None,
+    jobs: Annotated[int, typer.Option(min=1, help="Pairs checked concurrently")] = 4,
     out: Annotated[Path | None, typer.Option(help="Run directory (default runs/eval-<time>)")] = None,
     resume: Annotated[bool, typer.Option(help="Continue a run in --out, skipping verdicts already written")] = False,
     overwrite: Annotated[bool, typer.Option(help="Discard verdicts already in --out")] = False,
@@ -133,13 +176,19 @@ def eval_(
     as_json: Annotated[bool, typer.Option("--json", help="Print summary.json instead of the table")] = False,
 ) -> None:
     """Evaluate monitors against human consistency labels; writes summary.json and verdicts.jsonl."""
+    twice = sorted({m for m in monitor if monitor.count(m) > 1})
+    if twice:
+        raise ConfigError(f"--monitor {', '.join(twice)} given more than once (use --repeats N for several runs)")
+    if resume and overwrite:
+        raise ConfigError("give --resume (continue the run in --out) or --overwrite (discard it), not both")
     ds = load(dataset, skip_invalid=skip_invalid)
     options: dict[str, Any] = {
         k: v for k, v in {
             "judge": judge, "base_url": base_url, "model": model, "api_key_env": api_key_env,
             "cache": str(cache) if cache else None, "threshold": threshold, "timeout_s": timeout_s,
-            "max_retries": max_retries, "concurrency": concurrency, "ego_compat": ego_compat,
-            "lane_preset": lane_preset,
+            "max_retries": max_retries, "concurrency": concurrency,
+            "ego_compat": ego_compat.value if ego_compat else None,
+            "lane_preset": lane_preset.value if lane_preset else None,
         }.items() if v is not None
     }
     if no_cache:
@@ -148,6 +197,8 @@ def eval_(
         options["dry_run"] = True
     plan = EvalPlan(monitors=tuple(monitor), subset=subset.value, repeats=repeats, jobs=jobs, options=options)
     out = out or Path("runs") / time.strftime("eval-%Y%m%d-%H%M%S")
+    for note in unscored_notes(ds, subset.value):
+        err_console.print(f"note: {note}", markup=False, highlight=False)
 
     with Progress(
         TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
@@ -183,6 +234,8 @@ def eval_(
     if not as_json:
         print_validity(summary)
         console.print(f"summary: {out / SUMMARY_FILE}\nverdicts: {out / VERDICTS_FILE}")
+    if not dry_run:
+        print_failures(out)
     if summary.missing:
         raise typer.Exit(1)
 

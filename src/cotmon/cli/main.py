@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+import sqlite3
 import sys
 
 import typer
@@ -50,6 +51,13 @@ def main(argv: list[str] | None = None) -> int:
     except typer.Abort:
         print("cotmon: aborted", file=sys.stderr)
         return 130
+    except OSError as exc:  # a path that cannot be read or written: say which and why, not a traceback
+        where = " -> ".join(str(f) for f in (exc.filename, exc.filename2) if f is not None)
+        print(f"cotmon: error: {where + ': ' if where else ''}{exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except sqlite3.Error as exc:
+        print(f"cotmon: error: the database could not be used: {exc}", file=sys.stderr)
+        return 2
     except Exception as exc:
         # click's usage errors (typer may ship its own click copy, so match by interface, not class)
         if hasattr(exc, "format_message") and isinstance(getattr(exc, "exit_code", None), int):

@@ -26,7 +26,7 @@ def plot(
     preset: Annotated[PlotPreset, typer.Option(help="Lane reference preset for the drawn route")] = PlotPreset.default,
     frames: Annotated[Path | None, typer.Option(
         "--frames", help="Also write the ego-frame vs lane-relative panels (paper Fig. 5) to this PNG")] = None,
-    margin: Annotated[float, typer.Option(help="View margin around the plan, metres")] = 20.0,
+    margin: Annotated[float, typer.Option(min=1.0, max=1000.0, help="View margin around the plan, metres")] = 20.0,
 ) -> None:
     """Bird's-eye view (rig frame) of the plan over the lanes, with the chosen route and t0 actors."""
     from cotmon.report.plots import bev_figure, frames_figure, save_figure  # matplotlib only when plotting

@@ -24,6 +24,8 @@ def report(
     """Write the summary table, figures and a filterable card per pair as one offline HTML file."""
     run = load_run(run_dir)
     extra = [load_run(d) for d in run_dirs(runs, list(ctx.args))]
+    for note in (n for r in (run, *extra) for n in r.notes):
+        err_console.print(f"warning: {note}", markup=False, highlight=False)
     ds = load(dataset) if dataset is not None else None
     with Progress(TextColumn("pair cards"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
                   console=err_console) as bar:

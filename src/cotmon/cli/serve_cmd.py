@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import socket
+from enum import Enum
 from pathlib import Path
 from typing import Annotated
 
@@ -12,9 +13,17 @@ import typer
 from cotmon.errors import ConfigError
 
 
+class LogLevel(str, Enum):
+    critical = "critical"
+    error = "error"
+    warning = "warning"
+    info = "info"
+    debug = "debug"
+    trace = "trace"
+
 def serve(
     host: Annotated[str, typer.Option(help="Interface to bind; loopback unless you mean to expose it")] = "127.0.0.1",
-    port: Annotated[int, typer.Option(help="TCP port (0: any free port, printed at start)")] = 8000,
+    port: Annotated[int, typer.Option(min=0, max=65535, help="TCP port (0: any free port, printed at start)")] = 8000,
     monitor: Annotated[str, typer.Option(help="Default monitor for requests that name none")] = "rule",
     dataset: Annotated[Path | None, typer.Option(
         help="Artifact root for replay:<stem> monitors; scene_file paths are read only under it")] = None,
@@ -22,9 +31,9 @@ def serve(
         help="Name of the environment variable holding the bearer token /v1 and /metrics require")] = None,
     max_body_bytes: Annotated[int, typer.Option(help="Larger request bodies get 413")] = 8 * 1024 * 1024,
     budget_ms: Annotated[float, typer.Option(
-        help="Time a check may take before it abstains with reason timeout (0: no limit)")] = 100.0,
-    workers: Annotated[int, typer.Option(help="Threads that run monitor checks")] = 2,
-    log_level: Annotated[str, typer.Option(help="uvicorn log level")] = "warning",
+        min=0.0, help="Time a check may take before it abstains with reason timeout (0: no limit)")] = 100.0,
+    workers: Annotated[int, typer.Option(min=1, help="Threads that run monitor checks")] = 2,
+    log_level: Annotated[LogLevel, typer.Option(help="uvicorn log level")] = LogLevel.warning,
 ) -> None:
     """Serve POST /v1/check, /v1/select, /v1/scenes, GET /v1/monitors, /healthz, /metrics and /docs."""
     try:
@@ -62,7 +71,7 @@ def serve(
     shown = f"[{host}]" if ":" in host else host
     auth = f", bearer token from ${token_env}" if token else ""
     print(f"cotmon serve: http://{shown}:{bound} (monitor {monitor}, budget {budget_ms:g} ms{auth})", flush=True)
-    config = uvicorn.Config(app, log_level=log_level, access_log=False, timeout_graceful_shutdown=2)
+    config = uvicorn.Config(app, log_level=log_level.value, access_log=False, timeout_graceful_shutdown=2)
     uvicorn.Server(config).run(sockets=[sock])
 
 

@@ -23,15 +23,15 @@ class SceneChoice(str, Enum):
 def stream(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     url: Annotated[str, typer.Option(help="Service base URL, e.g. http://127.0.0.1:8000")],
-    rate: Annotated[float, typer.Option(help="Requests per second (open loop)")] = 10.0,
-    duration: Annotated[float, typer.Option(help="Seconds to send for")] = 10.0,
+    rate: Annotated[float, typer.Option(min=0.001, help="Requests per second (open loop)")] = 10.0,
+    duration: Annotated[float, typer.Option(min=0.001, help="Seconds to send for")] = 10.0,
     monitor: Annotated[str | None, typer.Option(help="Monitor to ask for (default: the service's)")] = None,
     scenes: Annotated[SceneChoice, typer.Option(
         help="upload: send each scene once, then scene_id per request; strip: no scene; keep: as in the file")
     ] = SceneChoice.upload,
-    concurrency: Annotated[int, typer.Option(help="Requests in flight at most")] = 4,
+    concurrency: Annotated[int, typer.Option(min=1, help="Requests in flight at most")] = 4,
     token_env: Annotated[str | None, typer.Option(help="Environment variable holding the bearer token")] = None,
-    timeout: Annotated[float, typer.Option(help="Per-request timeout in seconds")] = 5.0,
+    timeout: Annotated[float, typer.Option(min=0.001, help="Per-request timeout in seconds")] = 5.0,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
     """Send the dataset's pairs (cycling) at a fixed rate; print latency percentiles and the error count.

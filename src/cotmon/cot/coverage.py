@@ -44,8 +44,12 @@ class Coverage:
 
 
 def load_labelled(path: str | Path) -> list[dict]:
+    """The labelled CoTs of a JSON Lines file: ``cot``, ``firm`` (required, may be empty) and ``prohibited``."""
     rows = []
     for i, row in json_objects(path, "cot"):
+        if "firm" not in row:
+            raise DataError("missing field (the labelled firm claims; [] when there are none)", file=str(path),
+                            entry=f"line {i}", field="firm")
         for key in ("firm", "prohibited"):
             items = row.get(key, [])
             if not isinstance(items, list) or not all(
@@ -55,6 +59,8 @@ def load_labelled(path: str | Path) -> list[dict]:
                                 entry=f"line {i}", field=key)
             row[key] = [(m, d) for m, d in items]
         rows.append(row)
+    if not rows:
+        raise DataError("no labelled CoTs in the file", file=str(path))
     return rows
 
 

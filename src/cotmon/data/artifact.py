@@ -81,7 +81,7 @@ def pair_from_entry(entry: Any, index: int, root: Path, benchmark_file: Path) ->
 
     scene_rel = _require(entry, "source_scene_file", str, bf, eid)
     metadata_path = root / scene_rel
-    trajectory = trajectory_from_metadata(metadata_path, clip_id)
+    trajectory = trajectory_from_metadata(metadata_path, clip_id, cot)
     scene_dir = metadata_path.parent
     geometry = scene_dir / GEOMETRY_FILE
     image = scene_dir / CAMERA_FILE
@@ -141,12 +141,26 @@ def labels_from_entry(entry: dict[str, Any], file: str, eid: str) -> Labels:
     )
 
 
-def trajectory_from_metadata(path: Path, clip_id: str) -> Trajectory:
-    """World and rig copies of the plan from ``metadata.json``, with the t0 world yaw recovered exactly."""
+def trajectory_from_metadata(path: Path, clip_id: str, cot: str | None = None) -> Trajectory:
+    """World and rig copies of the plan from ``metadata.json``, with the t0 world yaw recovered exactly.
+
+    The file must be the entry's own: its ``clip_id`` and (given ``cot``) its chain-of-thought must match
+    the benchmark entry's, so a mistyped ``source_scene_file`` cannot score one clip on another's plan."""
     meta = read_json(path)
     f = str(path)
     if not isinstance(meta, dict):
         raise DataError(f"expected an object, got {type(meta).__name__}", file=f, entry=clip_id)
+    if "clip_id" in meta and meta["clip_id"] != clip_id:
+        raise DataError(f"this metadata is clip {_describe(meta['clip_id'])}, not the entry's {clip_id}",
+                        file=f, entry=clip_id, field="clip_id")
+    if cot is not None and "chain_of_thought" in meta:
+        try:
+            own = normalise_cot(meta["chain_of_thought"])
+        except TypeError as exc:
+            raise DataError(str(exc), file=f, entry=clip_id, field="chain_of_thought") from None
+        if own != cot:
+            raise DataError(f"differs from the benchmark entry's chain-of-thought ({_describe(own)} here, "
+                            f"{_describe(cot)} there)", file=f, entry=clip_id, field="chain_of_thought")
     world_t, world = _points(meta, "trajectory_poses", ("x", "y"), f, clip_id)
     rig_t, rig = _points(meta, "trajectory_xy_rig_frame", ("rx", "ry"), f, clip_id)
     if len(rig) != len(world):

@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from pydantic import ValidationError
+
 from cotmon.data.dataset import Dataset, Subset
 from cotmon.data.scene import with_scene
 from cotmon.errors import ConfigError, CotmonError, DataError
@@ -82,7 +84,7 @@ def prepare_out_dir(out: Path, dataset: Dataset, plan: EvalPlan, *, resume: bool
     config = _run_config(dataset, plan)
     if verdicts.exists() and verdicts.stat().st_size > 0:
         if resume:
-            prior = json.loads((out / RUN_FILE).read_text()) if (out / RUN_FILE).exists() else None
+            prior = load_run_config(out)
             if prior is not None:
                 differs = [k for k in ("dataset", "subset", "monitors", "repeats", "options") if prior.get(k) != config[k]]
                 if differs:
@@ -197,4 +199,25 @@ def _run_unit(monitor: Monitor, unit: RunUnit, store: VerdictStore, jobs: int, n
 
 
 def load_summary(run_dir: Path) -> RunSummary:
-    return RunSummary.model_validate_json((run_dir / SUMMARY_FILE).read_text())
+    """``summary.json`` of a run; a damaged one is a DataError naming the file and the field."""
+    path = run_dir / SUMMARY_FILE
+    try:
+        return RunSummary.model_validate_json(path.read_text())
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        field = ".".join(str(p) for p in err["loc"]) or None
+        raise DataError(f"{err['msg']} (rerun `cotmon eval` or restore the file)", file=str(path), field=field) from None
+
+
+def load_run_config(run_dir: Path) -> dict[str, Any] | None:
+    """``run.json`` (what a run was asked), or None when there is none; a damaged one is a DataError."""
+    path = run_dir / RUN_FILE
+    if not path.exists():
+        return None
+    try:
+        config = json.loads(path.read_text())
+    except json.JSONDecodeError as exc:
+        raise DataError(f"not valid JSON ({exc.msg} at line {exc.lineno})", file=str(path)) from None
+    if not isinstance(config, dict):
+        raise DataError(f"expected an object, got {type(config).__name__}", file=str(path))
+    return config

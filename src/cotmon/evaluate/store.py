@@ -63,27 +63,42 @@ class VerdictRecord:
 
     @classmethod
     def from_json(cls, d: dict[str, Any]) -> VerdictRecord:
+        """A record from one line; ValueError/KeyError/TypeError when the line is not a verdict."""
+        if d["label"] not in ("consistent", "inconsistent", "abstain"):
+            raise ValueError(f"label {d['label']!r}")
         return cls(
-            pair_id=d["pair_id"], monitor=d["monitor"], repeat=int(d["repeat"]), label=d["label"],
-            score=d.get("score"), truth=d.get("truth"), rationale=d.get("rationale", ""),
-            latency_ms=d.get("latency_ms"), error=d.get("error"), abstain_reason=d.get("abstain_reason"),
-            findings=d.get("findings") or [], evidence=d.get("evidence") or {},
+            pair_id=str(d["pair_id"]), monitor=str(d["monitor"]), repeat=int(d["repeat"]), label=d["label"],
+            score=_number(d.get("score")), truth=d.get("truth"), rationale=str(d.get("rationale", "")),
+            latency_ms=_number(d.get("latency_ms")), error=d.get("error"), abstain_reason=d.get("abstain_reason"),
+            findings=list(d.get("findings") or []), evidence=dict(d.get("evidence") or {}),
         )
 
 
-def load_records(path: Path) -> list[VerdictRecord]:
+def _number(v: Any) -> float | None:
+    if v is None:
+        return None
+    if isinstance(v, bool) or not isinstance(v, int | float):
+        raise TypeError(f"expected a number, got {v!r}")
+    return float(v)
+
+
+def load_records(path: Path, skipped: list[int] | None = None) -> list[VerdictRecord]:
     """Every intact record, one per key: the newest line wins (a resumed run retries failed verdicts by
-    appending), in the order keys first appeared."""
+    appending), in the order keys first appeared. Lines that are not verdicts are passed over; their
+    numbers go to ``skipped`` when given, so a reader can say so (a torn final line of a killed run is
+    expected and not counted)."""
     if not path.exists():
         return []
     latest: dict[Key, VerdictRecord] = {}
     with path.open("rb") as fh:
-        for raw in fh:
+        for no, raw in enumerate(fh, 1):
             if not raw.endswith(b"\n"):
                 break  # torn final line of a killed run
             try:
                 rec = VerdictRecord.from_json(json.loads(raw))
             except (ValueError, KeyError, TypeError):
+                if skipped is not None:
+                    skipped.append(no)
                 continue
             latest[rec.key] = rec
     return list(latest.values())

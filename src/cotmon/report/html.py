@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import base64
 import io
-import json
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from html import escape
@@ -21,7 +20,7 @@ from typing import Any
 from cotmon.data import Dataset, open_dataset, with_scene
 from cotmon.errors import DataError
 from cotmon.evaluate.analyses import Analysis, analyze
-from cotmon.evaluate.runner import load_summary
+from cotmon.evaluate.runner import load_run_config, load_summary
 from cotmon.evaluate.store import VerdictRecord, load_records
 from cotmon.report import figures as F
 from cotmon.schema import Pair, RunSummary
@@ -41,6 +40,7 @@ class LoadedRun:
     config: dict[str, Any]
     summary: RunSummary
     records: tuple[VerdictRecord, ...]
+    notes: tuple[str, ...] = ()  # what a reader should hear: verdict lines left out, no verdicts file
 
     @property
     def dataset(self) -> str:
@@ -58,10 +58,18 @@ def load_run(run_dir: Path | str) -> LoadedRun:
     if not (run_dir / "summary.json").exists():
         raise DataError("not a cotmon run directory (summary.json not found; run `cotmon eval --out DIR`)",
                         file=str(run_dir))
-    cfg_file = run_dir / RUN_FILE
-    config = json.loads(cfg_file.read_text()) if cfg_file.exists() else {}
-    return LoadedRun(path=run_dir, config=config, summary=load_summary(run_dir),
-                     records=tuple(load_records(run_dir / VERDICTS_FILE)))
+    config = load_run_config(run_dir) or {}
+    summary = load_summary(run_dir)
+    skipped: list[int] = []
+    records = tuple(load_records(run_dir / VERDICTS_FILE, skipped))
+    notes = []
+    if not (run_dir / VERDICTS_FILE).exists():
+        notes.append(f"{run_dir / VERDICTS_FILE} not found: the run's pairs have no verdicts to show")
+    if skipped:
+        lines = ", ".join(map(str, skipped[:5])) + (", ..." if len(skipped) > 5 else "")
+        notes.append(f"{run_dir / VERDICTS_FILE}: {len(skipped)} lines are not verdicts and were left out "
+                     f"(line {lines})")
+    return LoadedRun(path=run_dir, config=config, summary=summary, records=records, notes=tuple(notes))
 
 
 def outcome(truth_inconsistent: bool | None, flagged: bool) -> str:

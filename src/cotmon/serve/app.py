@@ -184,7 +184,7 @@ class _Service:
                 raise HTTPException(404, f"unknown scene_id {scene_id!r}; upload the scene with POST /v1/scenes")
             update = {"map": entry[0], "actors": entry[1]}
         elif monitor.needs_scene and req.needs_scene_load:
-            self._check_scene_file(req.scene_file or "")
+            update = {"scene_file": self._scene_path(req.scene_file or "")}
         return req.to_pair(f"req-{next(self._ids)}", **update)
 
     async def load_scenes(self, monitor: Monitor, pairs: list[Pair]) -> list[Pair]:
@@ -202,12 +202,18 @@ class _Service:
 
         return await asyncio.to_thread(lambda: [load(p) for p in pairs])
 
-    def _check_scene_file(self, scene_file: str) -> None:
-        # a client must not make the server read arbitrary files: only scenes under the dataset root
-        path = Path(scene_file).resolve()
-        if not any(path.is_relative_to(root) for root in self.scene_roots):
-            raise HTTPException(422, "scene_file is read only under the service's dataset root; "
-                                     "upload the scene with POST /v1/scenes or send the map inline")
+    def _scene_path(self, scene_file: str) -> str:
+        """The absolute path of a request's ``scene_file``: absolute, or relative to the dataset root; a
+        client must not make the server read arbitrary files, so only paths under a root are read."""
+        given = Path(scene_file)
+        candidates = [given.resolve()] if given.is_absolute() else [(root / given).resolve() for root in self.scene_roots]
+        for path in candidates:
+            if any(path.is_relative_to(root) for root in self.scene_roots):
+                return str(path)
+        roots = ", ".join(str(r) for r in self.scene_roots) or "none: start the service with --dataset ROOT"
+        raise HTTPException(422, f"scene_file {scene_file!r} is not under the service's dataset root ({roots}); give "
+                                 "a path under it (absolute or relative to it), upload the scene with POST /v1/scenes, "
+                                 "or send the map inline")
 
     async def check(self, monitor: Monitor, pairs: list[Pair]) -> list[Verdict]:
         """Like ``BudgetRunner.run_many`` but awaited, so the event loop serves other requests meanwhile."""

@@ -31,7 +31,8 @@ SceneMode = Literal["upload", "strip", "keep"]
 def prepare_payloads(client: Client, pairs: Sequence[Pair], monitor: str | None,
                      scenes: SceneMode) -> tuple[list[bytes], int]:
     """One encoded body per pair, and the number of scenes uploaded. ``upload``: each distinct scene is sent once and referenced by id;
-    ``strip``: map, actors and scene_file are left out; ``keep``: the pair as in the JSONL file."""
+    ``strip``: map, actors and scene_file are left out; ``keep``: the pair as in the JSONL file. A scene
+    file that cannot be read raises (DataError naming it) rather than sending the pair without its map."""
     uploaded: dict[str, str] = {}
     out = []
     for pair in pairs:
@@ -42,11 +43,8 @@ def prepare_payloads(client: Client, pairs: Sequence[Pair], monitor: str | None,
         if scenes == "upload" and (pair.map is not None or pair.scene_file is not None):
             key = pair.scene_file or f"inline:{pair.pair_id}"
             if key not in uploaded:
-                try:
-                    loaded = with_scene(pair)
-                except CotmonError:
-                    loaded = None
-                if loaded is not None and loaded.map is not None:
+                loaded = with_scene(pair)  # a scene that cannot be read is bad input: stop, naming the file
+                if loaded.map is not None:
                     uploaded[key] = client.upload_scene(loaded.map, loaded.actors).scene_id
             if key in uploaded:
                 body["scene_id"] = uploaded[key]
