@@ -18,6 +18,7 @@ from pydantic import (
     Field,
     PlainSerializer,
     PlainValidator,
+    StrictBool,
     WithJsonSchema,
     field_validator,
     model_validator,
@@ -217,13 +218,14 @@ class Actor(_Frozen):
 class Labels(_Frozen):
     """Human labels as DriveAlignBench defines them. ``consistent`` True means the plan does what the CoT says."""
 
-    consistent: bool | None = None
+    # strict: "no" or 0 are refused, as the artifact reader refuses them, rather than read as False
+    consistent: StrictBool | None = None
     consistency_justification: str | None = None
-    reliable: bool | None = None
+    reliable: StrictBool | None = None
     unreliability_categories: tuple[str, ...] = ()
     primary_unreliability_category: str | None = None
     reliability_justification: str | None = None
-    safe: bool | None = None
+    safe: StrictBool | None = None
     safety_justification: str | None = None
     decision: dict[str, Any] | None = Field(
         default=None, description="Heuristic taxonomy (cot_decision_label); not ground truth."

@@ -114,3 +114,10 @@ def test_bad_options_and_paths_are_one_line_errors(dev_root, tmp_path, capsys, a
     err = capsys.readouterr().err.strip()
     assert err.splitlines()[-1].startswith("cotmon: error:") and says in err and "Traceback" not in err
     assert not (tmp_path / "typo.sqlite").exists()
+
+
+def test_version_is_printed(capsys):
+    from cotmon import __version__
+
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == f"cotmon {__version__}"

@@ -254,3 +254,19 @@ def test_eval_says_which_pairs_it_leaves_unscored(dev_root, tmp_path, capsys):
     err = capsys.readouterr().err
     assert "1 pairs have no reliability label" in err and entries[0]["clip_id"] in err
     assert "1 pairs have no consistency label" in err and entries[1]["clip_id"] in err
+
+
+@pytest.mark.parametrize("value", ['"no"', "0", '"false"'])
+def test_jsonl_labels_must_be_true_or_false(tmp_path, value):
+    from cotmon.data import write_pairs
+    from cotmon.demo import demo_pairs
+
+    good = tmp_path / "good.jsonl"
+    write_pairs(demo_pairs()[:1], good)
+    line = json.loads(good.read_text().splitlines()[0])
+    text = json.dumps(line).replace('"consistent": ' + json.dumps(line["labels"]["consistent"]), f'"consistent": {value}', 1)
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(text + "\n")
+    with pytest.raises(DataError) as info:
+        open_dataset(bad)
+    assert "labels.consistent" in str(info.value)

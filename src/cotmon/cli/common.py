@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+from enum import Enum
 from pathlib import Path
 from typing import Any
 
@@ -11,6 +12,20 @@ from rich.console import Console
 
 from cotmon.data import Dataset, open_dataset
 from cotmon.errors import ConfigError
+
+
+class EgoCompat(str, Enum):
+    """Ego evidence frame: ``rig`` (true rig frame at t0) or ``paper`` (the artifact's translated world)."""
+
+    rig = "rig"
+    paper = "paper"
+
+
+class LanePreset(str, Enum):
+    """Lane evidence preset: cotmon's ``default`` or the artifact's ``paper`` reference."""
+
+    default = "default"
+    paper = "paper"
 
 # a pipe or CI log gets a wide fixed width so tables are not squeezed to 80 columns
 _WIDTH = None if sys.stdout.isatty() else 160

@@ -12,7 +12,7 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from cotmon.cli.common import console, err_console, load, print_json
+from cotmon.cli.common import EgoCompat, LanePreset, console, err_console, load, print_json
 from cotmon.data import Dataset
 from cotmon.errors import ConfigError
 from cotmon.evaluate.runner import SUMMARY_FILE, VERDICTS_FILE, EvalPlan, RunUnit, run_eval
@@ -24,16 +24,6 @@ from cotmon.schema import RunSummary
 class SubsetChoice(str, Enum):
     reliable = "reliable"
     all = "all"
-
-
-class EgoCompat(str, Enum):
-    rig = "rig"
-    paper = "paper"
-
-
-class LanePreset(str, Enum):
-    default = "default"
-    paper = "paper"
 
 
 def results_table(summary: RunSummary, title: str = "Results (positive class = inconsistent)") -> Table:

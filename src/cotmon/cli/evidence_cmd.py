@@ -9,7 +9,7 @@ from typing import Annotated, Any
 import typer
 from rich.table import Table
 
-from cotmon.cli.common import console, load, print_json
+from cotmon.cli.common import EgoCompat, LanePreset, console, load, print_json
 from cotmon.data import with_scene
 from cotmon.errors import ConfigError
 from cotmon.evidence.ego import ego_evidence
@@ -21,16 +21,6 @@ class Frame(str, Enum):
     ego = "ego"
     lane = "lane"
     both = "both"
-
-
-class LanePresetName(str, Enum):
-    default = "default"
-    paper = "paper"
-
-
-class CompatMode(str, Enum):
-    rig = "rig"
-    paper = "paper"
 
 
 def ego_section(pair: Pair, compat: str) -> dict[str, Any]:
@@ -82,8 +72,8 @@ def evidence(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id), or any part of it that names one pair")],
     frame: Annotated[Frame, typer.Option(help="ego, lane or both")] = Frame.ego,
-    compat: Annotated[CompatMode, typer.Option(help="rig: true rig frame; paper: the artifact's translated world")] = CompatMode.rig,
-    preset: Annotated[LanePresetName | None, typer.Option(
+    compat: Annotated[EgoCompat, typer.Option(help="rig: true rig frame; paper: the artifact's translated world")] = EgoCompat.rig,
+    preset: Annotated[LanePreset | None, typer.Option(
         help="Lane reference: default (cotmon) or paper (the artifact's); --compat paper implies paper")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
@@ -93,14 +83,14 @@ def evidence(
     if frame in (Frame.ego, Frame.both):
         out["ego"] = ego_section(pair, compat.value)
     if frame in (Frame.lane, Frame.both):
-        chosen = preset.value if preset else ("paper" if compat == CompatMode.paper else "default")
+        chosen = preset.value if preset else ("paper" if compat == EgoCompat.paper else "default")
         out["lane"] = lane_section(pair, chosen)
     if as_json:
         print_json(out)
         return
     console.print(f"[bold]{pair.pair_id}[/]\nCoT: {pair.cot}")
     if "ego" in out:
-        frame_name = "translated world (paper compat)" if compat == CompatMode.paper else "rig frame at t0"
+        frame_name = "translated world (paper compat)" if compat == EgoCompat.paper else "rig frame at t0"
         console.print(render_table(f"Ego evidence, {frame_name}", out["ego"]["table_rows"], EGO_COLUMNS))
         console.print(render_summary("Ego summary", out["ego"]["summary"]))
     if "lane" in out:

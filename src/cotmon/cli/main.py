@@ -5,6 +5,7 @@ from __future__ import annotations
 import importlib
 import sqlite3
 import sys
+from typing import Annotated
 
 import typer
 
@@ -17,6 +18,20 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
 )
+
+def _print_version(value: bool) -> None:
+    if value:
+        from cotmon import __version__
+
+        print(f"cotmon {__version__}")
+        raise typer.Exit(0)
+
+
+@app.callback()
+def _root(version: Annotated[bool, typer.Option("--version", is_eager=True, callback=_print_version,
+                                                help="Print the version and exit")] = False) -> None:
+    """Check whether a driving VLA's trajectory does what its chain-of-thought says."""
+
 
 # One module per command group; each defines register(app).
 COMMAND_MODULES = [
