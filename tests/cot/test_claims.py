@@ -368,3 +368,20 @@ def test_a_clause_opening_with_if_hedges_its_maneuver_however_long_the_condition
     # the condition reaches the clause after its comma only
     assert [c.maneuver for c in parse_cot("If the lead vehicle brakes hard in front of us, slow down, then keep lane").firm] == [
         "keep_lane"]
+
+
+@pytest.mark.parametrize("cot, expected", [
+    # found by a black-box review: another road user's maneuvers read as the ego's
+    ("Keep distance from the lead vehicle, which is changing lanes to the right.", ["keep_distance"]),
+    ("Keep lane behind the bus, which is turning right.", ["keep_lane"]),
+    ("Change lanes to the left to pass the truck, which is slowing down.", ["lane_change left"]),
+    ("Keep lane; the truck ahead is slowing and changing lanes to the left.", ["keep_lane"]),
+    ("Keep lane; the bus ahead is pulling over and stopping.", ["keep_lane"]),
+    ("Maintain speed; the car on the right is slowing and turning right.", ["keep_speed"]),
+    # the ego's own joined verbs stay the ego's, and a comma alone does not make the next command another's
+    ("Ego is slowing and changing lanes to the left.", ["slow", "lane_change left"]),
+    ("Keep lane behind the truck, slow down.", ["keep_lane", "slow"]),
+    ("A change to the right lane and a right turn are needed for the slip lane.", ["lane_change right", "turn right"]),
+])
+def test_other_road_users_clauses_and_joined_verbs(cot, expected):
+    assert [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm] == expected

@@ -209,12 +209,18 @@ _US = r"(?:us|ego|the\s+ego(?:\s+vehicle|\s+car)?)"  # the ego as an object: "ah
 _OTHER_AGENT = re.compile(
     r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
     r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|road|"
-    r"roads|highway|street|carriageway|freeway|motorway|lanes?)\s+"
+    r"roads|highway|street|carriageway|freeway|motorway|lanes?)"
+    # a non-restrictive clause: "keep distance from the lead vehicle, which is changing lanes to the right"
+    r"(?:,\s*(?:which|who)\s+(?:is|are)\s+|\s+"
     # where it is: "the car ahead is slowing", "the car to our left is stopping"
     r"(?:(?:ahead(?:\s+of\s+" + _US + r")?|behind(?:\s+" + _US + r")?|in\s+front(?:\s+of\s+" + _US + r")?|"
     r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
     r"(?:to|on)\s+(?:our|the)\s+(?:left|right)|in\s+(?:the|our)\s+(?:left|right|adjacent|next|other)\s+lane)\s+)?"
-    r"(?:that\s+|which\s+)?(?:is\s+|are\s+)?$")
+    r"(?:that\s+|which\s+)?(?:is\s+|are\s+)?)$")
+# "the truck ahead is slowing and changing lanes to the left": a second -ing verb joined to another road
+# user's keeps that road user as its subject
+_JOINED_GERUND = re.compile(r"\s*,?\s*(?:and|or)\s+$")
+_WORD = re.compile(r"[a-z]+")
 # inside a reason, "(,) and" + an imperative ego verb starts a new action clause
 _RESUME = re.compile(
     r",\s*(?:and|while\s+we)\s+(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
@@ -372,6 +378,15 @@ def _other_agent(text: str, clause_start: int, start: int) -> bool:
     return bool(_OTHER_AGENT.search(near)) and not _PREPOSITION.match(text, start)
 
 
+def _joined_to_other(claims: list[Claim], text: str, start: int, step: int) -> bool:
+    """The maneuver at ``start`` is an -ing verb joined by "and"/"or" to one that described another road user."""
+    if not claims or claims[-1].segment != step or claims[-1].modality != "reason":
+        return False
+    word = _WORD.match(text, start)
+    return word is not None and word.group().endswith("ing") and bool(
+        _JOINED_GERUND.fullmatch(text, claims[-1].span[1], start))
+
+
 def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
     for m in _PURPOSE.finditer(seg, start, end):
         if m.group(1) in lex.purpose_skip or m.group(1).endswith("ing") or _CATENATIVE.search(seg, 0, m.start()):
@@ -494,7 +509,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
-            elif _other_agent(text, clause.start, start) or _BLOCKED.search(prefix):
+            elif (_other_agent(text, clause.start, start) or _BLOCKED.search(prefix)
+                  or _joined_to_other(claims, text, start, step)):
                 modality = "reason"
             elif (_hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end)
                   or _IF_OPENED.fullmatch(text, clause.start, start)

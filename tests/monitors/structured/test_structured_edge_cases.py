@@ -163,3 +163,19 @@ def test_without_a_map_a_nudge_held_a_whole_lane_over_is_a_lane_change(monitor):
 
     assert label(monitor, "Nudge left to overtake the stopped truck", held(3.6)).label == "inconsistent"
     assert label(monitor, "Nudge left to overtake the stopped truck", held(2.0)).label == "consistent"
+
+
+@pytest.mark.parametrize(("degrees", "radius", "label"), [
+    (50, 8, "inconsistent"),  # a junction turn is no lane change
+    (50, 15, "inconsistent"),
+    (20, 15, "consistent"),  # a small rotation on a tight path: still a possible lane change
+    (50, 150, "consistent"),  # a road bend (wide, under the 60° limit)
+])
+def test_a_lane_change_is_no_junction_turn(monitor, degrees, radius, label):
+    turn = -math.radians(degrees)  # to the right
+    bend = arc((10, 0), 0, radius, turn)
+    end, heading = bend[-1], turn
+    path = chain(straight((0, 0), 0, 10), bend, straight((end[0], end[1]), heading, 200))
+    speed = 6.0 if radius < 100 else 23.0  # both cover the whole bend within the horizon
+    v = monitor.check(Pair(pair_id="t", cot="Change lanes to the right to follow the route.", trajectory=along(path, speed)))
+    assert v.label == label, v.rationale

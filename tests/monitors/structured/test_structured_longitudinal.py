@@ -607,3 +607,21 @@ def test_a_brief_gain_is_no_acceleration_when_the_plan_ends_well_below_its_start
     assert_label(monitor, "Accelerate to close the gap, then slow down behind the lead vehicle.", speeds, "consistent")
     # and a gain that eases off within the keep-speed tolerance still accelerates
     assert_label(monitor, "Accelerate to merge.", np.where(T < 2.0, 20 + T, 22 - 0.5 * (T - 2.0)), "consistent")
+
+
+# ---------------------------------------------------------------- black-box review: yielding means giving way
+
+
+@pytest.mark.parametrize(("speeds", "label"), [
+    (const(10), "inconsistent"),  # holding 36 km/h past a pedestrian is no yield
+    (const(12), "inconsistent"),
+    (const(6), "consistent"),  # passing at a slow pace
+    (brake(10, 1.0), "consistent"),  # slowing
+    (const(0), "consistent"),  # standing
+])
+def test_yielding_to_a_pedestrian_means_slowing_standing_or_a_slow_pace(monitor, speeds, label):
+    assert_label(monitor, "Yield to the pedestrian in the crosswalk.", speeds, label)
+
+
+def test_a_later_yield_may_lie_past_the_horizon(monitor):
+    assert_label(monitor, "Keep lane, then yield to the pedestrians at the next crosswalk.", const(10), "consistent")

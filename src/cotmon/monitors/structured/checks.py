@@ -145,6 +145,19 @@ def _undoes_earlier_move(c: Claim, p: ParsedCot) -> bool:
         for o in p.firm)
 
 
+def _not_a_turn(c: Claim, f: Facts, cfg: StructuredConfig) -> Check:
+    """A lane change rotates the ego little: it is no turn of over 60° on any radius, nor the junction turn
+    that keep lane rules out (≥ 45° on a tight radius, turn_happened)."""
+    h = _turning(f)
+    r_any = abs(h) / cfg.lane_change_max_heading_deg
+    r_junction, observed = turn_happened(f, cfg)
+    if r_junction > r_any:
+        return Check(c.describe(), f"a lane change, not a junction turn (< {cfg.keep_lane_max_turn_deg:.0f}° on a tight radius)",
+                     observed, _ratio(r_junction))
+    return Check(c.describe(), f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
+                 f"turns {h:+.0f}°", _ratio(r_any))
+
+
 def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """nudge / shift / lane change toward a side: move that way, not the other way; size by maneuver."""
     lat = f.lateral
@@ -152,9 +165,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     back = _undoes_earlier_move(c, p)
     if lat.source == "none":
         if c.maneuver == "lane_change" and not p.has("turn") and not p.has("u_turn"):
-            h = abs(_turning(f))
-            out.append(Check(c.describe(), f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
-                             f"turns {_turning(f):+.0f}°", _ratio(h / cfg.lane_change_max_heading_deg)))
+            out.append(_not_a_turn(c, f, cfg))
         if c.direction is not None and lat.side_hint_m is not None and not back:  # where both readings agree
             hint = lat.side_hint_m
             wrong = hint < 0 if c.direction == "left" else hint > 0
@@ -190,9 +201,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
                              f"moves {_m(toward)} {d} and comes back: a nudge, not a lane change",
                              _ratio(1.0 + (done - toward) / done)))
         if not p.has("turn") and not p.has("u_turn") and f.speed.path_m >= cfg.min_path_for_heading_m:
-            h = abs(_turning(f))
-            out.append(Check(c.describe(), f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
-                             f"turns {_turning(f):+.0f}°", _ratio(h / cfg.lane_change_max_heading_deg)))
+            out.append(_not_a_turn(c, f, cfg))
     else:
         need = cfg.nudge_min_m
         out.append(must_happen(c.describe(), f"moves at least {_limit(need)} {d}", f"peak {_m(toward)} {d}",
@@ -368,7 +377,12 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
     # "yield, then continue" from a standstill, or "yield before proceeding" standing a while: it has waited
     waited = _waits_then_moves(c, p, f, cfg) is not None
     r = 0.0 if dipped or waited else rise / (1.5 * cfg.speed_rise_tolerance_mps)
-    return [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
+    out = [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
+    # giving way is slowing, standing, or passing at a slow pace: holding 36 km/h past a pedestrian is not
+    held = 0.0 if dipped or waited or s.v_min_mps <= cfg.slowly_max_speed_mps else s.v_min_mps / cfg.slowly_max_speed_mps
+    out.append(must_happen(c.describe(), f"gives way (slows, or keeps under {cfg.slowly_max_speed_mps:g} m/s)",
+                           _speeds(f), _ratio(held)))
+    return out
 
 
 def check_wait(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
