@@ -88,7 +88,7 @@ def test_taxonomy_tags_and_filters_are_on_the_page(page):
     assert any("lat:lane_change" in _attr(c, "data-tags") for c in _cards(page))
 
 
-def test_cards_embed_camera_and_bev_and_say_why_a_map_is_missing(dev_root, dev_dataset, tmp_path):
+def test_cards_embed_camera_and_bev_and_draw_the_plan_alone_without_a_map(dev_root, dev_dataset, tmp_path):
     reliable = dev_dataset.select("reliable")
     with_map = next(p for p in reliable if p.scene_file)
     without = next(p for p in reliable if not p.scene_file)
@@ -96,9 +96,10 @@ def test_cards_embed_camera_and_bev_and_say_why_a_map_is_missing(dev_root, dev_d
     html = render_report(load_run(run))
     assert html.count("data:image/jpeg;base64,") == 2
     assert len(_cards(html)) == 2
-    assert "no scene map for this pair" in html
     cards = html.split("<main id='cards'>", 1)[1]
-    assert cards.count("data:image/png;base64,") == 1  # the BEV of the pair that has a map
+    assert "(no map: the plan alone)" in cards
+    assert cards.count("data:image/png;base64,") == 2  # a BEV over the map, and the plan alone
+    assert "human: " in cards and "inconsistent as the positive class" in html  # whose label is whose
 
 
 def _handmade_run(tmp: Path, dataset: str, pairs: list[Pair], *, rationale: str) -> Path:
@@ -150,7 +151,7 @@ def test_structured_runs_get_the_facts_figure_on_each_card_and_report_progress(t
     html = render_report(load_run(run_dir), progress=lambda done, total: calls.append((done, total)))
     assert calls == [(1, 3), (2, 3), (3, 3)]
     cards = html.split("<main id='cards'>", 1)[1]
-    assert cards.count("structured monitor: lateral offset, speed, heading (recomputed) · click to enlarge") == 3
+    assert cards.count("structured monitor: lateral offset, speed, heading (recomputed) · click or Enter to enlarge") == 3
     assert "facts figure failed" not in cards
     # camera frames are absent in the demo, so every PNG on a card is a BEV or a facts figure: two per card
     assert cards.count("data:image/png;base64,") == 6

@@ -73,10 +73,51 @@ def test_report_in_chromium_cards_fn_filter_and_screenshot(dev_root, tmp_path):
             page.uncheck("#f-disagree")
 
             page.click("#f-outcome button[data-outcome=FN]")
+            assert page.locator("#f-outcome button[data-outcome=FN]").get_attribute("aria-pressed") == "true"
             page.evaluate("document.getElementById('filters').scrollIntoView()")
             page.screenshot(path=str(shots / "report_fn_filter.png"))
+
+            # triage order: the pairs humans marked unsafe come first, then the chosen monitor's misses
+            page.click("#f-outcome button[data-outcome=all]")
+            unsafe = page.locator("article.card[data-unsafe='1']").count()
+            assert unsafe > 0
+            order = page.locator("article.card").evaluate_all("els => els.map(e => e.dataset.unsafe)")
+            assert order[:unsafe] == ["1"] * unsafe
+            page.check("#f-unsafe")
+            assert page.locator("article.card:visible").count() == unsafe
+            # the filters live in the URL, so a filtered view can be shared and reloaded
+            page.click("#f-outcome button[data-outcome=FN]")
+            shared = page.url
+            assert "o=FN" in shared and "u=1" in shared
+            page.goto("about:blank")
+            page.goto(shared)
+            assert page.locator("#f-unsafe").is_checked()
+            assert page.locator("#f-outcome button.on").get_attribute("data-outcome") == "FN"
+            shown = page.locator("article.card:visible").count()
+            assert page.locator("#f-none").is_visible() == (shown == 0)
+            # some label matches none of the unsafe misses: the page says so instead of going blank
+            empty = None
+            for value in page.locator("#f-tag option").evaluate_all("els => els.map(e => e.value).filter(v => v)"):
+                page.select_option("#f-tag", value)
+                if page.locator("article.card:visible").count() == 0:
+                    empty = value
+                    break
+            assert empty is not None and page.locator("#f-none").is_visible()
+
+            # figures enlarge from the keyboard and close with Escape
             page.goto(page_file.as_uri())
+            img = page.locator("article.card .media img").first
+            img.focus()
+            page.keyboard.press("Enter")
+            assert "zoom" in (img.get_attribute("class") or "")
+            page.keyboard.press("Escape")
+            assert "zoom" not in (img.get_attribute("class") or "")
             page.screenshot(path=str(shots / "report_top.png"))
+
+            # on a phone the page does not scroll sideways: wide tables scroll inside their cards
+            page.set_viewport_size({"width": 390, "height": 844})
+            assert page.evaluate("document.documentElement.scrollWidth") <= 390
+            page.screenshot(path=str(shots / "report_phone.png"))
         finally:
             ctx.close()
     assert (shots / "report_fn_filter.png").stat().st_size > 10_000

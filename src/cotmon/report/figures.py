@@ -186,13 +186,16 @@ def comparison_figure(monitors: Sequence[MonitorRuns], *, title: str | None = No
     return fig
 
 
+_NO_JUDGE = "no judge (deterministic)"  # the legend entry of monitors such as structured
+
+
 def repeated_f1_figure(monitors: Sequence[MonitorRuns]) -> Figure:
     """F1 over repeated runs: mean ± sd per monitor variant and judge (dots = single runs), rules as lines."""
     fams = [(m, *monitor_family(m.name, m.judge)) for m in monitors]
     rules = [(m, v) for m, v, _ in fams if v == "Rule"]
     grouped = [(m, v, j) for m, v, j in fams if v != "Rule"]
     variants = list(dict.fromkeys(v for _, v, _ in grouped))
-    judges = list(dict.fromkeys(j or "—" for _, _, j in grouped))
+    judges = list(dict.fromkeys(j or _NO_JUDGE for _, _, j in grouped))
     fig = Figure(figsize=(max(5.5, 1.2 + 1.6 * len(variants) * max(1, len(judges)) / 2), 3.8), dpi=110)
     ax = fig.add_subplot(1, 1, 1)
     width = 0.8 / max(1, len(judges))
@@ -200,7 +203,7 @@ def repeated_f1_figure(monitors: Sequence[MonitorRuns]) -> Figure:
         color = _JUDGE_COLORS[ji % len(_JUDGE_COLORS)]
         first = True
         for vi, variant in enumerate(variants):
-            ms = [m for m, v, j in grouped if v == variant and (j or "—") == judge]
+            ms = [m for m, v, j in grouped if v == variant and (j or _NO_JUDGE) == judge]
             if not ms:
                 continue
             f = [x for m in ms for x in m.f1s]

@@ -143,13 +143,13 @@ def _camera(pair: Pair) -> tuple[str | None, str | None]:
 
 
 def _bev(pair: Pair) -> tuple[str | None, str | None]:
-    """BEV plot (cotmon.report.plots) of the pair with its map, or a reason there is none."""
+    """BEV plot (cotmon.report.plots) of the pair over its map, or of the plan alone when it has none."""
     from cotmon.report import plots  # matplotlib figures load only when a report draws them
 
     try:
         loaded = with_scene(pair)
-        if loaded.map is None or not loaded.map.lanes:
-            return None, "no scene map for this pair"
+        if loaded.map is None or not loaded.map.lanes:  # the plan alone, in its rig frame
+            return _b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded), dpi=BEV_DPI)), "image/png"), None
         lane = None
         try:
             from cotmon.evidence.lane import lane_evidence
@@ -187,8 +187,9 @@ def _palette_png(png: bytes, colors: int = 64) -> bytes:
     return buf.getvalue()
 
 
-def _fig(fig) -> str:
-    return f'<img class="fig" alt="" src="{_b64(F.figure_bytes(fig, "png"), "image/png")}">'
+def _fig(fig, alt: str = "") -> str:
+    alt = alt or (fig.axes[0].get_title() if fig.axes else "") or "figure"
+    return f'<img class="fig" alt="{_e(alt)}" src="{_b64(F.figure_bytes(fig, "png"), "image/png")}">'
 
 
 def _e(x: Any) -> str:
@@ -201,8 +202,11 @@ def _pct(x: float) -> str:
 
 def _summary_table(monitors: Sequence[_Monitor]) -> str:
     head = ("<tr><th>monitor</th><th>run</th><th>n</th><th>TP</th><th>FP</th><th>FN</th><th>TN</th><th>P</th>"
-            "<th>R</th><th>F1</th><th>F1 95% CI</th><th>κ</th><th>abst.</th><th>err.</th><th>miss.</th>"
-            "<th>p50 ms</th></tr>")
+            "<th>R</th><th>F1</th><th>F1 95% CI</th><th title='Cohen&#x27;s kappa against the human labels'>κ</th>"
+            "<th title='abstentions: the monitor could not decide (counted as not flagged)'>abst.</th>"
+            "<th title='failed verdicts: a judge call or a scene that failed (counted as not flagged)'>err.</th>"
+            "<th title='labelled pairs without a verdict'>miss.</th>"
+            "<th title='median time of one check inside the run (cotmon bench measures speed)'>p50 ms</th></tr>")
     rows = []
     for m in monitors:
         for r in m.runs.runs:
@@ -212,8 +216,15 @@ def _summary_table(monitors: Sequence[_Monitor]) -> str:
                 f"<td>{r.n}</td><td>{r.tp}</td><td>{r.fp}</td><td>{r.fn}</td><td>{r.tn}</td>"
                 f"<td>{r.precision:.2f}</td><td>{r.recall:.2f}</td><td><b>{r.f1:.3f}</b></td>"
                 f"<td>{r.f1_ci95[0]:.2f}–{r.f1_ci95[1]:.2f}</td><td>{r.kappa:.2f}</td><td>{r.abstained}</td>"
-                f"<td>{r.errors}</td><td>{r.missing}</td><td>{_e(r.latency_ms.get('p50'))}</td></tr>")
-    return f'<table class="summary">{head}{"".join(rows)}</table><p class="note">* = representative (median-F1) run; its verdicts fill the cards below.</p>'
+                f"<td>{r.errors}</td><td>{r.missing}</td><td>{_ms(r.latency_ms.get('p50'))}</td></tr>")
+    return (f'<table class="summary">{head}{"".join(rows)}</table><p class="note">* = representative (median-F1) run; '
+            "its verdicts fill the cards below. abst. = abstentions, err. = failed verdicts (both count as not "
+            "flagged), miss. = labelled pairs without a verdict; p50 ms is the time of a check inside the run "
+            "(`cotmon bench` measures speed).</p>")
+
+
+def _ms(x: Any) -> str:
+    return "" if x is None else f"{float(x):.3f}"
 
 
 def _analysis_section(a: Analysis) -> str:
@@ -267,9 +278,10 @@ def _tags(pair: Pair | None) -> list[tuple[str, str]]:
 
 
 def _label_badge(value: bool | None, yes: str, no: str) -> str:
+    """A human label (never a monitor's verdict), so it says whose it is."""
     if value is None:
-        return '<span class="badge">unlabelled</span>'
-    return f'<span class="badge {"ok" if value else "bad"}">{yes if value else no}</span>'
+        return f'<span class="badge">human: {_e(yes)} unlabelled</span>'
+    return f'<span class="badge {"ok" if value else "bad"}">human: {yes if value else no}</span>'
 
 
 def _card(pid: str, pair: Pair | None, monitors: Sequence[_Monitor], opts: ReportOptions) -> str:
@@ -296,6 +308,7 @@ def _card(pid: str, pair: Pair | None, monitors: Sequence[_Monitor], opts: Repor
             f"<td>{_e('' if r.score is None else f'{r.score:g}')}</td><td><span class='oc {_e(o)}'>{_e(o)}</span></td>"
             f"<td>{k}/{n}</td><td class='why'>{_e(why)}</td></tr>")
     disagree = len(labels - {"abstain"}) > 1
+    unsafe = pair is not None and pair.labels is not None and pair.labels.safe is False
     tags = _tags(pair)
     attrs = " ".join(f'data-{k}="{_e(v)}"' for k, v in outcomes.items())
     head_badges = ""
@@ -310,33 +323,40 @@ def _card(pid: str, pair: Pair | None, monitors: Sequence[_Monitor], opts: Repor
                     + "</dl>")
     media = []
     if opts.images and pair is not None:
-        figures = [("camera frame", _camera(pair)), ("bird's-eye view", _bev(pair))]
+        bev = "bird's-eye view" if pair.map is not None or pair.scene_file else "bird's-eye view (no map: the plan alone)"
+        figures = [("camera frame", _camera(pair)), (bev, _bev(pair))]
         structured = next((m for m in monitors if m.runs.monitor == "structured" and pid in m.records), None)
         if structured is not None:
             figures.append(("structured monitor: lateral offset, speed, heading (recomputed)",
                             _facts(pair, structured.lane_preset)))
         for kind, (uri, why) in figures:
             if uri:
-                media.append(f"<figure><img loading='lazy' alt='{_e(kind)}' src='{uri}'><figcaption>{_e(kind)} · click to enlarge"
-                             "</figcaption></figure>")
+                media.append(f"<figure><img loading='lazy' tabindex='0' role='button' alt='{_e(kind)}' src='{uri}'>"
+                             f"<figcaption>{_e(kind)} · click or Enter to enlarge</figcaption></figure>")
             else:
                 media.append(f"<figure class='none'><div>{_e(why)}</div><figcaption>{_e(kind)}</figcaption></figure>")
     cot = pair.cot if pair is not None else "(pair not found in the dataset)"
     return (
         f'<article class="card" id="{_e(pid)}" data-pair="{_e(pid)}" {attrs} data-disagree="{int(disagree)}" '
+        f'data-unsafe="{int(unsafe)}" '
         f'data-tags="{_e(" ".join(t for t, _ in tags))}">'
         f"<header><h3>{_e(pid)}</h3><div>{head_badges}"
         f"{_DISAGREE if disagree else ''}</div></header>"
         f"<p class='cot'>{_e(cot)}</p>"
         f"<div class='tags'>{''.join(f'<span>{_e(t)}</span>' for _, t in tags)}</div>"
         f"<div class='media'>{''.join(media)}</div>"
-        "<table class='verdicts'><tr><th>monitor</th><th>verdict</th><th>score</th><th>outcome</th>"
-        f"<th title='repeats of this monitor that flag the pair'>flagged in runs</th><th>rationale</th></tr>{''.join(rows)}</table>"
+        "<div class='scroll'><table class='verdicts'><tr><th>monitor</th><th>verdict</th>"
+        f"<th title='{_e(_SCORE_HELP)}'>score</th><th>outcome</th>"
+        f"<th title='repeats of this monitor that flag the pair'>flagged in runs</th><th>rationale</th></tr>{''.join(rows)}"
+        "</table></div>"
         f"{''.join(body)}</article>"
     )
 
 
 _DISAGREE = '<span class="badge warn">monitors disagree</span>'
+_SCORE_HELP = ("structured: how strongly the plan contradicts the CoT (1 or more is a contradiction); rule: 1 "
+               "consistent, 0 not; llm / f-llm and their replays: the judge's 1-5, at or below the threshold "
+               "(2) inconsistent")
 
 
 def _filters(monitors: Sequence[_Monitor], tag_values: Iterable[str]) -> str:
@@ -354,10 +374,14 @@ def _filters(monitors: Sequence[_Monitor], tag_values: Iterable[str]) -> str:
                       for o in ("all", "TP", "FP", "FN", "TN"))
     return (
         '<div id="filters"><label>monitor <select id="f-monitor">' + opts + "</select></label>"
-        f'<span class="seg" id="f-outcome">{buttons}</span>'
+        f'<span class="seg" id="f-outcome" role="group" aria-label="outcome">{buttons}</span>'
         '<label>label <select id="f-tag"><option value="">any</option>' + tag_opts + "</select></label>"
+        '<label><input type="checkbox" id="f-unsafe"> human: unsafe</label>'
         '<label><input type="checkbox" id="f-disagree"> monitors disagree</label>'
-        '<span id="f-count"></span></div>'
+        '<label>order <select id="f-order"><option value="triage">unsafe, then FN, FP first</option>'
+        '<option value="dataset">dataset order</option></select></label>'
+        '<span id="f-count" aria-live="polite"></span></div>'
+        '<p id="f-none" class="muted" hidden>No pair matches these filters.</p>'
     )
 
 
@@ -398,7 +422,10 @@ def render_report(run: LoadedRun, extra: Sequence[LoadedRun] = (), *, dataset: D
         f"<h1>{_e(title)}</h1><p class='meta'>{meta}</p>"
         f"<h2>Summary</h2>{_summary_table(monitors)}{figs}"
         f"<h2>Dataset labels (RQ1, RQ2, RQ4)</h2>{_analysis_section(analysis)}"
-        f"<h2>Pairs</h2>{_filters(monitors, tag_values)}<main id='cards'>{''.join(cards)}</main>"
+        f"<h2>Pairs</h2><p class='note'>Badges marked <i>human</i> are the annotators' labels; the table under "
+        f"each CoT holds the monitors' verdicts. Score: {_e(_SCORE_HELP)}. Outcome is TP/FP/FN/TN with "
+        f"inconsistent as the positive class.</p>"
+        f"{_filters(monitors, tag_values)}<main id='cards'>{''.join(cards)}</main>"
     )
     return _PAGE.replace("{{TITLE}}", _e(title)).replace("{{STYLE}}", _CSS).replace("{{SCRIPT}}", _JS).replace(
         "{{BODY}}", body)
@@ -428,7 +455,7 @@ h3{font-size:13px;margin:0;font-family:ui-monospace,monospace;word-break:break-a
 .meta,.note,.muted{color:var(--mut)}.note{font-size:12px}
 code{font-size:12px}
 table{border-collapse:collapse}
-table.summary{font-size:12.5px;margin:6px 0}
+table.summary{font-size:12.5px;margin:6px 0;display:block;overflow-x:auto;max-width:100%}
 table.summary th,table.summary td{border-bottom:1px solid var(--bd);padding:3px 8px;text-align:right}
 table.summary th:first-child,table.summary td:first-child{text-align:left}
 table.summary tr.rep td{background:#eef3ff}
@@ -450,8 +477,12 @@ ul.notes{font-size:12.5px;color:#444;margin:4px 0}
 .tags span{display:inline-block;font-size:11px;color:#444;border:1px solid var(--bd);border-radius:3px;padding:0 5px;margin:0 4px 4px 0}
 .media{display:flex;flex-wrap:wrap;gap:10px;margin:6px 0}
 .media figure{margin:0;flex:0 1 auto}
-.media img{display:block;height:300px;width:auto;max-width:100%;border:1px solid var(--bd);border-radius:3px;cursor:zoom-in}
-.media img.zoom{height:auto;max-height:90vh;cursor:zoom-out}
+.media img{display:block;height:auto;width:auto;max-height:300px;max-width:100%;border:1px solid var(--bd);border-radius:3px;cursor:zoom-in}
+.media img.zoom{position:fixed;inset:0;margin:auto;z-index:20;max-width:96vw;max-height:96vh;width:min(96vw,1400px);height:auto;object-fit:contain;background:#fff;box-shadow:0 0 0 100vmax rgba(0,0,0,.55);cursor:zoom-out}
+.media img:focus-visible{outline:3px solid #1f4e9c;outline-offset:2px}
+.scroll{overflow-x:auto;max-width:100%}
+@media (max-width:700px){body{padding:10px}#filters{position:static;gap:8px}#filters select{max-width:100%}
+ table.verdicts{min-width:560px}.media figure{flex:1 1 100%}.media figure.none div{width:100%}}
 .media figure.none div{width:300px;height:300px;display:flex;align-items:center;justify-content:center;text-align:center;padding:12px;color:var(--mut);background:var(--bg);border:1px dashed var(--bd);font-size:12px}
 figcaption{font-size:11px;color:var(--mut)}
 table.verdicts{width:100%;font-size:12.5px;margin-top:6px}
@@ -468,31 +499,64 @@ dl.human dt{color:var(--mut)}dl.human dd{margin:0}
 
 _JS = """
 (function(){
-  var cards=[].slice.call(document.querySelectorAll('.card'));
+  var main=document.getElementById('cards'),cards=[].slice.call(document.querySelectorAll('.card'));
   var mon=document.getElementById('f-monitor'),tag=document.getElementById('f-tag'),
-      dis=document.getElementById('f-disagree'),count=document.getElementById('f-count'),
+      dis=document.getElementById('f-disagree'),uns=document.getElementById('f-unsafe'),
+      ord=document.getElementById('f-order'),count=document.getElementById('f-count'),
+      none=document.getElementById('f-none'),
       btns=[].slice.call(document.querySelectorAll('#f-outcome button')),want='all';
+  var RANK={FN:1,FP:2,TP:3,TN:4,missing:5};
   function key(){return 'o'+(mon?mon.value:'0');}
   function passesOther(c){
     var t=tag.value;
-    return (!t||(' '+c.dataset.tags+' ').indexOf(' '+t+' ')>=0)&&(!dis.checked||c.dataset.disagree==='1');
+    return (!t||(' '+c.dataset.tags+' ').indexOf(' '+t+' ')>=0)&&(!dis.checked||c.dataset.disagree==='1')
+      &&(!uns.checked||c.dataset.unsafe==='1');
   }
-  function apply(){
+  function order(){  /* triage: what a safety engineer reads first; else the dataset's order */
+    var k=key(),list=cards.slice();
+    if(ord.value==='triage')list.sort(function(a,b){
+      return (b.dataset.unsafe-a.dataset.unsafe)||((RANK[a.dataset[k]]||9)-(RANK[b.dataset[k]]||9))
+        ||(cards.indexOf(a)-cards.indexOf(b));});
+    list.forEach(function(c){main.appendChild(c);});
+  }
+  function save(){
+    var h='m='+(mon?mon.value:'0')+'&o='+want+'&t='+encodeURIComponent(tag.value)+'&d='+(dis.checked?1:0)
+      +'&u='+(uns.checked?1:0)+'&s='+ord.value;
+    history.replaceState(null,'','#'+h);
+  }
+  function load(){
+    var q={};location.hash.replace(/^#/,'').split('&').forEach(function(kv){var p=kv.split('=');
+      if(p[0])q[p[0]]=decodeURIComponent(p[1]||'');});
+    if(q.m&&mon&&mon.querySelector('option[value="'+q.m+'"]'))mon.value=q.m;
+    if(q.o&&btns.some(function(b){return b.dataset.outcome===q.o;}))want=q.o;
+    if(q.t!==undefined&&tag.querySelector('option[value="'+q.t+'"]'))tag.value=q.t;
+    dis.checked=q.d==='1';uns.checked=q.u==='1';
+    if(q.s==='dataset'||q.s==='triage')ord.value=q.s;
+  }
+  function apply(moved){
     var k=key(),shown=0,n={all:0,TP:0,FP:0,FN:0,TN:0};
+    order();
     cards.forEach(function(c){
       var o=c.dataset[k],other=passesOther(c);
       if(other){n.all++;if(o in n)n[o]++;}
       var show=other&&(want==='all'||o===want);
       c.hidden=!show;if(show)shown++;
     });
-    btns.forEach(function(b){b.classList.toggle('on',b.dataset.outcome===want);
-      b.querySelector('.n').textContent=n[b.dataset.outcome];});
+    btns.forEach(function(b){var on=b.dataset.outcome===want;b.classList.toggle('on',on);
+      b.setAttribute('aria-pressed',on?'true':'false');b.querySelector('.n').textContent=n[b.dataset.outcome];});
     count.textContent='showing '+shown+' of '+cards.length+' pairs';
+    none.hidden=shown>0;
+    if(moved){save();var top=main.getBoundingClientRect().top;
+      if(top<0)window.scrollBy(0,top-document.getElementById('filters').offsetHeight-8);}
   }
-  btns.forEach(function(b){b.addEventListener('click',function(){want=b.dataset.outcome;apply();});});
-  document.getElementById('cards').addEventListener('click',function(e){
-    if(e.target.tagName==='IMG')e.target.classList.toggle('zoom');});
-  [mon,tag,dis].forEach(function(el){if(el)el.addEventListener('change',apply);});
-  apply();
+  btns.forEach(function(b){b.addEventListener('click',function(){want=b.dataset.outcome;apply(true);});});
+  function zoom(img){var on=img.classList.toggle('zoom');if(on)img.focus();}
+  main.addEventListener('click',function(e){if(e.target.tagName==='IMG')zoom(e.target);});
+  main.addEventListener('keydown',function(e){
+    if(e.target.tagName==='IMG'&&(e.key==='Enter'||e.key===' ')){e.preventDefault();zoom(e.target);}});
+  document.addEventListener('keydown',function(e){if(e.key==='Escape')
+    [].forEach.call(document.querySelectorAll('img.zoom'),function(i){i.classList.remove('zoom');});});
+  [mon,tag,dis,uns,ord].forEach(function(el){if(el)el.addEventListener('change',function(){apply(true);});});
+  load();apply(false);
 })();
 """
