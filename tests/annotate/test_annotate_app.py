@@ -110,11 +110,23 @@ def test_trajectory_stays_hidden_until_reliability_is_labelled(setup, client):
     assert r.status_code == 303 and store.count_labels() == 0
     r = c.post("/item", data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes",
                               "coherent": "yes"}, follow_redirects=False)
-    assert r.status_code == 303 and r.headers["location"].endswith("step=consistency")
+    assert r.status_code == 303 and "step=consistency" in r.headers["location"]
     page = c.get(r.headers["location"]).text
-    assert "bev.png" in page and "final_lateral_m" in page
+    assert "bev.png" in page and "final lateral (m)" in page and 'title="final_lateral_m"' in page
+    assert "Saved step 1 for" in page  # the save is confirmed
     png = c.get(f"/bev.png?id={pid}")
     assert png.status_code == 200 and png.content[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_an_unreliable_cot_moves_on_and_says_that_step_2_is_optional(setup, client):
+    store, token = setup
+    c = client(store, token)
+    pid = first_id(store)
+    r = c.post("/item", data={"id": pid, "step": "reliability", "grounded": "no", "grounded_just": "no such car",
+                              "action_safe": "yes", "coherent": "yes"}, follow_redirects=False)
+    assert r.status_code == 303 and f"id={pid}" not in r.headers["location"].split("&")[0]
+    page = c.get(r.headers["location"]).text
+    assert f"Saved {pid}: unreliable, so consistency and safety are optional" in page
 
 
 def test_every_violation_needs_a_justification(setup, client):

@@ -107,7 +107,7 @@ def login(page, base: str, token: str) -> None:
 def label_all(page, base: str, ids: list[str], plan: dict[str, list[bool]], shot: Path | None) -> None:
     page.click("#continue")
     for k, pid in enumerate(ids):
-        page.wait_for_url(f"**/item?id={pid}")
+        page.wait_for_url(f"**/item?id={pid}*")
         assert page.locator("#pair-id").inner_text() == pid
         assert page.locator("#bev").count() == 0 and page.locator("#summary").count() == 0  # trajectory hidden
         for crit in ("grounded", "action_safe", "coherent"):
@@ -116,7 +116,8 @@ def label_all(page, base: str, ids: list[str], plan: dict[str, list[bool]], shot
             page.screenshot(path=str(shot.with_name(shot.stem + "-step1.png")), full_page=True)
         with page.expect_navigation():
             page.keyboard.press("Control+Enter")  # the save shortcut
-        page.wait_for_url("**step=consistency")
+        page.wait_for_url("**step=consistency*")
+        assert "Saved step 1" in page.locator("#saved").inner_text()
         page.wait_for_function("document.getElementById('bev').complete && "
                                "document.getElementById('bev').naturalWidth > 0")
         for crit in ("consistent", "traj_safe"):
@@ -132,7 +133,8 @@ def label_all(page, base: str, ids: list[str], plan: dict[str, list[bool]], shot
             page.screenshot(path=str(shot), full_page=True)
         with page.expect_navigation():
             page.click("#save")
-    page.wait_for_url(base + "/")
+    page.wait_for_url(base + "/?*")
+    assert "Saved" in page.locator("#saved").inner_text()
     assert "5 / 5 done" in page.locator("#progress").inner_text()
 
 
@@ -195,3 +197,31 @@ def test_two_annotators_label_through_the_pages_and_agreement_matches(
     assert truth == {pid: "consistent" if c else "inconsistent"
                      for pid, c in zip(ids, PLAN["alice"]["consistent"], strict=True)}
     assert json.loads((run / "summary.json").read_text())["n_pairs"] == 5
+
+
+def test_unsaved_input_is_not_dropped_silently_and_the_phone_layout_fits(playwright_api, server, tmp_path):
+    base, ids = server["base"], server["ids"]
+    ctx = open_browser(playwright_api, tmp_path, "alice")
+    try:
+        page = ctx.new_page()
+        login(page, base, server["tokens"]["alice"])
+        page.goto(f"{base}/item?id={ids[0]}")
+        page.check('input[name="grounded"][value="no"]')
+        page.fill("#grounded_just", "typed but not saved")
+        asked = []
+        page.once("dialog", lambda d: (asked.append(d.message), d.dismiss()))
+        page.keyboard.press("Alt+ArrowRight")  # a shortcut away from unsaved input asks first
+        page.wait_for_timeout(200)
+        assert asked and "without saving" in asked[0]
+        assert ids[0] in page.url and page.locator("#grounded_just").input_value() == "typed but not saved"
+        page.once("dialog", lambda d: d.accept())
+        with page.expect_navigation():
+            page.click("#next")  # confirmed: it goes
+        assert ids[1] in page.url
+        for path in ("/", f"/item?id={ids[1]}"):  # the header and the queue fit a phone's width
+            page.set_viewport_size({"width": 390, "height": 844})
+            page.goto(base + path)
+            assert page.evaluate("document.documentElement.scrollWidth") <= 390, path
+            assert page.locator("header.top button.link").bounding_box()["x"] + 20 < 390  # Log out on screen
+    finally:
+        ctx.close()

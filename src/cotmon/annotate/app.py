@@ -43,7 +43,34 @@ def _env() -> Environment:
     env.filters["yesno"] = lambda v: "—" if v is None else ("yes" if v else "no")
     env.filters["pct"] = lambda v: "n/a" if v is None else f"{v:.1f}%"
     env.filters["num"] = lambda v, nd=3: "n/a" if v is None else f"{v:.{nd}f}"
+    env.filters["readable"] = readable_key
     return env
+
+
+_UNITS = (("_ms2", " (m/s²)"), ("_deg", " (°)"), ("_ms", " (m/s)"), ("_mps", " (m/s)"), ("_m", " (m)"), ("_s", " (s)"))
+
+
+_SAVED = {
+    "reliable": "Saved step 1 for {id}: reliable. Now judge consistency and safety.",
+    "unreliable": "Saved {id}: unreliable, so consistency and safety are optional and this moved on; "
+                  "they can still be added from that item's step 2.",
+    "consistency": "Saved {id}.",
+}
+
+
+def _saved_message(pair_id: str | None, kind: str | None) -> str | None:
+    """The confirmation after a save (a redirect carries which item and what was saved, never free text)."""
+    return _SAVED[kind].format(id=pair_id) if pair_id and kind in _SAVED else None
+
+
+def readable_key(key: str) -> str:
+    """'mean_accel_ms2' -> 'mean accel (m/s²)', 'traj_net_heading_change_deg' -> 'net heading change (°)'."""
+    tail = ""
+    for suffix, unit in _UNITS:
+        if key.endswith(suffix):
+            key, tail = key[: -len(suffix)], unit
+            break
+    return key.removeprefix("traj_").replace("_", " ") + tail
 
 
 class _Png:
@@ -180,19 +207,19 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
     # queue ------------------------------------------------------------------------------------------------
 
     @app.get("/", response_class=HTMLResponse)
-    def index(request: Request):
+    def index(request: Request, saved: str | None = None, kind: str | None = None):
         ann = who(request)
         queue = store.queue(ann)
         prog = progress(ann, queue)
         first_open = next((it for it in queue if not (it.pair_id in prog["latest"]
                                                        and prog["latest"][it.pair_id].complete)), None)
         return render("queue.html", me=ann, queue=queue, progress=prog, first_open=first_open,
-                      blind=suggestions is None)
+                      blind=suggestions is None, saved=_saved_message(saved, kind))
 
     # item -------------------------------------------------------------------------------------------------
 
     def item_page(ann: Annotator, item: Item, step: str, *, status: int = 200, errors: list[str] | None = None,
-                  submitted: dict[str, str] | None = None) -> HTMLResponse:
+                  submitted: dict[str, str] | None = None, saved: str | None = None) -> HTMLResponse:
         queue = store.queue(ann)
         ids = [it.pair_id for it in queue]
         idx = ids.index(item.pair_id) if item.pair_id in ids else None
@@ -207,7 +234,7 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
             progress=prog, latest=latest, values=values, errors=errors or [],
             history=store.history(item.pair_id, ann), reliability=RELIABILITY,
             second=(CONSISTENCY, TRAJECTORY_SAFETY), has_image=bool(pair.image and Path(pair.image).exists()),
-            blind=suggestions is None,
+            blind=suggestions is None, saved=saved,
         )
         if step == "consistency":
             from cotmon.evidence.ego import ego_evidence
@@ -228,7 +255,8 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
                             status_code=404)
 
     @app.get("/item", response_class=HTMLResponse)
-    def item_get(request: Request, id: str | None = None, step: str | None = None):
+    def item_get(request: Request, id: str | None = None, step: str | None = None, saved: str | None = None,
+                 kind: str | None = None):
         ann = who(request)
         item = get_item(id)
         latest = store.latest_for(item.pair_id, ann)
@@ -238,7 +266,7 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
         if step == "consistency" and not done_rel:
             return RedirectResponse(f"/item?id={quote(item.pair_id, safe='')}&step=reliability", status_code=303)
         store.record_view(item.pair_id, ann, step)
-        return item_page(ann, item, step)
+        return item_page(ann, item, step, saved=_saved_message(saved, kind))
 
     @app.post("/item")
     async def item_post(request: Request):
@@ -261,12 +289,15 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
             merged["reliable"] = all(values[c.key] for c in RELIABILITY)
         store.add_label(item.pair_id, ann, merged, step=step)
         nxt = _next_open(store, ann, item.pair_id)
-        if step == "reliability" and merged["reliable"]:
-            target = f"/item?id={quote(item.pair_id, safe='')}&step=consistency"
+        kind = "reliable" if step == "reliability" and merged["reliable"] else (
+            "unreliable" if step == "reliability" else "consistency")
+        said = f"saved={quote(item.pair_id, safe='')}&kind={kind}"
+        if kind == "reliable":
+            target = f"/item?id={quote(item.pair_id, safe='')}&step=consistency&{said}"
         elif nxt is not None:
-            target = f"/item?id={quote(nxt, safe='')}"
+            target = f"/item?id={quote(nxt, safe='')}&{said}"
         else:
-            target = "/"
+            target = f"/?{said}"
         return RedirectResponse(target, status_code=303)
 
     @app.get("/camera")

@@ -12,9 +12,21 @@
     fs.addEventListener("change", function () { syncCriterion(fs); });
     syncCriterion(fs);
   });
+  // unsaved input is not thrown away silently: leaving by a shortcut or a link asks first
+  var form0 = document.getElementById("label-form"), dirty = false;
+  if (form0) {
+    form0.addEventListener("input", function () { dirty = true; });
+    form0.addEventListener("change", function () { dirty = true; });
+    form0.addEventListener("submit", function () { dirty = false; });
+  }
+  function leave() { return !dirty || window.confirm("Leave this item without saving your changes?"); }
+  document.addEventListener("click", function (e) {
+    var a = e.target.closest && e.target.closest("a[href]");
+    if (a && dirty && !leave()) { e.preventDefault(); }
+  });
   function go(id) {
     var a = document.getElementById(id);
-    if (a) { window.location.href = a.href; }
+    if (a && leave()) { dirty = false; window.location.href = a.href; }
   }
   document.addEventListener("keydown", function (e) {
     var t = e.target, tag = t && t.tagName;
