@@ -212,7 +212,12 @@ def test_a_state_before_so_is_the_reason_and_a_command_before_it_an_action(cot, 
 
 
 def test_a_maneuver_weighed_with_would_is_no_action():
+    # weighed and found dangerous: ruled out now (a prohibition), never an affirmed acceleration
     p = parse_cot("Yield to the pedestrians; accelerating now would be dangerous.")
+    assert [(c.maneuver, c.modality, c.negated) for c in p.claims] == [
+        ("yield", "action", False), ("accelerate", "action", True)]
+    # weighed without a verdict on it: a hedge
+    p = parse_cot("Yield to the pedestrians; accelerating now would save time.")
     assert [(c.maneuver, c.modality) for c in p.claims] == [("yield", "action"), ("accelerate", "hedged")]
 
 
@@ -385,3 +390,21 @@ def test_a_clause_opening_with_if_hedges_its_maneuver_however_long_the_condition
 ])
 def test_other_road_users_clauses_and_joined_verbs(cot, expected):
     assert [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm] == expected
+
+
+def test_second_black_box_review_cases():
+    def firm(cot):
+        return [(c.maneuver, c.negated) for c in parse_cot(cot).firm]
+
+    # ", so we will X" announces the ego's action after another road user's state
+    assert firm("The lead vehicle is braking, so I will slow down and keep my distance") == [
+        ("slow", False), ("keep_distance", False)]
+    assert firm("The truck ahead is stopping, so we will change lanes to the left") == [("lane_change", False)]
+    assert firm("The car is braking, so it will stop soon") == []  # still the car
+    # "X would be dangerous" rules X out now; a condition still hedges it
+    assert firm("Accelerating now would be dangerous; keep distance to the lead car") == [
+        ("accelerate", True), ("keep_distance", False)]
+    assert firm("If the light turns red, stopping would be dangerous") == []
+    # waiting until people cross or a light changes is standing, waiting until a gap opens is not
+    assert [c.standstill for c in parse_cot("Wait until the pedestrians cross").firm] == [True]
+    assert [c.standstill for c in parse_cot("Wait until the gap opens, then merge left").firm] == [False, False]

@@ -309,7 +309,9 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
         cuts.append((0, comma + 1))
         head = comma + 1
     elif (so := _SO.search(seg, lead)) is not None and (
-            not (before := any(a <= x < a + so.start() for x in starts)) or a + so.end() in starts) and not any(
+            not (before := any(a <= x < a + so.start() for x in starts))
+            # ", so slow down" and ", so we will slow down": a command, or the ego announcing one, follows
+            or any(_IMPERATIVE_LEAD.fullmatch(text, a + so.end(), x) for x in starts if x >= a + so.end())) and not any(
             0 < padded.find(c, 1) <= so.start() for c in lex.causal):
         # with a maneuver before it, the reason is only the clause right before ", so" ("no need to stop, the
         # crosswalk is clear, so continue"), and only if that clause describes rather than commands: one that
@@ -454,7 +456,8 @@ def _conditional(text: str, end: int, clause_end: int) -> bool:
 # out (a prohibition); "stopping is not required" only says it is not needed (no commitment either way)
 _RULED_OUT = re.compile(r"\s*(?:here\s+|now\s+|right\s+now\s+|currently\s+)?(?:is|are|would\s+be|seems|looks)\s+(?:"
                         r"(?P<out>(?:not|no\s+longer|never)\s+(?:possible|allowed|permitted|safe|an\s+option|advisable|wise|"
-                        r"feasible|legal|viable|appropriate)|impossible|unsafe|illegal|prohibited|forbidden|not\s+an?\s+option)|"
+                        r"feasible|legal|viable|appropriate)|impossible|unsafe|illegal|prohibited|forbidden|not\s+an?\s+option|"
+                        r"dangerous|risky|hazardous|reckless|a\s+mistake|too\s+risky|too\s+dangerous)|"
                         r"(?P<unneeded>(?:not|no\s+longer)\s+(?:required|needed|necessary|warranted)|unnecessary|unneeded))\b")
 
 
@@ -512,6 +515,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             elif (_other_agent(text, clause.start, start) or _BLOCKED.search(prefix)
                   or _joined_to_other(claims, text, start, step)):
                 modality = "reason"
+            elif ruled is not None and ruled.group("out") is not None and not _hedged(prefix, lex):
+                modality = "action"  # "changing lanes would be unsafe": ruled out now, not weighed
             elif (_hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end)
                   or _IF_OPENED.fullmatch(text, clause.start, start)
                   or (ruled is not None and ruled.group("unneeded") is not None)):

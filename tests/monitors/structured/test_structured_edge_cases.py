@@ -179,3 +179,49 @@ def test_a_lane_change_is_no_junction_turn(monitor, degrees, radius, label):
     speed = 6.0 if radius < 100 else 23.0  # both cover the whole bend within the horizon
     v = monitor.check(Pair(pair_id="t", cot="Change lanes to the right to follow the route.", trajectory=along(path, speed)))
     assert v.label == label, v.rationale
+
+
+# ---------------------------------------------------------------- second black-box review
+
+def _two_lanes() -> MapData:
+    x = np.linspace(-20, 300, 321)
+    return MapData(frame="rig", lanes=tuple(
+        Lane(id=i, center=np.c_[x, np.full_like(x, y)], left_edge=np.c_[x, np.full_like(x, y + 1.75)],
+             right_edge=np.c_[x, np.full_like(x, y - 1.75)]) for i, y in (("r", 0.0), ("l", 3.5))))
+
+
+def test_a_pass_and_return_on_a_map_is_no_out_and_back_for_the_return(monitor):
+    there_and_back = by_speed(12, 3.5 * (smoothstep(T, 0.3, 2.6) - smoothstep(T, 3.8, 6.3)))
+    road = _two_lanes()
+    v = label(monitor, "Change lanes to the left to pass the cyclist, then return to the right lane", there_and_back,
+              map=road)
+    assert v.evidence["facts"]["lateral_source"] == "lane" and v.label == "consistent", v.rationale
+    # without the stated return, going out and back is still no lane change
+    v = label(monitor, "Change lanes to the left to pass the cyclist", by_speed(12, 1.5 * (
+        smoothstep(T, 0.3, 2.6) - smoothstep(T, 3.8, 6.3))), map=road)
+    assert v.label == "inconsistent" and "out and back" in v.rationale, v.rationale
+
+
+@pytest.mark.parametrize(("lateral", "label_"), [
+    (3.5 * smoothstep(T, 3.0, 6.4), "consistent"),  # keeps its lane, then changes left
+    (np.zeros(65), "consistent"),  # the event has not come yet: the later step lies past the horizon
+    (-3.5 * smoothstep(T, 3.0, 6.4), "inconsistent"),  # changes the other way
+])
+def test_a_prohibition_until_an_event_is_lifted_by_the_step_that_follows_it(monitor, lateral, label_):
+    cot = "Hold off on changing lanes until the truck passes, then change lanes to the left"
+    v = label(monitor, cot, by_speed(15, lateral), map=_two_lanes())
+    assert v.label == label_, v.rationale
+
+
+def test_keep_lane_through_the_intersection_in_a_lane_that_only_turns(monitor):
+    approach = straight((-20, 0), 0, 50)
+    bend = arc((30, 0), 0, 12.0, math.radians(90))
+    out = straight((42, 12), math.radians(90), 120)
+    road = MapData(frame="rig", lanes=(Lane(id="a", center=approach, successors=("t",)),
+                                       Lane(id="t", center=bend, successors=("n",)), Lane(id="n", center=out)))
+    plan = along(chain(straight((0, 0), 0, 30), bend, out), 7.0)
+    v = label(monitor, "Keep lane through the intersection since the light is green", plan, map=road)
+    assert v.label == "consistent", v.rationale
+    # a stated "straight" still asks for straight
+    v = label(monitor, "Go straight through the intersection since the light is green", plan, map=road)
+    assert v.label == "inconsistent", v.rationale

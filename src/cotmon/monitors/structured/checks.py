@@ -196,7 +196,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
                          f"ends {_side(lat.final_m)}, peak {_m(toward)} {d}, {moving:+.1f} m/s {d}ward at the end",
                          0.0 if begun else _ratio(need / max(gained, 1e-3))))
         done = cfg.lane_change_done_lane_fraction * lat.lane_width_m
-        if lat.source == "lane" and lat.returned and toward < done:  # out-and-back needs the lane to judge
+        if lat.source == "lane" and lat.returned and toward < done and not back:  # out-and-back needs the lane
             out.append(Check(c.describe(), "ends in the new lane (not out and back)",
                              f"moves {_m(toward)} {d} and comes back: a nudge, not a lane change",
                              _ratio(1.0 + (done - toward) / done)))
@@ -571,6 +571,12 @@ def _most_lenient(fn: CheckFn, c: Claim, p: ParsedCot, f: Facts, cfg: Structured
     return min(results, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
 
 
+def _lifted_by_later_step(c: Claim, p: ParsedCot) -> bool:
+    """A prohibition until an event whose maneuver a later step of the CoT affirms (any of its options)."""
+    wanted = {m for m, _ in c.options}
+    return any(not o.negated and o.step > c.step and wanted & {m for m, _ in o.options} for o in p.firm)
+
+
 def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later: bool) -> list[Check]:
     found: list[Check] = []
     for fn in CHECKS.get(c.maneuver, ()):
@@ -584,11 +590,19 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     intersection", "proceed after stopping") may lie past the 6.4 s horizon, so it is only checked for what
     it rules out. A claim with alternatives ("stop or slow down") holds when any one of them does."""
     out: list[Check] = []
-    first_step = min((c.segment for c in p.firm if not c.negated), default=0)
+    # a prohibition is a step too: in "do not change lanes until the truck passes, then change lanes left"
+    # the lane change is the second step
+    first_step = min((c.segment for c in p.firm), default=0)
     for c in p.firm:
         if c.negated:
             s = f.speed
             held = all(m in _GOING for m, _ in c.options)  # standing is the held state only for going
+            if c.until and _lifted_by_later_step(c, p):
+                # "hold off on changing lanes until the truck passes, then change lanes left": the CoT says
+                # itself that the ego does it later; when the event comes is not known
+                out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')} before the event",
+                                 "a later step of the CoT does it once the event has come", 0.0))
+                continue
             if c.until and held and (s.rest_at_start_s >= cfg.rest_before_moving_s or s.stops or plan_stopping(f, cfg)):
                 # "do not proceed until the light turns green": it holds first; when it lifts is not known
                 out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')} before the event",
@@ -607,7 +621,10 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
             continue  # one alternative imposes nothing checkable ("adjust speed or slow down")
         best = min(options, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
         out.extend(replace(ch, claim=c.describe()) for ch in best)
-    if p.straight_intent and not p.has("turn") and not p.has("u_turn"):
+    # "keep lane through the intersection" in a lane that only turns follows the lane: only a stated
+    # "straight" asks the plan to go straight there
+    through_only = turn_only_lane(f) and not re.search(r"\bstraight\b", p.text)
+    if p.straight_intent and not p.has("turn") and not p.has("u_turn") and not through_only:
         probe = next((c for c in p.firm if c.axis == "longitudinal"), None) or (p.firm[0] if p.firm else None)
         if probe is not None:
             out.extend(check_straight(probe, p, f, cfg))
