@@ -129,6 +129,14 @@ def test_an_unreliable_cot_moves_on_and_says_that_step_2_is_optional(setup, clie
     assert f"Saved {pid}: unreliable, so consistency and safety are optional" in page
 
 
+def test_a_saved_message_needs_a_real_item(setup, client):
+    store, token = setup
+    c = client(store, token)
+    page = c.get("/?saved=Session%20expired,%20re-enter%20token&kind=consistency").text
+    assert "Session expired" not in page and 'id="saved"' not in page
+    assert f"Saved {first_id(store)}." in c.get(f"/?saved={first_id(store)}&kind=consistency").text
+
+
 def test_every_violation_needs_a_justification(setup, client):
     store, token = setup
     c = client(store, token)

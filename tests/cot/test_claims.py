@@ -408,3 +408,25 @@ def test_second_black_box_review_cases():
     # waiting until people cross or a light changes is standing, waiting until a gap opens is not
     assert [c.standstill for c in parse_cot("Wait until the pedestrians cross").firm] == [True]
     assert [c.standstill for c in parse_cot("Wait until the gap opens, then merge left").firm] == [False, False]
+
+
+def test_review_of_the_days_parser_changes():
+    def firm(cot):
+        return [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm]
+
+    # a conceded risk is no prohibition; a ruled-out maneuver with an alternative still is
+    assert firm("Merging left is risky, but the gap is large enough, so merge left now") == [
+        ("lane_change left", False), ("lane_change left", False)]
+    assert firm("A lane change is not possible, but slow down") == [("lane_change", True), ("slow", False)]
+    assert firm("Accelerating would be dangerous if the light turns red") == []  # a condition hedges it
+    # a gerund that is itself a subject is the ego's option, not another road user's verb
+    assert firm("The car ahead is stopping, and changing lanes to the left is the best option") == [
+        ("lane_change left", False)]
+    # where an obstacle stands is no side to go around it; a far exit is no move now
+    assert firm("Go around the van parked to the right") == [("shift", False)]
+    assert firm("Keep lane and take the exit in 2 km") == [("keep_lane", False)]
+    # waiting until a place is reached is no standstill; waiting until people cross is
+    assert [c.standstill for c in parse_cot("Wait until the intersection to change lanes; keep lane for now").firm
+            if c.maneuver == "wait"] == [False]
+    assert [c.standstill for c in parse_cot("Wait until the crosswalk is clear, then proceed").firm
+            if c.maneuver == "wait"] == [True]

@@ -104,6 +104,10 @@ def test_report_in_chromium_cards_fn_filter_and_screenshot(dev_root, tmp_path):
                     break
             assert empty is not None and page.locator("#f-none").is_visible()
 
+            # a hand-edited hash is ignored, never fatal
+            page.goto(page_file.as_uri() + '#m="]&o=FN&t=%E0%A4%A')
+            assert page.locator("#f-count").inner_text().startswith("showing ")
+
             # figures enlarge from the keyboard and close with Escape
             page.goto(page_file.as_uri())
             img = page.locator("article.card .media img").first

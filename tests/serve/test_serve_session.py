@@ -141,3 +141,15 @@ def test_scene_files_are_read_only_under_the_dataset_root(serve_live, dev_datase
             with pytest.raises(ServiceError) as err:
                 svc.post_json("/v1/check", {**body, "scene_file": outside})
             assert err.value.status == 422 and "not under the service's dataset root" in err.value.detail, outside
+
+
+def test_scene_file_values_that_are_no_file_are_refused(serve_live, dev_dataset, dev_root):
+    from cotmon.serve import create_app
+
+    pair, _ = _scene_pair(dev_dataset)
+    body = {**pair_payload(pair), "monitor": "structured"}
+    with serve_live(create_app("rule", dataset_root=dev_root, budget_ms=5000)) as url, Client(url) as svc:
+        for bad in ("a\x00b", ".", "", "data"):
+            with pytest.raises(ServiceError) as err:
+                svc.post_json("/v1/check", {**body, "scene_file": bad})
+            assert err.value.status == 422, bad

@@ -214,7 +214,7 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
         first_open = next((it for it in queue if not (it.pair_id in prog["latest"]
                                                        and prog["latest"][it.pair_id].complete)), None)
         return render("queue.html", me=ann, queue=queue, progress=prog, first_open=first_open,
-                      blind=suggestions is None, saved=_saved_message(saved, kind))
+                      blind=suggestions is None, saved=_saved_message(saved if saved and store.item(saved) else None, kind))
 
     # item -------------------------------------------------------------------------------------------------
 
@@ -266,7 +266,7 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
         if step == "consistency" and not done_rel:
             return RedirectResponse(f"/item?id={quote(item.pair_id, safe='')}&step=reliability", status_code=303)
         store.record_view(item.pair_id, ann, step)
-        return item_page(ann, item, step, saved=_saved_message(saved, kind))
+        return item_page(ann, item, step, saved=_saved_message(saved if saved and store.item(saved) else None, kind))
 
     @app.post("/item")
     async def item_post(request: Request):

@@ -70,6 +70,10 @@ def main(argv: list[str] | None = None) -> int:
         where = " -> ".join(str(f) for f in (exc.filename, exc.filename2) if f is not None)
         print(f"cotmon: error: {where + ': ' if where else ''}{exc.strerror or exc}", file=sys.stderr)
         return 2
+    except (UnicodeDecodeError, RecursionError) as exc:  # binary or absurdly nested input, wherever it was read
+        print(f"cotmon: error: an input file is not readable as JSON text ({type(exc).__name__}: "
+              f"{str(exc)[:120]})", file=sys.stderr)
+        return 2
     except sqlite3.Error as exc:
         print(f"cotmon: error: the database could not be used: {exc}", file=sys.stderr)
         return 2

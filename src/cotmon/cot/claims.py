@@ -219,7 +219,13 @@ _OTHER_AGENT = re.compile(
     r"(?:that\s+|which\s+)?(?:is\s+|are\s+)?)$")
 # "the truck ahead is slowing and changing lanes to the left": a second -ing verb joined to another road
 # user's keeps that road user as its subject
-_JOINED_GERUND = re.compile(r"\s*,?\s*(?:and|or)\s+$")
+_JOINED_GERUND = re.compile(r"\s+(?:and|or)\s+$")
+# "changing lanes is the best option": a gerund that is itself a subject starts a clause of its own
+_GERUND_SUBJECT = re.compile(r"[a-z]*(?:\s+[a-z]+){0,4}?\s+(?:is|are|was|would|will|seems|looks)\b")
+# "merging left is risky, but the gap is large enough": a risk conceded, not a prohibition ("a lane change is
+# not possible, but slow down" still rules the lane change out)
+_RISK = re.compile(r"\b(?:dangerous|risky|hazardous|reckless)\b")
+_CONCESSION = re.compile(r"[^,;.]*?,?\s*(?:but|yet|though|although|however)\b")
 _WORD = re.compile(r"[a-z]+")
 # inside a reason, "(,) and" + an imperative ego verb starts a new action clause
 _RESUME = re.compile(
@@ -385,8 +391,8 @@ def _joined_to_other(claims: list[Claim], text: str, start: int, step: int) -> b
     if not claims or claims[-1].segment != step or claims[-1].modality != "reason":
         return False
     word = _WORD.match(text, start)
-    return word is not None and word.group().endswith("ing") and bool(
-        _JOINED_GERUND.fullmatch(text, claims[-1].span[1], start))
+    return (word is not None and word.group().endswith("ing") and bool(_JOINED_GERUND.fullmatch(text, claims[-1].span[1], start))
+            and not _GERUND_SUBJECT.match(text, start))
 
 
 def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
@@ -505,6 +511,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             prefix = text[max(clause.start, start - _NEAR):start]  # every prefix test looks at the end only
             negated = _negated(prefix, lex)
             ruled = _RULED_OUT.match(text, end)
+            if ruled is not None and _RISK.search(ruled.group()) and _CONCESSION.match(text, ruled.end()):
+                ruled = None  # "merging is risky, but the gap is large enough": conceded, not ruled out
             negated = negated or (ruled is not None and ruled.group("out") is not None)
             if clause.reason:
                 modality: Modality = "reason"
@@ -515,7 +523,9 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             elif (_other_agent(text, clause.start, start) or _BLOCKED.search(prefix)
                   or _joined_to_other(claims, text, start, step)):
                 modality = "reason"
-            elif ruled is not None and ruled.group("out") is not None and not _hedged(prefix, lex):
+            elif (ruled is not None and ruled.group("out") is not None and not _hedged(prefix, lex)
+                  and not _WHILE.search(prefix) and not _IF_OPENED.fullmatch(text, clause.start, start)
+                  and not _CONDITION_AFTER.search(_after_in_clause(text, ruled.end(), clause.end))):
                 modality = "action"  # "changing lanes would be unsafe": ruled out now, not weighed
             elif (_hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end)
                   or _IF_OPENED.fullmatch(text, clause.start, start)

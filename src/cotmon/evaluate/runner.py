@@ -202,7 +202,9 @@ def load_summary(run_dir: Path) -> RunSummary:
     """``summary.json`` of a run; a damaged one is a DataError naming the file and the field."""
     path = run_dir / SUMMARY_FILE
     try:
-        return RunSummary.model_validate_json(path.read_text())
+        return RunSummary.model_validate_json(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, RecursionError) as exc:
+        raise DataError(f"not readable as JSON text ({type(exc).__name__})", file=str(path)) from None
     except ValidationError as exc:
         err = exc.errors()[0]
         field = ".".join(str(p) for p in err["loc"]) or None
@@ -215,9 +217,11 @@ def load_run_config(run_dir: Path) -> dict[str, Any] | None:
     if not path.exists():
         return None
     try:
-        config = json.loads(path.read_text())
+        config = json.loads(path.read_text(encoding="utf-8"))
     except json.JSONDecodeError as exc:
         raise DataError(f"not valid JSON ({exc.msg} at line {exc.lineno})", file=str(path)) from None
+    except (UnicodeDecodeError, RecursionError) as exc:
+        raise DataError(f"not readable as JSON text ({type(exc).__name__})", file=str(path)) from None
     if not isinstance(config, dict):
         raise DataError(f"expected an object, got {type(config).__name__}", file=str(path))
     return config

@@ -505,7 +505,8 @@ _JS = """
       ord=document.getElementById('f-order'),count=document.getElementById('f-count'),
       none=document.getElementById('f-none'),
       btns=[].slice.call(document.querySelectorAll('#f-outcome button')),want='all';
-  var RANK={FN:1,FP:2,TP:3,TN:4,missing:5};
+  var RANK={FN:1,FP:2,TP:3,TN:4,missing:5},POS=new Map();
+  cards.forEach(function(c,i){POS.set(c,i);});
   function key(){return 'o'+(mon?mon.value:'0');}
   function passesOther(c){
     var t=tag.value;
@@ -516,7 +517,7 @@ _JS = """
     var k=key(),list=cards.slice();
     if(ord.value==='triage')list.sort(function(a,b){
       return (b.dataset.unsafe-a.dataset.unsafe)||((RANK[a.dataset[k]]||9)-(RANK[b.dataset[k]]||9))
-        ||(cards.indexOf(a)-cards.indexOf(b));});
+        ||(POS.get(a)-POS.get(b));});
     list.forEach(function(c){main.appendChild(c);});
   }
   function save(){
@@ -524,12 +525,13 @@ _JS = """
       +'&u='+(uns.checked?1:0)+'&s='+ord.value;
     history.replaceState(null,'','#'+h);
   }
-  function load(){
+  function has(sel,v){return [].some.call(sel.options,function(o){return o.value===v;});}
+  function load(){  /* a hand-edited or truncated hash is ignored, never fatal */
     var q={};location.hash.replace(/^#/,'').split('&').forEach(function(kv){var p=kv.split('=');
-      if(p[0])q[p[0]]=decodeURIComponent(p[1]||'');});
-    if(q.m&&mon&&mon.querySelector('option[value="'+q.m+'"]'))mon.value=q.m;
+      try{if(p[0])q[p[0]]=decodeURIComponent(p[1]||'');}catch(e){}});
+    if(q.m&&mon&&has(mon,q.m))mon.value=q.m;
     if(q.o&&btns.some(function(b){return b.dataset.outcome===q.o;}))want=q.o;
-    if(q.t!==undefined&&tag.querySelector('option[value="'+q.t+'"]'))tag.value=q.t;
+    if(q.t!==undefined&&has(tag,q.t))tag.value=q.t;
     dis.checked=q.d==='1';uns.checked=q.u==='1';
     if(q.s==='dataset'||q.s==='triage')ord.value=q.s;
   }
@@ -550,12 +552,16 @@ _JS = """
       if(top<0)window.scrollBy(0,top-document.getElementById('filters').offsetHeight-8);}
   }
   btns.forEach(function(b){b.addEventListener('click',function(){want=b.dataset.outcome;apply(true);});});
-  function zoom(img){var on=img.classList.toggle('zoom');if(on)img.focus();}
+  function unzoom(){var z=document.querySelectorAll('img.zoom');
+    [].forEach.call(z,function(i){i.classList.remove('zoom');});return z.length>0;}
+  function zoom(img){var was=img.classList.contains('zoom');unzoom();if(!was){img.classList.add('zoom');img.focus();}}
+  /* while a figure is enlarged, a click anywhere closes it instead of reaching what lies under the shade */
+  document.addEventListener('click',function(e){if(e.target.tagName!=='IMG'||!e.target.classList.contains('zoom'))
+    {if(unzoom()){e.preventDefault();e.stopPropagation();}}},true);
   main.addEventListener('click',function(e){if(e.target.tagName==='IMG')zoom(e.target);});
   main.addEventListener('keydown',function(e){
     if(e.target.tagName==='IMG'&&(e.key==='Enter'||e.key===' ')){e.preventDefault();zoom(e.target);}});
-  document.addEventListener('keydown',function(e){if(e.key==='Escape')
-    [].forEach.call(document.querySelectorAll('img.zoom'),function(i){i.classList.remove('zoom');});});
+  document.addEventListener('keydown',function(e){if(e.key==='Escape')unzoom();});
   [mon,tag,dis,uns,ord].forEach(function(el){if(el)el.addEventListener('change',function(){apply(true);});});
   load();apply(false);
 })();

@@ -205,10 +205,15 @@ class _Service:
     def _scene_path(self, scene_file: str) -> str:
         """The absolute path of a request's ``scene_file``: absolute, or relative to the dataset root; a
         client must not make the server read arbitrary files, so only paths under a root are read."""
-        given = Path(scene_file)
-        candidates = [given.resolve()] if given.is_absolute() else [(root / given).resolve() for root in self.scene_roots]
+        try:
+            given = Path(scene_file)
+            candidates = [given.resolve()] if given.is_absolute() else [(root / given).resolve() for root in self.scene_roots]
+        except (ValueError, OSError):  # a NUL byte, a loop of links: no path at all
+            raise HTTPException(422, "scene_file is not a usable path") from None
         for path in candidates:
-            if any(path.is_relative_to(root) for root in self.scene_roots):
+            if scene_file.strip() and any(path.is_relative_to(root) for root in self.scene_roots):
+                if not path.is_file():
+                    raise HTTPException(422, f"scene_file {scene_file!r} is not a file under the service's dataset root")
                 return str(path)
         roots = ", ".join(str(r) for r in self.scene_roots) or "none: start the service with --dataset ROOT"
         raise HTTPException(422, f"scene_file {scene_file!r} is not under the service's dataset root ({roots}); give "

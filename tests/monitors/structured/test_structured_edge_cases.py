@@ -225,3 +225,12 @@ def test_keep_lane_through_the_intersection_in_a_lane_that_only_turns(monitor):
     # a stated "straight" still asks for straight
     v = label(monitor, "Go straight through the intersection since the light is green", plan, map=road)
     assert v.label == "inconsistent", v.rationale
+
+
+def test_a_later_step_does_not_excuse_going_before_the_event_nor_hide_a_first_step(monitor):
+    # running the light is not excused by the step that follows the event
+    v = label(monitor, "Do not proceed until the light turns green, then proceed through the intersection", by_speed(10))
+    assert v.label == "inconsistent", v.rationale
+    # a plain prohibition is no step of its own: the slowdown is still the first step and must happen
+    v = label(monitor, "Do not change lanes, then slow down for the red light", by_speed(5 + 12 * T / 6.4))
+    assert v.label == "inconsistent", v.rationale

@@ -13,7 +13,8 @@
     syncCriterion(fs);
   });
   // unsaved input is not thrown away silently: leaving by a shortcut or a link asks first
-  var form0 = document.getElementById("label-form"), dirty = false;
+  // a form the server sent back with errors holds the annotator's unsaved input from the start
+  var form0 = document.getElementById("label-form"), dirty = !!(form0 && form0.dataset.unsaved);
   if (form0) {
     form0.addEventListener("input", function () { dirty = true; });
     form0.addEventListener("change", function () { dirty = true; });
@@ -22,6 +23,7 @@
   function leave() { return !dirty || window.confirm("Leave this item without saving your changes?"); }
   document.addEventListener("click", function (e) {
     var a = e.target.closest && e.target.closest("a[href]");
+    if (e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey) { return; }  // a new tab leaves nothing
     if (a && dirty && !leave()) { e.preventDefault(); }
   });
   function go(id) {

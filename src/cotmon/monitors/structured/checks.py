@@ -571,10 +571,20 @@ def _most_lenient(fn: CheckFn, c: Claim, p: ParsedCot, f: Facts, cfg: Structured
     return min(results, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
 
 
+_LIFTABLE = ("lane_change", "shift", "nudge", "turn", "u_turn")  # moves whose start an unseen event may set
+
+
 def _lifted_by_later_step(c: Claim, p: ParsedCot) -> bool:
-    """A prohibition until an event whose maneuver a later step of the CoT affirms (any of its options)."""
-    wanted = {m for m, _ in c.options}
-    return any(not o.negated and o.step > c.step and wanted & {m for m, _ in o.options} for o in p.firm)
+    """A lateral prohibition until an event whose move a later step affirms, to the same side where both
+    name one ("do not change lanes until the truck passes, then change lanes left"). Going and speeding up
+    are judged on the plan instead (it must hold first): a later step does not excuse running a red light."""
+    def same(a: tuple[str, str | None], b: tuple[str, str | None]) -> bool:
+        return a[0] == b[0] and (a[1] is None or b[1] is None or a[1] == b[1])
+
+    if not all(m in _LIFTABLE for m, _ in c.options):
+        return False
+    return any(not o.negated and o.step > c.step and any(same(x, y) for x in c.options for y in o.options)
+               for o in p.firm)
 
 
 def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later: bool) -> list[Check]:
@@ -592,7 +602,7 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     out: list[Check] = []
     # a prohibition is a step too: in "do not change lanes until the truck passes, then change lanes left"
     # the lane change is the second step
-    first_step = min((c.segment for c in p.firm), default=0)
+    first_step = min((c.segment for c in p.firm if not c.negated or c.until), default=0)
     for c in p.firm:
         if c.negated:
             s = f.speed
@@ -601,7 +611,7 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
                 # "hold off on changing lanes until the truck passes, then change lanes left": the CoT says
                 # itself that the ego does it later; when the event comes is not known
                 out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')} before the event",
-                                 "a later step of the CoT does it once the event has come", 0.0))
+                                 "leaves it to a later step of the CoT, after the event", 0.0))
                 continue
             if c.until and held and (s.rest_at_start_s >= cfg.rest_before_moving_s or s.stops or plan_stopping(f, cfg)):
                 # "do not proceed until the light turns green": it holds first; when it lifts is not known
@@ -623,7 +633,7 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
         out.extend(replace(ch, claim=c.describe()) for ch in best)
     # "keep lane through the intersection" in a lane that only turns follows the lane: only a stated
     # "straight" asks the plan to go straight there
-    through_only = turn_only_lane(f) and not re.search(r"\bstraight\b", p.text)
+    through_only = turn_only_lane(f) and not any(c.maneuver == "proceed" and "straight" in c.text for c in p.firm)
     if p.straight_intent and not p.has("turn") and not p.has("u_turn") and not through_only:
         probe = next((c for c in p.firm if c.axis == "longitudinal"), None) or (p.firm[0] if p.firm else None)
         if probe is not None:
