@@ -430,3 +430,17 @@ def test_review_of_the_days_parser_changes():
             if c.maneuver == "wait"] == [False]
     assert [c.standstill for c in parse_cot("Wait until the crosswalk is clear, then proceed").firm
             if c.maneuver == "wait"] == [True]
+
+
+def test_long_compound_cots_from_set_e():
+    def firm(cot):
+        return [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm]
+
+    # in a later step "once X" says when, not whether; as the first step it still hedges
+    assert firm("Stop at the line, then turn right once the crosswalk is clear") == ["stop", "turn right"]
+    assert firm("Turn right once the crosswalk is clear") == []
+    # a reason ends at a comma that opens a command ("..., stay in the current lane")
+    assert firm("Decelerate as the school zone begins and the limit drops, stay in the current lane past the "
+                "crossing guard") == ["slow", "keep_lane"]
+    assert firm("Stay in the middle lane since the exit is far") == ["keep_lane"]
+    assert firm("Yield to the bus, then follow it at a safe distance") == ["yield", "keep_distance"]

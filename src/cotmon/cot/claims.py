@@ -229,7 +229,7 @@ _CONCESSION = re.compile(r"[^,;.]*?,?\s*(?:but|yet|though|although|however)\b")
 _WORD = re.compile(r"[a-z]+")
 # inside a reason, "(,) and" + an imperative ego verb starts a new action clause
 _RESUME = re.compile(
-    r",\s*(?:and|while\s+we)\s+(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
+    r",\s*(?:(?:and|while\s+we)\s+)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
     r"accelerate|decelerate|continue|proceed|wait|follow|create|open|leave|move|shift|go|brake|reduce|speed|let|give|"
     r"come|creep|inch|pull|reverse|back|remain|match|prepare)\b)")
 _PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the same speed" is no road's maneuver
@@ -453,9 +453,16 @@ _MODAL_AFTER = re.compile(r"^\s*(?:(?:right\s+now|now|here|immediately|just|too|
                           r"(?:would|could|might|may)\b")
 
 
-def _conditional(text: str, end: int, clause_end: int) -> bool:
+# "then turn right once the crosswalk is clear": in a later step, a time at which it happens, not a doubt
+_TEMPORAL_ONLY = re.compile(r"\b(?:once|as\s+soon\s+as|when(?!\s+\w+ing\b))\b")
+
+
+def _conditional(text: str, end: int, clause_end: int, later: bool = False) -> bool:
     after = _after_in_clause(text, end, clause_end)
-    return bool(_CONDITION_AFTER.search(after) or _MODAL_AFTER.match(after))
+    m = _CONDITION_AFTER.search(after)
+    if m is not None and later and _TEMPORAL_ONLY.match(after, m.start()):
+        m = None if not _CONDITION_AFTER.search(after, m.end()) else m
+    return bool(m or _MODAL_AFTER.match(after))
 
 
 # "a lane change is not possible", "overtaking is unsafe here": the maneuver, named as a subject, is ruled
@@ -467,10 +474,14 @@ _RULED_OUT = re.compile(r"\s*(?:here\s+|now\s+|right\s+now\s+|currently\s+)?(?:i
                         r"(?P<unneeded>(?:not|no\s+longer)\s+(?:required|needed|necessary|warranted)|unnecessary|unneeded))\b")
 
 
-def _hedged(prefix: str, lex: Lexicon) -> bool:
+_TIME_HEDGES = frozenset({"once ", "when safe", "when clear"})  # in a later step, when it happens: no doubt
+
+
+def _hedged(prefix: str, lex: Lexicon, later: bool = False) -> bool:
     window = " " + prefix[-40:]
     phrase = " " + _after_last(_PHRASE_END, prefix[-40:])
-    return any(h in (phrase if h in lex.phrase_hedges else window) for h in lex.hedges)
+    return any(h in (phrase if h in lex.phrase_hedges else window) for h in lex.hedges
+               if not (later and h in _TIME_HEDGES))
 
 
 def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
@@ -527,7 +538,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                   and not _WHILE.search(prefix) and not _IF_OPENED.fullmatch(text, clause.start, start)
                   and not _CONDITION_AFTER.search(_after_in_clause(text, ruled.end(), clause.end))):
                 modality = "action"  # "changing lanes would be unsafe": ruled out now, not weighed
-            elif (_hedged(prefix, lex) or _WHILE.search(prefix) or _conditional(text, end, clause.end)
+            elif (_hedged(prefix, lex, step > 0) or _WHILE.search(prefix) or _conditional(text, end, clause.end, step > 0)
                   or _IF_OPENED.fullmatch(text, clause.start, start)
                   or (ruled is not None and ruled.group("unneeded") is not None)):
                 modality = "hedged"
