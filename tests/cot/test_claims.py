@@ -444,3 +444,14 @@ def test_long_compound_cots_from_set_e():
                 "crossing guard") == ["slow", "keep_lane"]
     assert firm("Stay in the middle lane since the exit is far") == ["keep_lane"]
     assert firm("Yield to the bus, then follow it at a safe distance") == ["yield", "keep_distance"]
+
+
+def test_following_a_named_vehicle_and_slow_paces():
+    def firm(cot):
+        return [c.maneuver for c in parse_cot(cot).firm]
+
+    assert firm("Follow the car ahead through the narrow street") == ["keep_distance"]
+    assert firm("Queue behind the cars, keeping about two meters from the car ahead") == ["queue", "keep_distance"]
+    assert firm("Slow down and keep a wide gap behind the cyclist") == ["slow", "keep_distance"]
+    assert firm("Proceeding slowly past the crossing since children are near") == ["proceed_slowly"]
+    assert firm("Follow the route to the exit") == []  # a route is no vehicle to keep a distance from
