@@ -227,7 +227,7 @@ _GERUND_SUBJECT = re.compile(r"[a-z]*(?:\s+[a-z]+){0,4}?\s+(?:is|are|was|would|w
 _RISK = re.compile(r"\b(?:dangerous|risky|hazardous|reckless)\b")
 _CONCESSION = re.compile(r"[^,;.]*?,?\s*(?:but|yet|though|although|however)\b")
 _WORD = re.compile(r"[a-z]+")
-# inside a reason, "(,) and" + an imperative ego verb starts a new action clause
+# inside a reason, a comma (with or without "and") before an imperative ego verb starts a new action clause
 _RESUME = re.compile(
     r",\s*(?:(?:and|while\s+we)\s+)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
     r"accelerate|decelerate|continue|proceed|wait|follow|create|open|leave|move|shift|go|brake|reduce|speed|let|give|"
@@ -459,10 +459,8 @@ _TEMPORAL_ONLY = re.compile(r"\b(?:once|as\s+soon\s+as|when(?!\s+\w+ing\b))\b")
 
 def _conditional(text: str, end: int, clause_end: int, later: bool = False) -> bool:
     after = _after_in_clause(text, end, clause_end)
-    m = _CONDITION_AFTER.search(after)
-    if m is not None and later and _TEMPORAL_ONLY.match(after, m.start()):
-        m = None if not _CONDITION_AFTER.search(after, m.end()) else m
-    return bool(m or _MODAL_AFTER.match(after))
+    doubts = (m for m in _CONDITION_AFTER.finditer(after) if not (later and _TEMPORAL_ONLY.match(after, m.start())))
+    return next(doubts, None) is not None or bool(_MODAL_AFTER.match(after))
 
 
 # "a lane change is not possible", "overtaking is unsafe here": the maneuver, named as a subject, is ruled
