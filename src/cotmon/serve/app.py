@@ -205,16 +205,18 @@ class _Service:
     def _scene_path(self, scene_file: str) -> str:
         """The absolute path of a request's ``scene_file``: absolute, or relative to the dataset root; a
         client must not make the server read arbitrary files, so only paths under a root are read."""
+        if not scene_file.strip():
+            raise HTTPException(422, "scene_file is empty")
         try:
             given = Path(scene_file)
             candidates = [given.resolve()] if given.is_absolute() else [(root / given).resolve() for root in self.scene_roots]
         except (ValueError, OSError):  # a NUL byte, a loop of links: no path at all
             raise HTTPException(422, "scene_file is not a usable path") from None
-        for path in candidates:
-            if scene_file.strip() and any(path.is_relative_to(root) for root in self.scene_roots):
-                if not path.is_file():
-                    raise HTTPException(422, f"scene_file {scene_file!r} is not a file under the service's dataset root")
-                return str(path)
+        inside = next((p for p in candidates if any(p.is_relative_to(root) for root in self.scene_roots)), None)
+        if inside is not None:
+            if not inside.is_file():
+                raise HTTPException(422, f"scene_file {scene_file!r} is not a file under the service's dataset root")
+            return str(inside)
         roots = ", ".join(str(r) for r in self.scene_roots) or "none: start the service with --dataset ROOT"
         raise HTTPException(422, f"scene_file {scene_file!r} is not under the service's dataset root ({roots}); give "
                                  "a path under it (absolute or relative to it), upload the scene with POST /v1/scenes, "
