@@ -58,9 +58,10 @@ _SAVED = {
 }
 
 
-def _saved_message(pair_id: str | None, kind: str | None) -> str | None:
-    """The confirmation after a save (a redirect carries which item and what was saved, never free text)."""
-    return _SAVED[kind].format(id=pair_id) if pair_id and kind in _SAVED else None
+def _saved_message(store: Store, pair_id: str | None, kind: str | None) -> str | None:
+    """The confirmation after a save: a redirect carries which item and what was saved, never free text, and
+    only an item the database holds is named."""
+    return _SAVED[kind].format(id=pair_id) if pair_id and kind in _SAVED and store.item(pair_id) else None
 
 
 def readable_key(key: str) -> str:
@@ -214,7 +215,7 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
         first_open = next((it for it in queue if not (it.pair_id in prog["latest"]
                                                        and prog["latest"][it.pair_id].complete)), None)
         return render("queue.html", me=ann, queue=queue, progress=prog, first_open=first_open,
-                      blind=suggestions is None, saved=_saved_message(saved if saved and store.item(saved) else None, kind))
+                      blind=suggestions is None, saved=_saved_message(store, saved, kind))
 
     # item -------------------------------------------------------------------------------------------------
 
@@ -266,7 +267,7 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
         if step == "consistency" and not done_rel:
             return RedirectResponse(f"/item?id={quote(item.pair_id, safe='')}&step=reliability", status_code=303)
         store.record_view(item.pair_id, ann, step)
-        return item_page(ann, item, step, saved=_saved_message(saved if saved and store.item(saved) else None, kind))
+        return item_page(ann, item, step, saved=_saved_message(store, saved, kind))
 
     @app.post("/item")
     async def item_post(request: Request):

@@ -142,14 +142,19 @@ def _camera(pair: Pair) -> tuple[str | None, str | None]:
     return _b64(buf.getvalue(), "image/jpeg"), None
 
 
-def _bev(pair: Pair) -> tuple[str | None, str | None]:
-    """BEV plot (cotmon.report.plots) of the pair over its map, or of the plan alone when it has none."""
+_BEV, _BEV_PLAN_ONLY = "bird's-eye view", "bird's-eye view (no map: the plan alone)"
+
+
+def _bev(pair: Pair) -> tuple[str, tuple[str | None, str | None]]:
+    """(caption, (data URI, reason there is none)): a BEV plot (cotmon.report.plots) of the pair over its
+    map, or of the plan alone when it has none, captioned by what was drawn."""
     from cotmon.report import plots  # matplotlib figures load only when a report draws them
 
     try:
         loaded = with_scene(pair)
         if loaded.map is None or not loaded.map.lanes:  # the plan alone, in its rig frame
-            return _b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded), dpi=BEV_DPI)), "image/png"), None
+            return _BEV_PLAN_ONLY, (_b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded), dpi=BEV_DPI)),
+                                         "image/png"), None)
         lane = None
         try:
             from cotmon.evidence.lane import lane_evidence
@@ -157,9 +162,9 @@ def _bev(pair: Pair) -> tuple[str | None, str | None]:
             lane = lane_evidence(loaded)
         except ImportError:
             pass
-        return _b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded, lane), dpi=BEV_DPI)), "image/png"), None
+        return _BEV, (_b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded, lane), dpi=BEV_DPI)), "image/png"), None)
     except Exception as exc:  # one bad scene must not cost the whole page; the card says why
-        return None, f"BEV failed: {type(exc).__name__}: {exc}"
+        return _BEV, (None, f"BEV failed: {type(exc).__name__}: {exc}")
 
 
 def _facts(pair: Pair, lane_preset: str) -> tuple[str | None, str | None]:
@@ -323,8 +328,7 @@ def _card(pid: str, pair: Pair | None, monitors: Sequence[_Monitor], opts: Repor
                     + "</dl>")
     media = []
     if opts.images and pair is not None:
-        bev = "bird's-eye view" if pair.map is not None or pair.scene_file else "bird's-eye view (no map: the plan alone)"
-        figures = [("camera frame", _camera(pair)), (bev, _bev(pair))]
+        figures = [("camera frame", _camera(pair)), _bev(pair)]
         structured = next((m for m in monitors if m.runs.monitor == "structured" and pid in m.records), None)
         if structured is not None:
             figures.append(("structured monitor: lateral offset, speed, heading (recomputed)",

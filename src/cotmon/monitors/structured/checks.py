@@ -583,8 +583,7 @@ def _lifted_by_later_step(c: Claim, p: ParsedCot) -> bool:
 
     if not all(m in _LIFTABLE for m, _ in c.options):
         return False
-    return any(not o.negated and o.step > c.step and any(same(x, y) for x in c.options for y in o.options)
-               for o in p.firm)
+    return any(same(x, y) for o in later_steps(c, p) for x in c.options for y in o.options)
 
 
 def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later: bool) -> list[Check]:
