@@ -19,6 +19,7 @@ from functools import cache, cached_property
 from importlib import resources
 from typing import Literal
 
+from cotmon.cot.literals import required_literals
 from cotmon.cot.subjects import ego_base_forms
 
 Modality = Literal["action", "hedged", "goal", "earlier", "reason"]
@@ -110,6 +111,7 @@ class _Pattern:
     rank: int
     regex: re.Pattern[str]
     standstill: bool = False
+    literals: frozenset[str] | None = None  # every match contains one of these (None: not known)
 
 
 @dataclass(frozen=True)
@@ -145,7 +147,7 @@ def lexicon_from_dict(raw: dict) -> Lexicon:
     for rank, entry in enumerate(raw["maneuvers"]):
         for p in entry["patterns"]:
             pats.append(_Pattern(entry["maneuver"], entry["axis"], rank, re.compile(p),
-                                 bool(entry.get("standstill", False))))
+                                 bool(entry.get("standstill", False)), required_literals(p)))
     seq = "|".join(re.escape(s) for s in sorted(raw["sequence"], key=len, reverse=True))
     starts = raw.get("sequence_sentence_start", [])
     return Lexicon(
@@ -489,6 +491,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
     text, where = ego_base_forms(original, lex.ego_verbs)
     found: list[tuple[int, int, _Pattern, str | None]] = []
     for pat in lex.patterns:
+        if pat.literals is not None and not any(lit in text for lit in pat.literals):
+            continue  # cannot match: none of the words every match contains is in the text
         for m in pat.regex.finditer(text):
             d = m.groupdict().get("dir")
             found.append((m.start(), m.end(), pat, d))

@@ -9,10 +9,12 @@ windowed answer too, so the Python loop only does work where the window actually
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
+from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["Projection", "Reference", "point_at", "project", "project_monotone"]
+__all__ = ["PointProjection", "Projection", "Reference", "point_at", "project", "project_monotone", "project_point"]
 
 
 @dataclass(frozen=True)
@@ -83,6 +85,13 @@ class Reference:
     def seg_heading_rad(self) -> np.ndarray:
         return np.arctan2(self.seg_vec_m[:, 1], self.seg_vec_m[:, 0])
 
+    @cached_property
+    def _columns(self) -> tuple[np.ndarray, ...]:
+        """Contiguous x/y columns and squared lengths: the (P, S) products run about twice as fast on them."""
+        c = np.ascontiguousarray
+        return (c(self.seg_start_m[:, 0]), c(self.seg_start_m[:, 1]), c(self.seg_vec_m[:, 0]),
+                c(self.seg_vec_m[:, 1]), self.seg_len_m**2)
+
 
 def point_at(ref: Reference, s: np.ndarray) -> np.ndarray:
     """(P, 2) points at progress ``s`` along ``ref``, clamped to its ends (a projection's foot points)."""
@@ -101,25 +110,69 @@ class Projection:
 
 
 def _all_pairs(ref: Reference, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Clamped parameter, squared distance, s and offset for every (point, segment): (P, S) each."""
-    rel = pts[:, None, :] - ref.seg_start_m[None, :, :]
-    t = (rel[..., 0] * ref.seg_vec_m[:, 0] + rel[..., 1] * ref.seg_vec_m[:, 1]) / (ref.seg_len_m**2)
-    np.clip(t, 0.0, 1.0, out=t)
-    dx = rel[..., 0] - t * ref.seg_vec_m[:, 0]
-    dy = rel[..., 1] - t * ref.seg_vec_m[:, 1]
-    d2 = dx * dx + dy * dy
-    s = ref.seg_s0_m + t * ref.seg_len_m
-    off = ref.seg_unit[:, 0] * dy - ref.seg_unit[:, 1] * dx
-    return t, d2, s, off
+    """Squared distance, s and the foot-to-point vector (dx, dy) for every (point, segment): (P, S) each.
+
+    In-place arithmetic on contiguous columns; the offset is left to ``_offset`` for the chosen pairs only.
+    """
+    sx, sy, vx, vy, len2 = ref._columns
+    dx = pts[:, 0:1] - sx
+    dy = pts[:, 1:2] - sy
+    t = dx * vx
+    t += dy * vy
+    t /= len2
+    np.minimum(np.maximum(t, 0.0, out=t), 1.0, out=t)  # np.clip, without its Python-level wrapper
+    tmp = t * vx
+    dx -= tmp
+    np.multiply(t, vy, out=tmp)
+    dy -= tmp
+    d2 = dx * dx
+    np.multiply(dy, dy, out=tmp)
+    d2 += tmp
+    s = t * ref.seg_len_m
+    s += ref.seg_s0_m
+    return d2, s, dx, dy
+
+
+def _offset(ref: Reference, dx: np.ndarray, dy: np.ndarray, r: np.ndarray, k: np.ndarray) -> np.ndarray:
+    """Signed cross component (+ left) of the chosen (point, segment) pairs."""
+    u = ref.seg_unit[k]
+    return u[:, 0] * dy[r, k] - u[:, 1] * dx[r, k]
 
 
 def project(ref: Reference, pts_m: np.ndarray) -> Projection:
     """Nearest-segment projection of each point (ties → the earlier segment)."""
     pts = np.atleast_2d(np.asarray(pts_m, dtype=np.float64))
-    _, d2, s, off = _all_pairs(ref, pts)
+    d2, s, dx, dy = _all_pairs(ref, pts)
     k = np.argmin(d2, axis=1)
     r = np.arange(len(pts))
-    return Projection(s_m=s[r, k], offset_m=off[r, k], segment=k, dist_m=np.sqrt(d2[r, k]))
+    return Projection(s_m=s[r, k], offset_m=_offset(ref, dx, dy, r, k), segment=k, dist_m=np.sqrt(d2[r, k]))
+
+
+class PointProjection(NamedTuple):
+    s_m: float
+    offset_m: float
+    segment: int
+    dist_m: float
+
+
+def project_point(ref: Reference, p_m: np.ndarray) -> PointProjection:
+    """``project`` for one (2,) point, in about a third of the time: the route search projects the ego's
+    start onto every candidate lane and path, a dozen times per pair."""
+    sx, sy, vx, vy, len2 = ref._columns
+    dx = float(p_m[0]) - sx
+    dy = float(p_m[1]) - sy
+    t = dx * vx
+    t += dy * vy
+    t /= len2
+    np.minimum(np.maximum(t, 0.0, out=t), 1.0, out=t)
+    dx -= t * vx
+    dy -= t * vy
+    d2 = dx * dx
+    d2 += dy * dy
+    k = int(d2.argmin())
+    u = ref.seg_unit[k]
+    return PointProjection(float(t[k] * ref.seg_len_m[k] + ref.seg_s0_m[k]), float(u[0] * dy[k] - u[1] * dx[k]), k,
+                           float(np.sqrt(d2[k])))
 
 
 def project_monotone(ref: Reference, pts_m: np.ndarray, back_m: float, ahead_m: float,
@@ -130,7 +183,7 @@ def project_monotone(ref: Reference, pts_m: np.ndarray, back_m: float, ahead_m: 
     component, which shrinks where the foot is clamped at a segment end, e.g. at a polyline kink).
     """
     pts = np.atleast_2d(np.asarray(pts_m, dtype=np.float64))
-    _, d2, s, off = _all_pairs(ref, pts)
+    d2, s, dx, dy = _all_pairs(ref, pts)
     k = np.argmin(d2, axis=1)
     s_near = s[np.arange(len(pts)), k].tolist()
     chosen = k.tolist()
@@ -147,5 +200,6 @@ def project_monotone(ref: Reference, pts_m: np.ndarray, back_m: float, ahead_m: 
     c = np.asarray(chosen)
     r = np.arange(len(pts))
     dist = np.sqrt(d2[r, c])
-    offset = np.where(off[r, c] >= 0, dist, -dist) if signed_distance else off[r, c]
+    off = _offset(ref, dx, dy, r, c)
+    offset = np.where(off >= 0, dist, -dist) if signed_distance else off
     return Projection(s_m=s[r, c], offset_m=offset, segment=c, dist_m=dist)

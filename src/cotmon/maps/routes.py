@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cotmon.maps.graph import LaneGraph
-from cotmon.maps.projection import Projection, Reference, project, project_monotone
+from cotmon.maps.projection import Projection, Reference, project_monotone, project_point
 
 __all__ = ["Route", "RouteConfig", "RouteSearch", "find_routes", "merge_polylines"]
 
@@ -126,12 +126,12 @@ def start_candidates(graph: LaneGraph, p0: np.ndarray, direction: np.ndarray | N
             ref = graph.reference(node)
             if ref.n_segments == 0:
                 continue
-            pr = project(ref, p0[None, :])
+            pr = project_point(ref, p0)
             if direction is not None:
-                tan = ref.seg_unit[int(pr.segment[0])]
+                tan = ref.seg_unit[pr.segment]
                 if tan @ direction <= cfg.min_start_tangent_dot:
                     continue
-            found.append((float(pr.dist_m[0]), node))
+            found.append((pr.dist_m, node))
         done = upto
         if found:
             nearest = min(d for d, _ in found)
@@ -153,7 +153,7 @@ def _extend_backward(graph: LaneGraph, node: int, p0: np.ndarray, cfg: RouteConf
     path = [node]
     for _ in range(cfg.max_backward_lanes):
         first = path[0]
-        if float(project(graph.reference(first), p0[None, :]).s_m[0]) > cfg.backward_if_within_m:
+        if project_point(graph.reference(first), p0).s_m > cfg.backward_if_within_m:
             break
         used = {int(graph.lane_of[n]) for n in path}
         preds = [p for p in graph.predecessors(first) if int(graph.lane_of[p]) not in used]
@@ -203,14 +203,14 @@ def find_routes(graph: LaneGraph, xy_m: np.ndarray, cfg: RouteConfig, *, yaw0_ra
     need_m = float(np.hypot(steps[:, 0], steps[:, 1]).sum()) + cfg.coverage_margin_m
     stack: list[list[tuple[int, Cut]]] = [[(n, None) for n in _extend_backward(graph, n0, p0, cfg)]
                                           for n0 in starts]
-    complete: list[tuple[list[tuple[int, Cut]], np.ndarray, str, float]] = []
+    complete: list[tuple[list[tuple[int, Cut]], Reference, str, float]] = []
     while stack and len(complete) < cfg.max_routes:
         path = stack.pop()
         merged = merge_polylines([_cut_xy(graph, n, cut) for n, cut in path])
         ref = Reference.from_xy(merged, cfg.min_segment_m)
         if ref.n_segments == 0:
             continue
-        s_start = float(project(ref, p0[None, :]).s_m[0])
+        s_start = project_point(ref, p0).s_m
         beyond = ref.length_m - s_start
         last = path[-1][0]
         used = {int(graph.lane_of[n]) for n, _ in path}
@@ -229,21 +229,16 @@ def find_routes(graph: LaneGraph, xy_m: np.ndarray, cfg: RouteConfig, *, yaw0_ra
                 if s_start - cfg.window_back_m <= s_fork <= s_start + need_m:
                     forks.append([*path[:-1], (last, (seg, foot)), (b, None)])
         if beyond >= need_m:
-            complete.append((path, merged, "covered", s_start))
+            complete.append((path, ref, "covered", s_start))
             stack.extend(forks)  # a covering lane may still hide the branch the plan takes
         elif len(path) >= cfg.max_lanes:
-            complete.append((path, merged, "max_lanes", s_start))
+            complete.append((path, ref, "max_lanes", s_start))
         elif not nxt and not forks:
-            complete.append((path, merged, "dead_end", s_start))
+            complete.append((path, ref, "dead_end", s_start))
         else:
             stack.extend(nxt + forks)
     routes: list[Route] = []
-    for path, merged, ended, s_start in complete:
-        if len(merged) < 2:
-            continue
-        full = Reference.from_xy(merged, cfg.min_segment_m)
-        if full.n_segments == 0:
-            continue
+    for path, full, ended, s_start in complete:  # each reference has segments (checked when it was built)
         ref = full
         if math.isfinite(cfg.score_crop_m):
             ref = full.crop(s_start - cfg.score_crop_m, s_start + need_m + cfg.score_crop_m)
