@@ -455,3 +455,43 @@ def test_following_a_named_vehicle_and_slow_paces():
     assert firm("Slow down and keep a wide gap behind the cyclist") == ["slow", "keep_distance"]
     assert firm("Proceeding slowly past the crossing since children are near") == ["proceed_slowly"]
     assert firm("Follow the route to the exit") == []  # a route is no vehicle to keep a distance from
+
+
+@pytest.mark.parametrize("cot, expected", [
+    # measured on labelled set F (written without sight of the parser) before these were read; own wording here
+    ("Stay stopped behind the line since the barrier is down", [("wait", False)]),  # already standing: a wait
+    ("Let the bus pulling out on the right go first", [("yield", False)]),
+    ("Let the children finish crossing, then proceed", [("yield", False), ("proceed", False)]),
+    ("Let s go straight through", [("proceed", False)]),  # "let's" is no yield
+    ("Keep a bigger gap to the lead car on the wet road", [("keep_distance", False)]),
+    ("Keep to the left at the fork toward the airport", [("shift left", False)]),
+    ("Take the left-hand exit toward the port", [("shift left", False)]),
+    ("Move across to the left lane, then move over to the middle lane", [("lane_change left", False), ("lane_change", False)]),
+    ("Pass the tractor and return to our lane", [("shift", False), ("lane_change", False)]),
+    ("Ease over slightly to the right to give the cyclist room", [("nudge right", False)]),
+    ("Cross the junction and keep lane", [("proceed", False), ("keep_lane", False)]),
+    ("Drive through the roundabout at a steady speed", [("proceed", False), ("keep_speed", False)]),
+    ("Take the second exit to the left at the roundabout", [("turn left", False)]),
+    ("Stay in the right lane, keeping pace with the traffic ahead", [("keep_lane", False), ("adjust_speed", False)]),
+    ("Do not swerve for the debris; brake in lane", [("shift", True), ("slow", False)]),
+    ("Go straight and do not turn", [("proceed", False), ("turn", True)]),
+])
+def test_set_f_wording(cot, expected):
+    assert [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm] == expected
+
+
+def test_set_f_modality():
+    def firm(cot):
+        return [c.maneuver for c in parse_cot(cot).firm]
+
+    # a reason then ", so" and a command: the command is the decision
+    assert [(c.maneuver, c.negated) for c in parse_cot("Merging right is not possible due to the truck, so stay in lane").firm] == [
+        ("lane_change", True), ("keep_lane", False)]
+    # "the vehicle ahead, which is braking": that vehicle's braking
+    assert firm("Keep distance to the car ahead, which is braking for the light") == ["keep_distance"]
+    # "if X," opened after a comma hedges what follows, however long X is, and every maneuver joined to it
+    assert firm("Keep speed for now, but if the signal changes before we reach the line, stop") == ["keep_speed"]
+    assert firm("Slow down, and if the gap is too small for both of us, pull over and wait") == ["slow"]
+    # "our turn", "turn signal": a bare turn is read only where it is ruled out
+    assert firm("Wait at the stop sign for our turn") == ["wait"]
+    assert firm("Keep lane with the turn signal off") == ["keep_lane"]

@@ -13,14 +13,15 @@ DATA = Path(__file__).parent / "data"
 
 
 @pytest.mark.parametrize(("name", "min_recall", "min_precision"), [
-    # measured: A 0.922 / 0.952, B 1.000 / 0.991, C 0.973 / 0.973 (all since used to extend the lexicon);
+    # measured: A 0.969 / 0.984, B 1.000 / 0.982, C 0.973 / 0.973 (all since used to extend the lexicon);
     # D 0.986 / 0.993 before its fixes, 0.993 / 1.000 after; E (long compound CoTs) 0.803 / 0.929 before,
-    # 0.907 / 0.927 after
+    # 0.912 / 0.937 now; F (short to long) 0.838 / 0.962 before its fixes, 0.942 / 1.000 after
     ("paraphrases_a.jsonl", 0.88, 0.94),
     ("paraphrases_b.jsonl", 0.97, 0.97),
     ("paraphrases_c.jsonl", 0.93, 0.94),
     ("paraphrases_d.jsonl", 0.97, 0.98),
     ("paraphrases_e.jsonl", 0.88, 0.90),
+    ("paraphrases_f.jsonl", 0.91, 0.96),
 ])
 def test_parser_reads_the_labelled_sets(name, min_recall, min_precision):
     cov = coverage(load_labelled(DATA / name))

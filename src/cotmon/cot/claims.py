@@ -208,17 +208,18 @@ _WHILE = re.compile(r"\bwhile\s+$")
 # "the truck merging from the right": a maneuver word right after another road user describes that user
 # (or the road: "the road splits left", "our lane merges right"), unless it is the ego ("the ego vehicle slows")
 _US = r"(?:us|ego|the\s+ego(?:\s+vehicle|\s+car)?)"  # the ego as an object: "ahead of us", "behind ego"
+_WHERE = (r"(?:ahead(?:\s+of\s+" + _US + r")?|behind(?:\s+" + _US + r")?|in\s+front(?:\s+of\s+" + _US + r")?|"
+          r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
+          r"(?:to|on)\s+(?:our|the)\s+(?:left|right)|in\s+(?:the|our)\s+(?:left|right|adjacent|next|other)\s+lane)")
 _OTHER_AGENT = re.compile(
     r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
     r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|road|"
     r"roads|highway|street|carriageway|freeway|motorway|lanes?)"
-    # a non-restrictive clause: "keep distance from the lead vehicle, which is changing lanes to the right"
-    r"(?:,\s*(?:which|who)\s+(?:is|are)\s+|\s+"
+    # a non-restrictive clause, after where it is or not: "keep distance from the lead vehicle, which is changing
+    # lanes to the right", "adjust speed to the vehicle ahead, which is slowing"
+    r"(?:(?:\s+" + _WHERE + r")?,\s*(?:which|who)\s+(?:is|are)\s+|\s+"
     # where it is: "the car ahead is slowing", "the car to our left is stopping"
-    r"(?:(?:ahead(?:\s+of\s+" + _US + r")?|behind(?:\s+" + _US + r")?|in\s+front(?:\s+of\s+" + _US + r")?|"
-    r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
-    r"(?:to|on)\s+(?:our|the)\s+(?:left|right)|in\s+(?:the|our)\s+(?:left|right|adjacent|next|other)\s+lane)\s+)?"
-    r"(?:that\s+|which\s+)?(?:is\s+|are\s+)?)$")
+    r"(?:" + _WHERE + r"\s+)?(?:that\s+|which\s+)?(?:is\s+|are\s+)?)$")
 # "the truck ahead is slowing and changing lanes to the left": a second -ing verb joined to another road
 # user's keeps that road user as its subject
 _JOINED_GERUND = re.compile(r"\s+(?:and|or)\s+$")
@@ -229,9 +230,9 @@ _GERUND_SUBJECT = re.compile(r"[a-z]*(?:\s+[a-z]+){0,4}?\s+(?:is|are|was|would|w
 _RISK = re.compile(r"\b(?:dangerous|risky|hazardous|reckless)\b")
 _CONCESSION = re.compile(r"[^,;.]*?,?\s*(?:but|yet|though|although|however)\b")
 _WORD = re.compile(r"[a-z]+")
-# inside a reason, a comma (with or without "and") before an imperative ego verb starts a new action clause
+# inside a reason, a comma (with or without "and" or "so") before an imperative ego verb starts a new action clause
 _RESUME = re.compile(
-    r",\s*(?:(?:and|while\s+we)\s+)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
+    r",\s*(?:(?:and|so|and\s+so|while\s+we)\s+)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
     r"accelerate|decelerate|continue|proceed|wait|follow|create|open|leave|move|shift|go|brake|reduce|speed|let|give|"
     r"come|creep|inch|pull|reverse|back|remain|match|prepare)\b)")
 _PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the same speed" is no road's maneuver
@@ -253,7 +254,13 @@ _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|whe
 _UNTIL = re.compile(r"\buntil\b")
 # "If the pedestrian steps into the crosswalk, yield": a clause that opens with a condition hedges the
 # maneuver right after its comma however long the condition is (the hedge window only reaches 40 characters)
-_IF_OPENED = re.compile(r"\s*(?:(?:and|but|so|or)\s+)?(?:only\s+)?(?:if|unless|in\s+case)\b[^,;]*,[^,;]*")
+_IF_OPENED = re.compile(r"(?:^|[,;])\s*(?:(?:and|but|so|or)\s+)?(?:only\s+)?(?:if|unless|in\s+case)\b[^,;]*,[^,;]*$")
+
+
+def _if_opened(text: str, clause_start: int, start: int) -> bool:
+    """The maneuver at ``start`` follows "if X," opened at the clause's start or after one of its commas ("hold
+    speed for now, but if it turns yellow before we reach the line, stop")."""
+    return _IF_OPENED.search(text[clause_start:start]) is not None
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
@@ -537,11 +544,11 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                   or _joined_to_other(claims, text, start, step)):
                 modality = "reason"
             elif (ruled is not None and ruled.group("out") is not None and not _hedged(prefix, lex)
-                  and not _WHILE.search(prefix) and not _IF_OPENED.fullmatch(text, clause.start, start)
+                  and not _WHILE.search(prefix) and not _if_opened(text, clause.start, start)
                   and not _CONDITION_AFTER.search(_after_in_clause(text, ruled.end(), clause.end))):
                 modality = "action"  # "changing lanes would be unsafe": ruled out now, not weighed
             elif (_hedged(prefix, lex, step > 0) or _WHILE.search(prefix) or _conditional(text, end, clause.end, step > 0)
-                  or _IF_OPENED.fullmatch(text, clause.start, start)
+                  or _if_opened(text, clause.start, start)
                   or (ruled is not None and ruled.group("unneeded") is not None)):
                 modality = "hedged"
             else:
