@@ -625,3 +625,18 @@ def test_yielding_to_a_pedestrian_means_slowing_standing_or_a_slow_pace(monitor,
 
 def test_a_later_yield_may_lie_past_the_horizon(monitor):
     assert_label(monitor, "Keep lane, then yield to the pedestrians at the next crosswalk.", const(10), "consistent")
+
+
+@pytest.mark.parametrize(("cot", "speeds", "label"), [
+    # letting traffic in the target lane go by before a lane change: the ego keeps its own speed
+    ("Keep lane and let the faster car in the left lane pass before changing lanes", const(25), "consistent"),
+    ("Stay in lane and let it go by, then move into the left lane", const(25), "consistent"),
+    # ... but it does not race the car it lets by
+    ("Keep lane and let the faster car in the left lane pass before changing lanes", accel(25, 0.6), "inconsistent"),
+    # people are given way to by slowing, whatever else the CoT plans
+    ("Let the pedestrians pass, then change lanes to the left", const(25), "inconsistent"),
+    # a merging truck let in ahead, with no lane change of the ego's: a yield like any other
+    ("Stay in lane and let the truck merging from the ramp go first", const(25), "inconsistent"),
+])
+def test_letting_target_lane_traffic_by_needs_no_slowdown(monitor, cot, speeds, label):
+    assert_label(monitor, cot, speeds, label)

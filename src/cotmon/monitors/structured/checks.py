@@ -370,6 +370,20 @@ def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", f"{_speeds(f)}: never slows", _ratio(r))]
 
 
+# "let the faster car pass", "letting it go by": another vehicle goes past the ego
+_LET_BY = re.compile(r"let(?:ting)?\s+(?P<who>.*?)\s*(?:pass|overtake|go\s+by|go\s+past|clear)", re.IGNORECASE)
+_ON_FOOT = re.compile(r"\b(?:pedestrians?|people|person|children|child|kids?|walkers?|crowd|students?|cyclists?|"
+                      r"bikes?|bicycles?|riders?|animals?|dogs?|deer)\b", re.IGNORECASE)
+
+
+def _lets_target_lane_traffic_by(c: Claim, p: ParsedCot) -> bool:
+    """"Keep lane and let the faster car pass before changing lanes": waiting for the traffic in the lane the
+    ego means to enter, which the ego does at its own speed. A yield to people, or a plain "yield", is not."""
+    m = _LET_BY.fullmatch(c.text.strip())
+    return (m is not None and not _ON_FOOT.search(m.group("who"))
+            and (p.has("lane_change", firm_only=False) or p.has("shift", firm_only=False)))
+
+
 def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     rise = s.change_mps
@@ -378,6 +392,8 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
     waited = _waits_then_moves(c, p, f, cfg) is not None
     r = 0.0 if dipped or waited else rise / (1.5 * cfg.speed_rise_tolerance_mps)
     out = [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
+    if _lets_target_lane_traffic_by(c, p):
+        return out
     # giving way is slowing, standing, or passing at a slow pace: holding 36 km/h past a pedestrian is not
     held = 0.0 if dipped or waited or s.v_min_mps <= cfg.slowly_max_speed_mps else s.v_min_mps / cfg.slowly_max_speed_mps
     out.append(must_happen(c.describe(), f"gives way (slows, or keeps under {cfg.slowly_max_speed_mps:g} m/s)",
