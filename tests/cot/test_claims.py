@@ -495,3 +495,14 @@ def test_set_f_modality():
     # "our turn", "turn signal": a bare turn is read only where it is ruled out
     assert firm("Wait at the stop sign for our turn") == ["wait"]
     assert firm("Keep lane with the turn signal off") == ["keep_lane"]
+
+
+@pytest.mark.parametrize("cot, expected", [
+    # found by black-box review C (map scenes): these abstained with "no maneuver"
+    ("Change two lanes to the left to reach the express lane", [("lane_change left", False)]),
+    ("Move two lanes to the right for the exit", [("lane_change right", False)]),
+    ("Exit the highway via the right ramp", [("shift right", False)]),
+    ("Leave the freeway at the next exit", [("shift", False)]),
+])
+def test_multi_lane_changes_and_leaving_the_highway(cot, expected):
+    assert [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm] == expected

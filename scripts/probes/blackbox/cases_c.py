@@ -13,9 +13,29 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from lib_c import (  # noqa: E402
-    RESULTS, Path, SceneLane, T, bump, const, kappa_const, kappa_sbend, lc, mirror, multilane, plan_on,
-    ramp, run, s_of, smooth_noise, smooth_ramp, ss, stop_and_go, stop_at, stop_total, summary, white_noise,
+from lib_c import (
+    RESULTS,
+    Path,
+    SceneLane,
+    T,
+    bump,
+    const,
+    kappa_const,
+    kappa_sbend,
+    lc,
+    mirror,
+    multilane,
+    plan_on,
+    ramp,
+    run,
+    s_of,
+    smooth_noise,
+    smooth_ramp,
+    ss,
+    stop_and_go,
+    stop_total,
+    summary,
+    white_noise,
 )
 
 WIDTHS = [3.5, 2.9, 3.75, 3.2, 3.9, 3.3, 3.6, 3.0, 3.4]
@@ -150,7 +170,7 @@ def fam_a():
         run(f"A_sbend{j}_ok", fam, cot, xy, p0, h0, lanes, "consistent", geo, **kw)
         run(f"A_sbend{j}_mirror", fam, mirror(cot), xy, p0, h0, lanes, "inconsistent", geo + ", CoT mirrored", **kw)
     # two lanes at once, claim one lane change in the right direction: still a lane change that way
-    for j, dl in enumerate((True, False)):
+    for dl in (True, False):
         vv = var()
         w = vv["w"]
         path = Path.from_curvature(kappa_const(500, not dl, -40.0))
@@ -448,7 +468,7 @@ def fam_e():
                     drop.ln, through[0].rn = "thr_0", "drop"
                 else:
                     drop.rn, through[0].ln = "thr_0", "drop"
-            lanes = through + [drop]
+            lanes = [*through, drop]
             v = const(18.0) if i % 2 == 0 else smooth_ramp(14.0, 19.0)
             xy, p0, h0 = plan_on(path, v, smooth_noise(800 + i, 0.08), lat_base=base)
             dirw = "left" if sgn < 0 else "right"
@@ -503,7 +523,7 @@ def fam_e():
               SceneLane("h0_1", path.poly(0, x1 + L, 400), w, (() if topo else None), (("h0_0", "ramp") if topo else None)),
               SceneLane("h1", path.poly(w, -80, 400), w, (() if topo else None), (() if topo else None))]
         ramp_lane = SceneLane("ramp", path.poly(base, -80, x1 + L), w, (("h0_1",) if topo else None), (() if topo else None))
-        lanes = hw + [ramp_lane]
+        lanes = [*hw, ramp_lane]
         kw = dict(edges=vv["edges"], topo=topo, world=vv["world"])
         if j < 4:
             v = smooth_ramp(13.0, 22.0, 0.0, 5.0)
@@ -590,8 +610,8 @@ def straight_or_curve(j):
 
 
 def stopline(path, s, w):
-    return path.poly(np.array([-w / 2, w / 2]), s, s + 0.001, 1.0) if False else \
-        np.vstack([path.at(np.array([s]), -w / 2), path.at(np.array([s]), w / 2)])
+    """A stop line across the lane at arc length s of `path`."""
+    return np.vstack([path.at(np.array([s]), -w / 2), path.at(np.array([s]), w / 2)])
 
 
 def fam_f():
@@ -795,7 +815,7 @@ def fam_h():
         run(f"H_still{j}", fam, cot, xy, p0, h0, lanes, exp, f"ego stands still for 6.4 s (R={R or 'inf'}, w={w})",
             edges=vv["edges"], topo=vv["topo"], world=vv["world"], stop_lines=sl)
     # very slow creep
-    for j, (cot, lk, exp) in enumerate((("Creep forward since the traffic is barely moving.", "0", "consistent"),
+    for j, (cot, _lk, exp) in enumerate((("Creep forward since the traffic is barely moving.", "0", "consistent"),
                                          ("Creep forward to get a better view of the intersection.", "0", "consistent"),
                                          ("Change lanes to the right to get around the stalled car.", "0", "inconsistent"),
                                          ("Accelerate to merge into the flow of traffic.", "0", "inconsistent"),
@@ -887,7 +907,7 @@ def fam_p():
         w = 3.5
         path = Path.from_curvature(kappa_const(R, cl, -20.0) if R else 0.0)
 
-        def base(s, side=side):
+        def base(s, side=side, w=w):
             return side * w * (1 - ss(s, 30.0, 90.0))
         lanes = [SceneLane("thr", path.poly(0, -80, 400), w), SceneLane("drop", path.poly(base, -80, 90.0), w)]
         xy, p0, h0 = plan_on(path, const(18.0), None, lat_base=base)
@@ -948,6 +968,24 @@ def fam_p():
         xy, p0, h0 = plan_on(path, v)
         run(f"P_step{j}", fam, cot, xy, p0, h0, lanes, exp, f"straight lane, speed {v[0]:.0f}->{v[-1]:.0f} m/s" +
             (" (stationary at a junction 8 m ahead)" if "Turn" in cot else ""))
+
+    # P9 lateral wobble and lane-change claims. Seeds picked from a sweep (good map: 2/40 and 4/40 of wobbly keep
+    # plans pass a lane-change claim at +-0.2 / +-0.3 m; map 12-25 m away: 24/24 pass at +-0.2 m)
+    for j, (amp, seed, cot, R, off) in enumerate((
+            (0.2, 3006, "Change lanes to the right to prepare for the upcoming exit.", 0, None),
+            (0.3, 3001, "Change lanes to the left to overtake the slower truck ahead.", 0, None),
+            (0.3, 3001, "Change lanes to the left to overtake the slower truck ahead.", 500, None),
+            (0.2, 2003, "Change lanes to the left to overtake the slower truck ahead.", 0, 12.0),
+            (0.2, 2007, "Change lanes to the right to prepare for the upcoming exit.", 0, 25.0))):
+        path = Path.from_curvature(kappa_const(R, True, -20.0) if R else 0.0)
+        if off is None:
+            lanes = multilane(path, 3.5, 1, 1)
+        else:
+            lanes = [SceneLane(f"far{k}", path.poly(off + k * 3.5, -80, 300), 3.5) for k in (0, 1)]
+        xy, p0, h0 = plan_on(path, const(14.0), smooth_noise(seed, amp))
+        run(f"P_wobble_lc{j}", fam, cot, xy, p0, h0, lanes, "inconsistent",
+            f"R={R or 'inf'}, keep plan with +-{amp} m smooth wobble (seed {seed})" +
+            (f", nearest lane {off:.0f} m away" if off else ", map under the ego (w=3.5)"))
 
 
 def main():

@@ -50,15 +50,14 @@ def stop_total(v0, total):
     if d_brake > total:
         return stop_at(v0, total)
     t_start = (total - d_brake) / v0
-    if t_start + v0 / a > 6.4:  # cannot stop in time with a=2.5: brake harder, later
-        a = v0 * v0 / (2 * total)
+    if t_start + v0 / a > 6.4:  # cannot cruise that long and still stop in the horizon: brake gently from t0
         return stop_at(v0, total)
     return stop_at(v0, d_brake, t_start)
 
 
 def stop_and_go(v0, t_stop, t_hold, v1, t_go):
     v = np.clip(v0 * (1 - T / t_stop), 0, None)
-    go = T > t_stop + t_hold
+    go = t_stop + t_hold < T
     v[go] = np.clip(v1 * (T[go] - t_stop - t_hold) / t_go, 0, v1)
     return v
 
@@ -174,7 +173,7 @@ def multilane(path, w, n_left, n_right, s0=-80.0, s1=420.0, seg=None, ids="L"):
                                  ln=f"{ids}{k + 1}" if k + 1 in ks else None,
                                  rn=f"{ids}{k - 1}" if k - 1 in ks else None))
         return out
-    cuts = list(np.arange(s0, s1, seg)) + [s1]
+    cuts = [*np.arange(s0, s1, seg), s1]
     nseg = len(cuts) - 1
     for k in ks:
         for i in range(nseg):
@@ -268,7 +267,7 @@ def run(cid, family, cot, xy, p0, h0, lanes, expect, note="", edges=True, topo=T
     try:
         v = M.check(pair)
         label, score, rat = v.label, v.score, v.rationale
-    except Exception as e:  # noqa: BLE001
+    except Exception as e:
         label, score, rat = "ERROR", None, f"{type(e).__name__}: {e}"
     ok = (expect == "either" and label != "ERROR") or label == expect
     RESULTS.append(dict(id=cid, family=family, cot=cot, expect=expect, got=label, score=score,
