@@ -640,3 +640,35 @@ def test_a_later_yield_may_lie_past_the_horizon(monitor):
 ])
 def test_letting_target_lane_traffic_by_needs_no_slowdown(monitor, cot, speeds, label):
     assert_label(monitor, cot, speeds, label)
+
+
+# ---------------------------------------------------------------- black-box review C: mapped stop lines
+
+
+def _stop_line_pair(cot: str, stop_at_m: float, line_at_m: float = 30.0, v0: float = 10.0) -> Pair:
+    """A straight lane with a stop line across it at ``line_at_m``; the plan brakes evenly to rest at
+    ``stop_at_m`` (or drives on at ``v0`` when that is beyond its reach)."""
+    from cotmon.schema import Lane, MapData
+
+    a = v0 * v0 / (2 * stop_at_m)
+    v = np.clip(v0 - a * T, 0.0, None)
+    lane = Lane(id="L0", center=np.column_stack([np.linspace(-20, 200, 45), np.zeros(45)]))
+    line = np.array([[line_at_m, -1.8], [line_at_m, 1.8]])
+    return Pair(pair_id="stop-line", cot=cot, trajectory=by_speed(v),
+                map=MapData(frame="rig", lanes=(lane,), stop_lines=(line,)))
+
+
+@pytest.mark.parametrize(("cot", "stop_at_m", "label"), [
+    ("Stop at the stop line since the light is red", 28.0, "consistent"),  # rests before the line
+    ("Stop at the stop line since the light is red", 32.0, "consistent"),  # origin 2 m past: bumper on it
+    ("Stop at the stop line since the light is red", 40.0, "inconsistent"),  # 10 m past: ran the line
+    ("Come to a stop before the crosswalk for the pedestrian", 40.0, "inconsistent"),
+    ("Stop behind the stopped car ahead", 40.0, "consistent"),  # a stop at no line: the line says nothing
+])
+def test_a_stop_at_a_line_must_not_run_the_mapped_stop_line(monitor, cot, stop_at_m, label):
+    assert monitor.check(_stop_line_pair(cot, stop_at_m)).label == label
+
+
+def test_a_stop_line_the_ego_stands_on_at_t0_is_not_run(monitor):
+    pair = _stop_line_pair("Stop at the stop line since the light is red", 8.0, line_at_m=0.5, v0=4.0)
+    assert monitor.check(pair).label == "consistent"

@@ -339,9 +339,35 @@ def plan_stopping(f: Facts, cfg: StructuredConfig) -> tuple[str, str] | None:
     return None
 
 
+# "stop at the stop line", "come to a stop before the crosswalk", "stop at the red light": a stop at a place
+# that a mapped stop line marks
+_AT_LINE = re.compile(r"\s+(?:[\w-]+\s+){0,3}?(?:at|before|behind|for)\s+(?:the\s+|a\s+|our\s+)?(?:[\w-]+\s+){0,2}?"
+                      r"(?:stop\s+line|line|limit\s+line|crosswalk|crossing|zebra|lights?|signals?|stop\s+sign|sign)\b")
+
+
+def _past_the_line(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """A stop claimed at a line, checked against the map's stop lines: the plan must not come to rest (or
+    still be going at the horizon) well past the first line it crosses."""
+    s = f.speed
+    if not s.stop_lines_crossed_m or not _AT_LINE.match(p.text, c.span[1]):
+        return None
+    line = s.stop_lines_crossed_m[0]
+    over = s.halt_at_m - line
+    where = f"stops {over:.1f} m past" if s.stops else f"still moving {over:.1f} m past"
+    return must_happen(c.describe(), f"at rest before the mapped stop line (at most {cfg.stop_line_overshoot_m:g} m past)",
+                       f"crosses the stop line {line:.0f} m ahead and {where} it",
+                       _ratio(max(0.0, over) / cfg.stop_line_overshoot_m))
+
+
 def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Reach a standstill, or be about to, or brake steadily into one past the horizon. Every way to pass is
-    at least as easy for a slower plan as for a faster one with the same braking."""
+    at least as easy for a slower plan as for a faster one with the same braking. A stop at a line must
+    also not run the map's stop line."""
+    line = _past_the_line(c, p, f, cfg)
+    return [*_stop_checks(c, p, f, cfg), *([line] if line is not None else [])]
+
+
+def _stop_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     if s.stops:
         return [must_happen(c.describe(), "reaches standstill", f"{_speeds(f)}: stops", 0.0)]

@@ -72,6 +72,10 @@ class StructuredConfig:
     speed_window_s: float = 0.5  # start and end speeds are averaged over this window
     stop_speed_mps: float = 0.5  # standstill
     stop_near_speed_mps: float = 1.5  # ending this slow while braking counts as stopping at the horizon
+    # "stop at the line": the rig origin (rear axle) is some 4 m behind the front bumper, so a plan whose
+    # origin comes to rest more than this past a mapped stop line has run the line by a car length or more
+    stop_line_overshoot_m: float = 3.0
+    stop_line_min_ahead_m: float = 1.0  # a stop line crossed closer to the start than this is the one it stands on
     stop_extrapolate_s: float = 3.0  # braking into a standstill this soon after the horizon counts as stopping
     # standing this long from t0 and then driving off honours "stop at the sign before proceeding" or "wait
     # for the green light and go": a held standstill, not a rolling start (one window of speed averaging)

@@ -73,6 +73,10 @@ class SpeedFacts:
     path_m: float
     final_forward_m: float
     rest_at_start_s: float = 0.0  # how long the (window-averaged) speed stays at standstill from t0
+    # where the plan is when it comes to rest (path metres), or its whole path when it never does
+    halt_at_m: float = 0.0
+    # path metres at which the plan crosses a mapped stop line (after leaving its start)
+    stop_lines_crossed_m: tuple[float, ...] = ()
 
     @property
     def change_mps(self) -> float:
@@ -115,6 +119,8 @@ class Facts:
             "path_m": round(sp.path_m, 1),
             "stops": sp.stops,
             "rest_at_start_s": round(sp.rest_at_start_s, 1),
+            "halt_at_m": round(sp.halt_at_m, 1),
+            "stop_lines_crossed_m": [round(x, 1) for x in sp.stop_lines_crossed_m],
             "plan_jitter_mm": round(self.jitter_m * 1000, 1),
         }
 
@@ -318,6 +324,49 @@ def _stops(smooth_mps: np.ndarray, cfg: StructuredConfig) -> bool:
     return bool(np.any(still & moving_before))
 
 
+def _halt_at_m(speed_mps: np.ndarray, step_len_m: np.ndarray, cfg: StructuredConfig) -> float:
+    """Path metres to the first standstill after moving (0 for a plan at rest from t0); the whole path
+    when the plan never comes to rest."""
+    travelled = np.concatenate([[0.0], np.cumsum(step_len_m)])
+    still = np.flatnonzero(speed_mps <= cfg.stop_speed_mps)
+    return float(travelled[still[0]]) if len(still) else float(travelled[-1])
+
+
+def stop_lines_crossed_m(pair: Pair, cfg: StructuredConfig) -> tuple[float, ...]:
+    """Path metres at which the plan crosses one of the map's stop lines, beyond
+    ``stop_line_min_ahead_m`` (a line the ego stands on at t0 is not one it runs); () without stop lines or
+    without poses in the map's frame."""
+    mp = pair.map
+    if mp is None or not mp.stop_lines:
+        return ()
+    xy = pair.trajectory.xy_world_m if mp.frame == "world" else pair.trajectory.xy_rig_m
+    if xy is None:
+        return ()
+    p = np.asarray(xy, dtype=np.float64)
+    a, d = p[:-1], np.diff(p, axis=0)  # plan segments a + t·d, t ∈ [0, 1]
+    s0 = np.concatenate([[0.0], np.cumsum(np.hypot(d[:, 0], d[:, 1]))])[:-1]
+    out: list[float] = []
+    for line in mp.stop_lines:
+        q = np.asarray(line, dtype=np.float64)
+        if q.ndim != 2 or len(q) < 2:
+            continue
+        b, e = q[:-1], np.diff(q, axis=0)  # line segments b + u·e
+        # solve a + t·d = b + u·e for every (plan segment, line segment) pair
+        den = d[:, None, 0] * e[None, :, 1] - d[:, None, 1] * e[None, :, 0]
+        rx, ry = b[None, :, 0] - a[:, None, 0], b[None, :, 1] - a[:, None, 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (rx * e[None, :, 1] - ry * e[None, :, 0]) / den
+            u = (rx * d[:, None, 1] - ry * d[:, None, 0]) / den
+        hit = (den != 0) & (t >= 0) & (t <= 1) & (u >= 0) & (u <= 1)
+        i, _ = np.nonzero(hit)
+        for k in np.unique(i):
+            tk = float(t[k][hit[k]].min())
+            at = float(s0[k] + tk * math.hypot(d[k, 0], d[k, 1]))
+            if at > cfg.stop_line_min_ahead_m:
+                out.append(at)
+    return tuple(sorted(out))
+
+
 def _rest_at_start_s(smooth_mps: np.ndarray, dt_s: float, cfg: StructuredConfig) -> float:
     """How long the plan stands from t0 (0 when it starts moving): a plan that waits, then drives off. Standing
     is ``rest_speed_mps``, stricter than a stop's standstill, so that creeping is no rest."""
@@ -420,6 +469,8 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             end_accel_mps2=_end_accel(speed, k.dt_s, cfg.end_window_s),
             path_m=path_m,
             final_forward_m=final_forward_m,
+            halt_at_m=_halt_at_m(speed, k.step_len_m, cfg),
+            stop_lines_crossed_m=stop_lines_crossed_m(pair, cfg),
         ),
         horizon_s=float(t[-1]),
         lane_note=note,
