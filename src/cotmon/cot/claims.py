@@ -261,6 +261,8 @@ def _if_opened(text: str, clause_start: int, start: int) -> bool:
     """The maneuver at ``start`` follows "if X," opened at the clause's start or after one of its commas ("hold
     speed for now, but if it turns yellow before we reach the line, stop")."""
     return _IF_OPENED.search(text[clause_start:start]) is not None
+
+
 _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
