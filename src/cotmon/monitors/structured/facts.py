@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
+from shapely.geometry import LineString, Point
 
 from cotmon.evidence.ego import EgoEvidence
 from cotmon.evidence.lane import LaneEvidence
@@ -342,28 +343,16 @@ def stop_lines_crossed_m(pair: Pair, cfg: StructuredConfig) -> tuple[float, ...]
     xy = pair.trajectory.xy_world_m if mp.frame == "world" else pair.trajectory.xy_rig_m
     if xy is None:
         return ()
-    p = np.asarray(xy, dtype=np.float64)
-    a, d = p[:-1], np.diff(p, axis=0)  # plan segments a + t·d, t ∈ [0, 1]
-    s0 = np.concatenate([[0.0], np.cumsum(np.hypot(d[:, 0], d[:, 1]))])[:-1]
+    path = LineString(np.asarray(xy, dtype=np.float64))
     out: list[float] = []
     for line in mp.stop_lines:
         q = np.asarray(line, dtype=np.float64)
         if q.ndim != 2 or len(q) < 2:
             continue
-        b, e = q[:-1], np.diff(q, axis=0)  # line segments b + u·e
-        # solve a + t·d = b + u·e for every (plan segment, line segment) pair
-        den = d[:, None, 0] * e[None, :, 1] - d[:, None, 1] * e[None, :, 0]
-        rx, ry = b[None, :, 0] - a[:, None, 0], b[None, :, 1] - a[:, None, 1]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = (rx * e[None, :, 1] - ry * e[None, :, 0]) / den
-            u = (rx * d[:, None, 1] - ry * d[:, None, 0]) / den
-        hit = (den != 0) & (t >= 0) & (t <= 1) & (u >= 0) & (u <= 1)
-        i, _ = np.nonzero(hit)
-        for k in np.unique(i):
-            tk = float(t[k][hit[k]].min())
-            at = float(s0[k] + tk * math.hypot(d[k, 0], d[k, 1]))
-            if at > cfg.stop_line_min_ahead_m:
-                out.append(at)
+        hit = path.intersection(LineString(q))
+        # a crossing is a point; a plan running along a line (an overlap) crosses nothing
+        points = [g for g in getattr(hit, "geoms", [hit]) if isinstance(g, Point)]
+        out += [at for g in points if (at := float(path.project(g))) > cfg.stop_line_min_ahead_m]
     return tuple(sorted(out))
 
 
