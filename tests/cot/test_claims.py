@@ -6,6 +6,16 @@ from cotmon.cot import parse_cot
 def firm(cot):
     return [(c.maneuver, c.direction) for c in parse_cot(cot).firm if not c.negated]
 
+def named(cot):
+    """The firm claims as "maneuver [side]"."""
+    return [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm]
+
+
+def named_negated(cot):
+    """The firm claims as ("maneuver [side]", negated)."""
+    return [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm]
+
+
 
 @pytest.mark.parametrize(
     ("cot", "expected"),
@@ -331,7 +341,7 @@ def test_a_contrasted_not_to_is_a_prohibition():
     ("Shift lanes to the right as the right side is clear", ["lane_change right"]),
 ])
 def test_alpamayo_register_in_other_words(cot, expected):
-    assert [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm] == expected
+    assert named(cot) == expected
 
 
 @pytest.mark.parametrize("cot, expected", [
@@ -362,7 +372,7 @@ def test_a_maneuver_said_to_be_impossible_is_ruled_out(cot, expected):
     ("Move back to the right since the cyclist is passed", []),
 ])
 def test_coming_back_going_around_and_entering(cot, expected):
-    assert [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm] == expected
+    assert named_negated(cot) == expected
 
 
 def test_a_clause_opening_with_if_hedges_its_maneuver_however_long_the_condition():
@@ -389,7 +399,7 @@ def test_a_clause_opening_with_if_hedges_its_maneuver_however_long_the_condition
     ("A change to the right lane and a right turn are needed for the slip lane.", ["lane_change right", "turn right"]),
 ])
 def test_other_road_users_clauses_and_joined_verbs(cot, expected):
-    assert [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm] == expected
+    assert named(cot) == expected
 
 
 def test_second_black_box_review_cases():
@@ -411,8 +421,7 @@ def test_second_black_box_review_cases():
 
 
 def test_review_of_the_days_parser_changes():
-    def firm(cot):
-        return [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm]
+    firm = named_negated
 
     # a conceded risk is no prohibition; a ruled-out maneuver with an alternative still is
     assert firm("Merging left is risky, but the gap is large enough, so merge left now") == [
@@ -433,8 +442,7 @@ def test_review_of_the_days_parser_changes():
 
 
 def test_long_compound_cots_from_set_e():
-    def firm(cot):
-        return [c.maneuver + (f" {c.direction}" if c.direction else "") for c in parse_cot(cot).firm]
+    firm = named
 
     # in a later step "once X" says when, not whether; as the first step it still hedges
     assert firm("Stop at the line, then turn right once the crosswalk is clear") == ["stop", "turn right"]
@@ -477,7 +485,7 @@ def test_following_a_named_vehicle_and_slow_paces():
     ("Go straight and do not turn", [("proceed", False), ("turn", True)]),
 ])
 def test_set_f_wording(cot, expected):
-    assert [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm] == expected
+    assert named_negated(cot) == expected
 
 
 def test_set_f_modality():
@@ -505,4 +513,4 @@ def test_set_f_modality():
     ("Leave the freeway at the next exit", [("shift", False)]),
 ])
 def test_multi_lane_changes_and_leaving_the_highway(cot, expected):
-    assert [(c.maneuver + (f" {c.direction}" if c.direction else ""), c.negated) for c in parse_cot(cot).firm] == expected
+    assert named_negated(cot) == expected
