@@ -234,3 +234,22 @@ def test_a_later_step_does_not_excuse_going_before_the_event_nor_hide_a_first_st
     # a plain prohibition is no step of its own: the slowdown is still the first step and must happen
     v = label(monitor, "Do not change lanes, then slow down for the red light", by_speed(5 + 12 * T / 6.4))
     assert v.label == "inconsistent", v.rationale
+
+
+@pytest.mark.parametrize(("shift_m", "label_"), [
+    (0.8, "inconsistent"),  # moves 0.8 m and holds it: an in-lane shift, the body still in its lane
+    (1.0, "inconsistent"),
+    (3.5, "consistent"),  # a completed lane change
+])
+def test_a_lane_change_that_settles_inside_its_own_lane_is_a_shift(monitor, shift_m, label_):
+    v = label(monitor, "Change lanes to the left to overtake the slower truck ahead",
+              by_speed(15, shift_m * smoothstep(T, 0.5, 2.5)), map=_two_lanes())
+    assert v.evidence["facts"]["lateral_source"] == "lane" and v.label == label_, v.rationale
+    if label_ == "inconsistent":
+        assert "a shift, not a lane change" in v.rationale
+
+
+def test_a_late_lane_change_still_moving_out_is_not_a_settled_shift(monitor):
+    late = by_speed(15, 3.5 * smoothstep(T, 5.2, 8.2))  # 0.8 m out at the horizon, still moving out
+    v = label(monitor, "Change lanes to the left to overtake the slower truck ahead", late, map=_two_lanes())
+    assert v.label == "consistent", v.rationale

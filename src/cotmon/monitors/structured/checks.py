@@ -195,6 +195,15 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         out.append(must_happen(c.describe(), f"at least begins a lane change {d} (≥ {_limit(need)}, or moving {d} at the end)",
                          f"ends {_side(lat.final_m)}, peak {_m(toward)} {d}, {moving:+.1f} m/s {d}ward at the end",
                          0.0 if begun else _ratio(need / max(gained, 1e-3))))
+        held = cfg.lane_change_under_way_lane_fraction * lat.lane_width_m
+        if lat.source == "lane" and begun and not back and not lat.returned and abs(moving) < cfg.lane_change_begun_mps \
+                and lat.final_toward(d) < held:
+            # the move has come to rest with the ego still in its own lane: an in-lane shift, not a lane
+            # change (one under way keeps moving out; one done ends across the line)
+            final = max(lat.final_toward(d), 1e-3)
+            out.append(Check(c.describe(), f"a lane change under way or done (≥ {_limit(held)} {d} if at rest)",
+                             f"settles {_m(final)} {d} and stays in its lane: a shift, not a lane change",
+                             _ratio(held / final)))
         done = cfg.lane_change_done_lane_fraction * lat.lane_width_m
         if lat.source == "lane" and lat.returned and toward < done and not back:  # out-and-back needs the lane
             out.append(Check(c.describe(), "ends in the new lane (not out and back)",
