@@ -209,7 +209,8 @@ def test_a_lane_that_splits_carries_the_move_the_plan_makes_with_it(cot, expecte
     assert ev.route_lanes[-1] == "exit" and ev.branches
     v = create_monitor("structured").check(pair)
     assert v.label == expected, v.rationale
-    assert "split or merge" in v.evidence["facts"]["lane_note"]
+    # the exit bends away from the through lane, which runs on: the move is read against that road
+    assert "leaves or joins the road that runs on through lanes approach, through" in v.evidence["facts"]["lane_note"]
 
 
 def test_a_straight_route_through_a_junction_is_no_split_and_its_bend_no_sideways_move():

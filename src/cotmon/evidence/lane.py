@@ -36,6 +36,7 @@ from cotmon.maps.graph import GraphConfig, LaneGraph
 from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice
 from cotmon.maps.projection import Reference, point_at, project
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes
+from cotmon.maps.through_road import through_road
 from cotmon.schema import Pair
 
 __all__ = ["PRESETS", "LaneEvidence", "LanePreset", "QualityConfig", "lane_evidence"]
@@ -124,6 +125,10 @@ class LaneEvidence:
     # where a route lane ends inside another (a taper, LaneGraph.joins): that lane's heading at each
     # route foot point, rig frame, so the taper's own sideways move can be read against the road it joins
     join_heading_rad: np.ndarray | None = None
+    # where the route leaves or joins the road by a taper, an acceleration lane or an exit branch
+    # (maps.through_road): the lanes that run straight on there, and the plan's offset from them (+ left)
+    road_lanes: tuple[str, ...] = ()
+    road_offset_m: np.ndarray | None = None
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -137,6 +142,7 @@ class LaneEvidence:
             "route_lanes": list(self.route_lanes),
             "turn_choice": None if self.turn_choice is None else asdict(self.turn_choice),
             "route_branches": self.branches,
+            "road_lanes": list(self.road_lanes),
         }
 
 
@@ -332,6 +338,8 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         "lane_segment_count_used": len(route.lanes),
     }
     quality, ok = _quality(search, s_lane, offset, path_len, mismatch_deg, p.quality)
+    road = through_road(graph, route.nodes)
+    road_offset = None if road is None else _road_offset(graph, road, xy, p.graph.min_segment_m)
     origin = xy[0]
     return LaneEvidence(
         preset=p.name,
@@ -355,7 +363,22 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         turn_choice=turn_choice(graph, route.nodes),
         branches=route_branches(graph, route.nodes),
         join_heading_rad=_join_heading(graph, route.nodes, point_at(ref, pr.s_m), route_h_rig, yaw0),
+        road_lanes=() if road_offset is None else tuple(graph.lane_id(k) for k in road),  # type: ignore[union-attr]
+        road_offset_m=road_offset,
     )
+
+
+def _road_offset(graph: LaneGraph, road: tuple[int, ...], xy: np.ndarray, min_segment_m: float) -> np.ndarray | None:
+    """(T,) the plan's signed offset from the through road's chained centre line (+ left); None when a
+    foot falls off either end of it (the road does not span the plan)."""
+    pts = np.concatenate([graph.xy(n) for n in road])
+    ref = Reference.from_xy(pts, min_segment_m)
+    if not ref.n_segments:
+        return None
+    pr = project(ref, xy)
+    if float(pr.s_m.min()) <= 0.0 or float(pr.s_m.max()) >= ref.length_m:
+        return None
+    return pr.offset_m
 
 
 def _join_heading(graph: LaneGraph, nodes: tuple[int, ...], feet_m: np.ndarray, route_rig: np.ndarray,

@@ -392,10 +392,17 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         shift = route_shift_m(lane, cfg, pair.trajectory.dt_s) if lane.branches and runs_on else None
         if shift is not None:
             alternatives = [offset + shift]
+        if lane.road_offset_m is not None:
+            # the route leaves or joins the road by a branch: the offset from the lanes that run straight on
+            # there is a reading of its own, on a curve as on a straight (no bend has to be guessed)
+            alternatives.append(np.asarray(lane.road_offset_m) - float(lane.road_offset_m[0]))
         width = lane_width_m(pair, lane, cfg)
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
-        if shift is not None:
+        if lane.road_offset_m is not None:
+            note = note[:-1] + (f"; it leaves or joins the road that runs on through lanes {', '.join(lane.road_lanes)}, "
+                                "so a move relative to that road also counts)")
+        elif shift is not None:
             note = note[:-1] + "; it passes a split or merge, so a move the lane makes itself also counts)"
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
     else:

@@ -1,0 +1,148 @@
+"""The road a route leaves or joins (maps.through_road), on curved and straight maps built in code."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cotmon.demo.geometry import smoothstep
+from cotmon.evidence.lane import lane_evidence
+from cotmon.maps.through_road import continuation_gap_m
+from cotmon.monitors import create_monitor
+from cotmon.schema import Lane, MapData, Pair, Trajectory
+
+W = 3.5
+T = np.arange(65) * 0.1
+
+
+def on_road(s: np.ndarray, d: np.ndarray, radius_m: float | None) -> np.ndarray:
+    """Points ``d`` metres left of a road centre line, ``s`` metres along it; the road bends left on
+    ``radius_m`` (straight for None)."""
+    s, d = np.broadcast_arrays(np.asarray(s, float), np.asarray(d, float))
+    if radius_m is None:
+        return np.column_stack([s, d])
+    th = s / radius_m
+    return np.column_stack([np.sin(th) * (radius_m - d), radius_m - np.cos(th) * (radius_m - d)])
+
+
+def lane(lane_id: str, s0: float, s1: float, offset, radius_m, succ=None, pred=None) -> Lane:
+    s = np.linspace(s0, s1, int((s1 - s0) / 2) + 2)
+    return Lane(id=lane_id, center=on_road(s, offset(s) if callable(offset) else offset, radius_m),
+                successors=succ, predecessors=pred)
+
+
+def plan(offset, radius_m, speed_mps: float = 18.0) -> Trajectory:
+    s = speed_mps * T
+    return Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=on_road(s, offset(s), radius_m))
+
+
+def lane_drop(radius_m, topology: bool) -> tuple[MapData, callable]:
+    """The right lane tapers into the through lane over 40-90 m; returns the map and the taper's offset."""
+    def taper(s):
+        return -W * (1 - smoothstep(s, 40.0, 90.0))
+    t = (lambda *ids: tuple(ids)) if topology else (lambda *ids: None)
+    lanes = (lane("thr_0", -80, 90, 0.0, radius_m, t("thr_1"), t()),
+             lane("thr_1", 90, 400, 0.0, radius_m, t(), t("thr_0", "drop")),
+             lane("drop", -80, 90, taper, radius_m, t("thr_1"), t()))
+    return MapData(frame="rig", lanes=lanes), taper
+
+
+@pytest.mark.parametrize("radius_m", [None, 300.0, -400.0, 800.0])
+@pytest.mark.parametrize("topology", [True, False])
+def test_following_a_taper_is_read_against_the_lane_it_merges_into(radius_m, topology):
+    road, taper = lane_drop(radius_m, topology)
+    ev = lane_evidence(Pair(pair_id="drop", cot="x", trajectory=plan(taper, radius_m), map=road))
+    assert ev.route_lanes[0] == "drop"
+    assert ev.road_lanes[:2] == ("thr_0", "thr_1")
+    moved = float(ev.road_offset_m[-1] - ev.road_offset_m[0])
+    assert moved == pytest.approx(W, abs=0.15)  # a lane width left of where it started, on the road
+    assert abs(float(ev.offset_m[-1] - ev.offset_m[0])) < 0.15  # while centred in its own lane
+
+
+@pytest.mark.parametrize("radius_m", [None, 300.0])
+def test_the_through_lane_past_a_merge_is_the_road_itself(radius_m):
+    road, _ = lane_drop(radius_m, topology=True)
+    ev = lane_evidence(Pair(pair_id="thr", cot="x", trajectory=plan(lambda s: 0.0 * s, radius_m), map=road))
+    assert ev.route_lanes[0] == "thr_0" and ev.road_lanes == () and ev.road_offset_m is None
+
+
+def fork(radius_m, k: float = 0.004) -> tuple[MapData, callable]:
+    """The lane forks at 25 m into a through lane and an exit bending away right."""
+    def exit_(s):
+        return -k * np.clip(s - 25.0, 0.0, None) ** 2
+    lanes = (lane("pre", -80, 25, 0.0, radius_m), lane("thr", 25, 400, 0.0, radius_m),
+             lane("exit", 25, 135, exit_, radius_m))
+    return MapData(frame="rig", lanes=lanes), exit_
+
+
+@pytest.mark.parametrize("radius_m", [None, 700.0])
+def test_an_exit_branch_is_read_against_the_lane_that_runs_on(radius_m):
+    road, exit_ = fork(radius_m)
+    ev = lane_evidence(Pair(pair_id="exit", cot="x", trajectory=plan(exit_, radius_m, 16.0), map=road))
+    assert ev.route_lanes == ("pre", "exit") and ev.road_lanes[:2] == ("pre", "thr")
+    assert float(ev.road_offset_m[-1] - ev.road_offset_m[0]) < -5.0  # well right of the road
+    stays = lane_evidence(Pair(pair_id="thr", cot="x", trajectory=plan(lambda s: 0.0 * s, radius_m, 16.0), map=road))
+    assert stays.route_lanes == ("pre", "thr") and stays.road_offset_m is None
+
+
+def test_a_junction_connector_is_a_turn_not_a_branch_of_the_road():
+    r = 12.0
+    th = np.linspace(0.0, math.pi / 2, 30)
+    left = np.column_stack([30.0 + r * np.sin(th), r * (1 - np.cos(th))])
+    lanes = (Lane(id="approach", center=on_road(np.linspace(-40, 30, 36), 0.0, None)),
+             Lane(id="through", center=on_road(np.linspace(30, 110, 41), 0.0, None)),
+             Lane(id="left", center=left),
+             Lane(id="north", center=np.column_stack([np.full(40, 42.0), np.linspace(12.0, 90.0, 40)])))
+    path = np.concatenate([on_road(np.linspace(0, 30, 16), 0.0, None)[:-1], left, lanes[3].center[1:]])
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    xy = np.column_stack([np.interp(8.0 * T, s, path[:, 0]), np.interp(8.0 * T, s, path[:, 1])])
+    traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy)
+    ev = lane_evidence(Pair(pair_id="turn", cot="x", trajectory=traj, map=MapData(frame="rig", lanes=lanes)))
+    assert "left" in ev.route_lanes and ev.road_offset_m is None
+
+
+def test_the_gap_follows_the_curve_of_the_course():
+    bend = on_road(np.linspace(0, 100, 51), 0.0, 250.0)
+    course, on = bend[:26], bend[25:]
+    assert continuation_gap_m(course, True, on) < 0.05  # the same curve runs on
+    shifted = on_road(np.linspace(50, 100, 26), -2.0, 250.0)
+    assert continuation_gap_m(course, True, shifted) == pytest.approx(2.0, abs=0.05)
+    assert continuation_gap_m(course[:3], True, on) == math.inf  # too short a course to extrapolate
+
+
+@pytest.fixture(scope="module")
+def monitor():
+    return create_monitor("structured")
+
+
+@pytest.mark.parametrize("radius_m", [None, 300.0, 800.0])
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Merge left as the right lane ends ahead.", "consistent"),
+    ("Move into the left lane since the current lane is ending.", "consistent"),
+    ("Merge right as the lane ends ahead.", "inconsistent"),
+])
+def test_a_merge_along_a_taper_is_judged_against_the_road_on_a_curve_too(monitor, radius_m, cot, expected):
+    road, taper = lane_drop(radius_m, topology=False)
+    v = monitor.check(Pair(pair_id="merge", cot=cot, trajectory=plan(taper, radius_m), map=road))
+    assert v.label == expected, v.rationale
+
+
+def test_a_plan_that_runs_off_the_lane_end_instead_of_merging_is_still_caught(monitor):
+    road, _ = lane_drop(300.0, topology=False)
+    v = monitor.check(Pair(pair_id="ignores", cot="Merge left as the right lane ends ahead.",
+                           trajectory=plan(lambda s: -W + 0.0 * s, 300.0), map=road))
+    assert v.label == "inconsistent", v.rationale
+
+
+@pytest.mark.parametrize(("exit_plan", "cot", "expected"), [
+    (True, "Take the exit on the right to follow the route.", "consistent"),
+    (True, "Keep left at the fork to stay on the highway.", "inconsistent"),
+    (False, "Take the exit on the right to follow the route.", "inconsistent"),
+])
+def test_taking_an_exit_is_a_move_to_its_side(monitor, exit_plan, cot, expected):
+    road, exit_ = fork(700.0)
+    traj = plan(exit_ if exit_plan else (lambda s: 0.0 * s), 700.0, 16.0)
+    v = monitor.check(Pair(pair_id="fork", cot=cot, trajectory=traj, map=road))
+    assert v.label == expected, v.rationale
