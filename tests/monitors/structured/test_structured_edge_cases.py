@@ -253,3 +253,25 @@ def test_a_late_lane_change_still_moving_out_is_not_a_settled_shift(monitor):
     late = by_speed(15, 3.5 * smoothstep(T, 5.2, 8.2))  # 0.8 m out at the horizon, still moving out
     v = label(monitor, "Change lanes to the left to overtake the slower truck ahead", late, map=_two_lanes())
     assert v.label == "consistent", v.rationale
+
+
+def _narrow_road(width_m: float) -> MapData:
+    x = np.linspace(-20, 300, 321)
+    return MapData(frame="rig", lanes=tuple(
+        Lane(id=f"l{k}", center=np.c_[x, np.full_like(x, k * width_m)],
+             left_edge=np.c_[x, np.full_like(x, (k + 0.5) * width_m)],
+             right_edge=np.c_[x, np.full_like(x, (k - 0.5) * width_m)]) for k in (-1, 0, 1)))
+
+
+@pytest.mark.parametrize(("cot", "label_"), [
+    ("Keep lane since the lane is clear ahead", "inconsistent"),
+    ("Nudge left to keep a safe distance from the parked car on the right", "inconsistent"),
+    ("Change lanes to the left to overtake the slower truck ahead", "consistent"),
+])
+def test_a_distrusted_route_still_gives_the_virtual_lane_its_width(monitor, cot, label_):
+    # a full lane change on 2.9 m lanes settles early, so the cheapest route is the target lane, which the
+    # ego does not start on: that route is distrusted, but the map still says how wide the lanes are
+    change = by_speed(16, 2.9 * smoothstep(T, 0.6, 5.0))
+    v = label(monitor, cot, change, map=_narrow_road(2.9))
+    assert v.evidence["facts"]["lateral_source"] == "virtual_lane", v.rationale
+    assert v.label == label_, v.rationale

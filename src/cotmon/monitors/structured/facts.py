@@ -288,6 +288,21 @@ def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float
     )
 
 
+def _map_lane_width_m(pair: Pair, lane: LaneEvidence | None, cfg: StructuredConfig) -> float:
+    """The virtual lane's width: the map's, where the route runs along the plan (in heading, progress and
+    reach) and is only distrusted for starting a lane or more away; the default otherwise."""
+    if lane is None or not lane.available or lane.offset_m is None:
+        return cfg.default_lane_width_m
+    q = lane.quality
+    try:
+        alongside = (float(q["progress_coverage"]) >= cfg.lane_min_progress_coverage
+                     and abs(float(q["heading_mismatch_deg"])) <= cfg.lane_max_heading_mismatch_deg
+                     and float(q["max_abs_offset_m"]) <= cfg.lane_max_abs_offset_m)
+    except (KeyError, TypeError, ValueError):
+        return cfg.default_lane_width_m
+    return lane_width_m(pair, lane, cfg) if alongside else cfg.default_lane_width_m
+
+
 def lane_reference_usable(lane: LaneEvidence | None, cfg: StructuredConfig) -> bool:
     """A route the ego starts on and follows in heading and progress. A large offset alone is not a
     reason to distrust it: leaving the route sideways is exactly what a lane change looks like."""
@@ -414,7 +429,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         order = ["median", "endpoints"] if cfg.virtual_lane != "endpoints" else ["endpoints", "median"]
         offset = readings[order[0]]
         alternatives = [readings[order[1]]] if cfg.virtual_lane == "both" else []
-        width = cfg.default_lane_width_m
+        width = _map_lane_width_m(pair, lane, cfg)
         source = "virtual_lane"
         if lane is None or not lane.available:
             why = "no map" if lane is None else (lane.reason or "no lane reference")
