@@ -514,3 +514,14 @@ def test_set_f_modality():
 ])
 def test_multi_lane_changes_and_leaving_the_highway(cot, expected):
     assert named_negated(cot) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Move into the new right lane.", ["lane_change right"]),
+    ("Merge into the open left lane before the lane ends.", ["lane_change left"]),
+    ("Shift into the newly opened right lane.", ["lane_change right"]),
+    ("Move over into the empty left lane.", ["lane_change left"]),
+    ("Change to the faster left lane to pass the truck.", ["lane_change left"]),
+])
+def test_a_lane_named_by_what_it_is_like_is_still_a_lane_change_to_its_side(cot, expected):
+    assert named(cot) == expected

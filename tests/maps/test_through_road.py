@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -145,4 +146,78 @@ def test_taking_an_exit_is_a_move_to_its_side(monitor, exit_plan, cot, expected)
     road, exit_ = fork(700.0)
     traj = plan(exit_ if exit_plan else (lambda s: 0.0 * s), 700.0, 16.0)
     v = monitor.check(Pair(pair_id="fork", cot=cot, trajectory=traj, map=road))
+    assert v.label == expected, v.rationale
+
+
+# ---------------------------------------------------------------- lanes cut into pieces, as real maps are
+
+def pieces(name: str, s0: float, s1: float, offset, radius_m, cut_m: float, topology: bool = True,
+           at: tuple[float, ...] = (), last_succ: tuple[str, ...] = ()) -> list[Lane]:
+    """One lane cut into pieces of ``cut_m`` and at the stations ``at`` (ids name0, name1, ...), chained by
+    topology when asked."""
+    cuts = sorted({*np.arange(s0, s1, cut_m).tolist(), *at, s1})
+    out = []
+    for k, (a, b) in enumerate(pairwise(cuts)):
+        succ = (f"{name}{k + 1}",) if k + 2 < len(cuts) else last_succ
+        la = lane(f"{name}{k}", a, b, offset, radius_m)
+        out.append(la.model_copy(update={"successors": succ if topology else None, "predecessors": None}))
+    return out
+
+
+def piece_at(lanes: list[Lane], point: np.ndarray) -> str:
+    return next(la.id for la in lanes if float(np.hypot(*(la.center[0] - point))) < 1e-6)
+
+
+@pytest.mark.parametrize("cut_m", [12.0, 17.0, 45.0])
+@pytest.mark.parametrize("topology", [True, False])
+def test_a_taper_is_found_however_the_lanes_are_cut(monitor, cut_m, topology):
+    def taper(s):
+        return -W * (1 - smoothstep(s, 30.0, 110.0))
+    thr = pieces("N", -100.0, 400.0, 0.0, 900.0, cut_m, topology, at=(110.0,))
+    join = piece_at(thr, on_road(110.0, 0.0, 900.0)[0])
+    drop = pieces("E", -100.0, 110.0, taper, 900.0, cut_m, topology, last_succ=(join,))
+    road = MapData(frame="rig", lanes=(*thr, *drop))
+    v = monitor.check(Pair(pair_id="cut", cot="Merge left as the lane ends ahead.", trajectory=plan(taper, 900.0, 25.0),
+                           map=road))
+    assert v.label == "consistent", v.rationale
+    assert "the road that runs on" in v.evidence["facts"]["lane_note"]
+
+
+def test_a_long_taper_still_being_followed_at_the_horizon_is_read_against_the_road_ahead(monitor):
+    def taper(s):
+        return W * smoothstep(s, 60.0, 260.0)  # the ego lane drifts left into the through lane over 200 m
+    thr = pieces("N", -100.0, 500.0, W, 2000.0, 40.0, at=(260.0,))
+    ego = pieces("E", -100.0, 260.0, taper, 2000.0, 40.0, last_succ=(piece_at(thr, on_road(260.0, W, 2000.0)[0]),))
+    road = MapData(frame="rig", lanes=(*thr, *ego))
+    half = plan(taper, 2000.0, 30.0)  # 192 m: about half a lane over at the horizon, still moving
+    ev = lane_evidence(Pair(pair_id="half", cot="x", trajectory=half, map=road))
+    assert ev.road_branch_ahead and ev.road_lanes and ev.route_lanes[-1].startswith("E")
+    v = monitor.check(Pair(pair_id="half", cot="Merge left as the lane ends ahead.", trajectory=half, map=road))
+    assert v.label == "consistent", v.rationale
+
+
+def test_a_ramp_tapering_into_the_ego_lane_is_not_a_lane_the_ego_joins(monitor):
+    # no topology: near the merge point the ramp runs within the join distance of the ego's lane pieces
+    def ramp(s):
+        return -W * (1 - smoothstep(s, 40.0, 120.0))
+    lanes = (*pieces("E", -100.0, 400.0, 0.0, 800.0, 30.0, False), *pieces("M", -100.0, 120.0, ramp, 800.0, 30.0, False))
+    keep = plan(lambda s: 0.0 * s, 800.0, 24.0)
+    road = MapData(frame="rig", lanes=lanes)
+    assert lane_evidence(Pair(pair_id="ramp", cot="x", trajectory=keep, map=road)).road_offset_m is None
+    assert monitor.check(Pair(pair_id="ramp", cot="Merge right.", trajectory=keep, map=road)).label == "inconsistent"
+    assert monitor.check(Pair(pair_id="ramp", cot="Keep lane.", trajectory=keep, map=road)).label == "consistent"
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Change lanes to the right to take the exit.", "consistent"),
+    ("Change lanes to the left to take the exit.", "inconsistent"),
+])
+def test_a_lane_change_into_an_exit_lane_that_splits_off_is_judged_on_the_road(monitor, cot, expected):
+    # the exit lane splits off the ego lane's centre at 20 m and runs beside it; the plan stays, then
+    # changes right into it: against the exit lane it looks like a move left and back
+    def exit_(s):
+        return -3.3 * smoothstep(s, 20.0, 55.0)
+    lanes = (lane("pre", -100, 20, 0.0, 900.0), lane("thr", 20, 400, 0.0, 900.0), lane("exit", 20, 400, exit_, 900.0))
+    change = plan(lambda s: -3.3 * smoothstep(s, 70.0, 120.0), 900.0, 25.0)
+    v = monitor.check(Pair(pair_id="exitlane", cot=cot, trajectory=change, map=MapData(frame="rig", lanes=lanes)))
     assert v.label == expected, v.rationale

@@ -129,6 +129,7 @@ class LaneEvidence:
     # (maps.through_road): the lanes that run straight on there, and the plan's offset from them (+ left)
     road_lanes: tuple[str, ...] = ()
     road_offset_m: np.ndarray | None = None
+    road_branch_ahead: bool = False  # that branch lies past the plan's end (a taper still being followed)
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -339,7 +340,7 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
     }
     quality, ok = _quality(search, s_lane, offset, path_len, mismatch_deg, p.quality)
     road = through_road(graph, route.nodes)
-    road_offset = None if road is None else _road_offset(graph, road, xy, p.graph.min_segment_m)
+    road_offset = None if road is None else _road_offset(graph, road.nodes, xy, p.graph.min_segment_m)
     origin = xy[0]
     return LaneEvidence(
         preset=p.name,
@@ -363,8 +364,9 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         turn_choice=turn_choice(graph, route.nodes),
         branches=route_branches(graph, route.nodes),
         join_heading_rad=_join_heading(graph, route.nodes, point_at(ref, pr.s_m), route_h_rig, yaw0),
-        road_lanes=() if road_offset is None else tuple(graph.lane_id(k) for k in road),  # type: ignore[union-attr]
+        road_lanes=() if road is None or road_offset is None else tuple(graph.lane_id(k) for k in road.nodes),
         road_offset_m=road_offset,
+        road_branch_ahead=road is not None and road_offset is not None and road.ahead,
     )
 
 

@@ -18,8 +18,9 @@ from itertools import pairwise
 import numpy as np
 
 from cotmon.maps.graph import LaneGraph
+from cotmon.maps.projection import Reference, project
 
-__all__ = ["ThroughRoadConfig", "continuation_gap_m", "through_road"]
+__all__ = ["ThroughRoad", "ThroughRoadConfig", "continuation_gap_m", "through_road"]
 
 
 @dataclass(frozen=True)
@@ -27,8 +28,10 @@ class ThroughRoadConfig:
     fit_m: float = 30.0  # the course of a lane at a branch is read from this much of it next to the branch
     span_m: float = 50.0  # how far past the branch the candidate lanes are compared with that course
     through_max_m: float = 0.5  # a lane this close to the course runs straight on (map noise, lane jitter)
-    branch_min_m: float = 1.0  # a lane at least this far off it bends away: a taper or a branch
-    back_m: float = 150.0  # the road must reach this far behind the branch (it must hold the plan's start)
+    branch_min_m: float = 1.0  # a lane that gets at least this far from the through lane is a taper or a branch
+    branch_span_m: float = 120.0  # ... within this distance of the branch point
+    lookahead_m: float = 100.0  # a taper still under way at the horizon ends within about this
+    reach_m: float = 350.0  # the road is followed this far before and after the branch (it must span the plan)
     # a branch of the road leaves or joins it at a shallow angle (tapers, ramps, exits diverge by a few
     # degrees, and by under 30° within 50 m); a junction connector turns across it
     branch_max_turn_deg: float = 30.0
@@ -90,91 +93,148 @@ def continuation_gap_m(course_xy: np.ndarray, course_at_end: bool, other_xy: np.
     return float(np.abs(v[near] - k * u[near] ** 2 / 2).max())
 
 
-def _ahead_xy(graph: LaneGraph, node: int, forward: bool, cfg: ThroughRoadConfig) -> np.ndarray:
-    """The centre line of ``node`` and, while it is shorter than ``span_m``, of the one lane that continues it
-    (``forward``) or that it continues: short junction pieces carry on into the lane they belong to."""
+def _same_lane_next(graph: LaneGraph, node: int, forward: bool, joint_m: float = 0.05) -> int | None:
+    """The piece that continues ``node`` as the same lane (``forward``) or that it continues: the only one,
+    or, without topology (where lanes that come close at a merge also connect), the one of several that
+    meets it end to start, within ``joint_m``, where the others do not."""
+    nxt = graph.successors(node) if forward else graph.predecessors(node)
+    if len(nxt) <= 1:
+        return nxt[0] if nxt else None
+    here = graph.end_m[node] if forward else graph.start_m[node]
+    there = graph.start_m[list(nxt)] if forward else graph.end_m[list(nxt)]
+    gap = np.hypot(*(there - here).T)
+    close = np.flatnonzero(gap <= joint_m)
+    return int(nxt[int(close[0])]) if len(close) == 1 else None
+
+
+def _ahead_xy(graph: LaneGraph, node: int, forward: bool, cfg: ThroughRoadConfig, span_m: float | None = None) -> np.ndarray:
+    """The centre line of ``node`` and, while it is shorter than ``span_m`` (default the config's), of the one
+    lane that continues it (``forward``) or that it continues: short pieces carry on into the lane they
+    belong to."""
     parts, length, n = [graph.xy(node)], graph.reference(node).length_m, node
-    while length < cfg.span_m:
-        nxt = graph.successors(n) if forward else graph.predecessors(n)
-        if len(nxt) != 1:
+    while length < (cfg.span_m if span_m is None else span_m):
+        nxt = _same_lane_next(graph, n, forward)
+        if nxt is None:
             break
-        n = nxt[0]
+        n = nxt
         parts.insert(len(parts) if forward else 0, graph.xy(n))
         length += graph.reference(n).length_m
     return np.concatenate(parts)
 
 
-def _extend_back(graph: LaneGraph, chain: list[int], cfg: ThroughRoadConfig) -> list[int]:
-    """Prepend the lane that runs straight into the chain's first lane until it reaches ``back_m``."""
-    length = sum(graph.reference(n).length_m for n in chain)
-    while length < cfg.back_m:
-        first = chain[0]
-        preds = [p for p in graph.predecessors(first) if p not in chain]
-        gaps = {p: continuation_gap_m(graph.xy(first), False, graph.xy(p), cfg) for p in preds}
-        straight = [p for p, g in gaps.items() if g <= cfg.through_max_m]
-        if len(straight) != 1:
-            break
-        chain.insert(0, straight[0])
-        length += graph.reference(straight[0]).length_m
-    return chain
+def _next_on_road(graph: LaneGraph, node: int, forward: bool, chain: list[int], cfg: ThroughRoadConfig) -> int | None:
+    """The lane that carries the road on from ``node`` (``forward``) or into it: its only successor
+    (predecessor), or the one of several that runs straight on; None where none or several do."""
+    nxt = [n for n in (graph.successors(node) if forward else graph.predecessors(node)) if n not in chain]
+    if len(nxt) <= 1:
+        return nxt[0] if nxt else None
+    course = _ahead_xy(graph, node, not forward, cfg)
+    straight = [n for n in nxt
+                if continuation_gap_m(course, forward, _ahead_xy(graph, n, forward, cfg), cfg) <= cfg.through_max_m]
+    return straight[0] if len(straight) == 1 else None
 
 
-def _extend_ahead(graph: LaneGraph, chain: list[int], cfg: ThroughRoadConfig) -> list[int]:
-    length = sum(graph.reference(n).length_m for n in chain)
-    while length < 2 * cfg.back_m:
-        last = chain[-1]
-        nxt = [s for s in graph.successors(last) if s not in chain]
-        gaps = {s: continuation_gap_m(graph.xy(last), True, graph.xy(s), cfg) for s in nxt}
-        straight = [s for s, g in gaps.items() if g <= cfg.through_max_m]
-        if len(straight) != 1:
-            break
-        chain.append(straight[0])
-        length += graph.reference(straight[0]).length_m
-    return chain
+def _extend(graph: LaneGraph, chain: list[int], cfg: ThroughRoadConfig) -> tuple[int, ...]:
+    """The chain carried on along the road by ``reach_m`` before its first lane and after its last (a plan
+    covers up to about 210 m in 6.4 s, and may start that far before the branch or end that far past it)."""
+    chain = list(chain)
+    for forward in (False, True):
+        length = 0.0
+        while length < cfg.reach_m:
+            end = chain[-1] if forward else chain[0]
+            n = _next_on_road(graph, end, forward, chain, cfg)
+            if n is None:
+                break
+            chain.insert(len(chain) if forward else 0, n)
+            length += graph.reference(n).length_m
+    return tuple(chain)
+
+
+def _separation_m(branch_xy: np.ndarray, from_end: bool, road_xy: np.ndarray, span_m: float) -> float:
+    """How far ``branch_xy`` gets from ``road_xy`` within ``span_m`` of the branch point (its end when
+    ``from_end``, else its start): the largest offset of its points whose foot falls inside the road."""
+    pts = branch_xy[::-1] if from_end else branch_xy
+    along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+    pts = pts[along <= span_m]
+    ref = Reference.from_xy(road_xy)
+    if len(pts) < 2 or not ref.n_segments:
+        return 0.0
+    pr = project(ref, pts)
+    inside = (pr.s_m > 0.0) & (pr.s_m < ref.length_m)
+    return float(np.abs(pr.offset_m[inside]).max()) if inside.any() else 0.0
 
 
 def _runs_straight(graph: LaneGraph, shared: tuple[int, bool], taken: tuple[int, bool], others: Sequence[int],
                    cfg: ThroughRoadConfig) -> int | None:
     """The one of ``others`` that runs straight on from the ``shared`` lane where ``taken`` bends away (each
-    a node and whether it is walked forward from the branch); None unless the taken lane clearly bends.
-    The taken lane is measured first: at a junction its connector turns, and nothing else is needed."""
+    a node and whether it is walked forward from the branch); None unless the taken lane clearly leaves it.
+    The taken lane is measured first: at a junction its connector turns, and nothing else is needed. How
+    far it gets from the lane that runs on is read over ``branch_span_m``: a long taper closes the last
+    50 m by under a metre."""
     course_xy = _ahead_xy(graph, shared[0], shared[1], cfg)
     at_end = not shared[1]  # a lane walked back from the branch meets it at its end
-    mine = continuation_gap_m(course_xy, at_end, _ahead_xy(graph, taken[0], taken[1], cfg), cfg)
-    if not cfg.branch_min_m <= mine < math.inf:
+    taken_xy = _ahead_xy(graph, taken[0], taken[1], cfg, cfg.branch_span_m)
+    if continuation_gap_m(course_xy, at_end, taken_xy, cfg) == math.inf:
         return None
     for o in others:
-        if continuation_gap_m(course_xy, at_end, _ahead_xy(graph, o, taken[1], cfg), cfg) <= cfg.through_max_m:
+        if continuation_gap_m(course_xy, at_end, _ahead_xy(graph, o, taken[1], cfg), cfg) > cfg.through_max_m:
+            continue
+        road_xy = _ahead_xy(graph, o, taken[1], cfg, cfg.branch_span_m + cfg.span_m)
+        if _separation_m(taken_xy, not taken[1], road_xy, cfg.branch_span_m) >= cfg.branch_min_m:
             return o
     return None
 
 
-def through_road(graph: LaneGraph, route_nodes: Sequence[int],
-                 cfg: ThroughRoadConfig = DEFAULT) -> tuple[int, ...] | None:
-    """Nodes of the road the route leaves or joins, where it does; None where the route is the through way.
+def _ahead_steps(graph: LaneGraph, nodes: list[int], cfg: ThroughRoadConfig) -> list[tuple[int, int]]:
+    """The steps the route's lane takes past the plan's end, while it is the only way on, up to
+    ``lookahead_m``: a plan part-way along a taper is judged against the road the taper joins."""
+    steps, n, length = [], nodes[-1], 0.0
+    seen = set(nodes)
+    while length < cfg.lookahead_m:
+        nxt = [x for x in graph.successors(n) if x not in seen]
+        steps += [(n, x) for x in nxt]
+        if len(nxt) != 1:
+            break
+        n = nxt[0]
+        seen.add(n)
+        length += graph.reference(n).length_m
+    return steps
+
+
+@dataclass(frozen=True)
+class ThroughRoad:
+    nodes: tuple[int, ...]  # the lanes that run straight on, in order along the road
+    ahead: bool  # the branch lies past the plan's end (a taper the plan is still following)
+
+
+def through_road(graph: LaneGraph, route_nodes: Sequence[int], cfg: ThroughRoadConfig = DEFAULT) -> ThroughRoad | None:
+    """The road the route leaves or joins, where it does; None where the route is the through way.
 
     A merge: the route arrives at a lane by one predecessor while another runs straight into it (the route
     came by the taper or the acceleration lane). A fork: the route leaves a lane by a successor that bends
     away while another runs straight on (the route took the exit). A lane that ends inside another (a taper
-    drawn without a lane starting at the merge point) joins that lane. The route's last lane is followed
-    one lane further, so a plan still in the lane that is about to end is read against the road it joins.
+    drawn without a lane starting at the merge point) joins that lane. The route's lane is followed past the
+    plan's end (``_ahead_steps``), so a plan still in a lane that is about to end is read against the road
+    it joins.
     """
     nodes = list(route_nodes)
     if not nodes:
         return None
     taken = list(pairwise(nodes))
-    ahead = [(nodes[-1], s) for s in graph.successors(nodes[-1]) if s not in nodes]
-    for a, b in taken + ahead:  # a merge into b: the route arrives by a, another lane runs straight in
+    ahead = _ahead_steps(graph, nodes, cfg)
+    for i, (a, b) in enumerate(taken + ahead):  # a merge into b: the route arrives by a, another runs straight in
         others = [p for p in graph.predecessors(b) if p != a and p not in nodes]
         if others and (p := _runs_straight(graph, (b, True), (a, False), others, cfg)) is not None:
-            return tuple(_extend_ahead(graph, _extend_back(graph, [p, b], cfg), cfg))
+            return ThroughRoad(_extend(graph, [p, b], cfg), ahead=i >= len(taken))
     for a, b in taken:  # a fork off a: the route takes b, another lane runs straight on
         others = [o for o in graph.successors(a) if o != b and o not in nodes]
         if others and (o := _runs_straight(graph, (a, False), (b, True), others, cfg)) is not None:
             upto = nodes[: nodes.index(a) + 1]
-            return tuple(_extend_ahead(graph, _extend_back(graph, [*upto, o], cfg), cfg))
+            return ThroughRoad(_extend(graph, [*upto, o], cfg), ahead=False)
     for n in nodes:
         joined = graph.joins(n)
-        if joined:
-            return tuple(_extend_ahead(graph, _extend_back(graph, [joined[0]], cfg), cfg))
+        # a lane that really ends there: one that runs on into a successor only passes close to the other
+        # (a ramp tapering into it from beside comes within the join distance of it near the merge point)
+        if joined and not [s for s in graph.successors(n) if s not in joined]:
+            return ThroughRoad(_extend(graph, [joined[0]], cfg), ahead=False)
     return None

@@ -640,7 +640,12 @@ def _lifted_by_later_step(c: Claim, p: ParsedCot) -> bool:
 def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later: bool) -> list[Check]:
     found: list[Check] = []
     for fn in CHECKS.get(c.maneuver, ()):
-        checks = _most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg)
+        if fn is check_side_move and f.road is not None:
+            # where the routed lane itself leaves or joins the road, a stated side is the side the plan
+            # moves to on the road: taking an exit on the right is a move right, whatever the branch does
+            checks = fn(c, p, replace(f, lateral=f.road, alternatives=()), cfg)
+        else:
+            checks = _most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg)
         found.extend(ch for ch in checks if not (later and ch.occurs))
     return found
 

@@ -95,6 +95,9 @@ class Facts:
     # must hold under every reading
     alternatives: tuple[LateralFacts, ...] = ()
     jitter_m: float = 0.0  # RMS the path smoothing removed across the path
+    # where the route leaves or joins the road by a branch (maps.through_road), the plan against the lanes
+    # that run straight on: a stated side move is judged on it alone (it is also one of the alternatives)
+    road: LateralFacts | None = None
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -396,6 +399,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
     reversing = final_forward_m < -cfg.creep_min_path_m
     use_lane = lane_reference_usable(lane, cfg)
     side_hint: float | None = None
+    road: LateralFacts | None = None
     if use_lane:
         assert lane is not None and lane.offset_m is not None
         offset = np.asarray(lane.offset_m) - float(lane.offset_m[0])
@@ -407,14 +411,21 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         shift = route_shift_m(lane, cfg, pair.trajectory.dt_s) if lane.branches and runs_on else None
         if shift is not None:
             alternatives = [offset + shift]
+        width = lane_width_m(pair, lane, cfg)
         if lane.road_offset_m is not None:
             # the route leaves or joins the road by a branch: the offset from the lanes that run straight on
             # there is a reading of its own, on a curve as on a straight (no bend has to be guessed)
-            alternatives.append(np.asarray(lane.road_offset_m) - float(lane.road_offset_m[0]))
-        width = lane_width_m(pair, lane, cfg)
+            on_road = np.asarray(lane.road_offset_m) - float(lane.road_offset_m[0])
+            road = lateral_facts(on_road, t, "lane", width, cfg)
+            # a branch past the plan's end is being merged into only while the plan still closes on the road
+            # at the horizon; a ramp that comes alongside and runs on beside it has not merged yet
+            if lane.road_branch_ahead and abs(road.end_lat_vel_mps) < cfg.lane_change_begun_mps:
+                road = None
+            else:
+                alternatives.append(on_road)
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
-        if lane.road_offset_m is not None:
+        if road is not None:
             note = note[:-1] + (f"; it leaves or joins the road that runs on through lanes {', '.join(lane.road_lanes)}, "
                                 "so a move relative to that road also counts)")
         elif shift is not None:
@@ -487,4 +498,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         lane_note=note,
         alternatives=tuple(lateral_facts(a, t, source, width, cfg) for a in alternatives),
         jitter_m=jitter_m,
+        road=road,
     )
