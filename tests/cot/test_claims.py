@@ -525,3 +525,16 @@ def test_multi_lane_changes_and_leaving_the_highway(cot, expected):
 ])
 def test_a_lane_named_by_what_it_is_like_is_still_a_lane_change_to_its_side(cot, expected):
     assert named(cot) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Stay on the acceleration lane until the gap opens.", ["keep_lane"]),  # a lane's name, not an action
+    ("Move into the deceleration lane.", ["lane_change"]),
+    ("Keep lane and pass the exit.", ["keep_lane"]),  # passing a place is no overtake
+    ("Pass the slow truck on the left.", ["shift left"]),
+    ("Move into the exit lane.", ["lane_change"]),  # the side is not stated
+    ("Stay in the auxiliary lane for the upcoming exit.", ["keep_lane"]),
+    ("Pull into the bus bay on the right.", ["shift right"]),
+])
+def test_highway_and_street_lane_names_are_read_as_lanes(cot, expected):
+    assert named(cot) == expected
