@@ -221,3 +221,33 @@ def test_a_lane_change_into_an_exit_lane_that_splits_off_is_judged_on_the_road(m
     change = plan(lambda s: -3.3 * smoothstep(s, 70.0, 120.0), 900.0, 25.0)
     v = monitor.check(Pair(pair_id="exitlane", cot=cot, trajectory=change, map=MapData(frame="rig", lanes=lanes)))
     assert v.label == expected, v.rationale
+
+
+def on_bend(s: np.ndarray, d, s_c: float, radius_m: float) -> np.ndarray:
+    """Like on_road, for a road that runs straight to ``s_c`` and then bends on ``radius_m`` (+ left)."""
+    s = np.asarray(s, float)
+    d = np.broadcast_to(np.asarray(d, float), s.shape)
+    th = np.clip(s - s_c, 0.0, None) / radius_m
+    x = np.where(s <= s_c, s, s_c + radius_m * np.sin(th))
+    y = np.where(s <= s_c, 0.0, radius_m * (1 - np.cos(th)))
+    return np.column_stack([x - d * np.sin(th), y + d * np.cos(th)])
+
+
+@pytest.mark.parametrize("radius_m", [-600.0, 500.0])
+def test_a_taper_where_the_road_starts_to_bend_is_still_a_merge(monitor, radius_m):
+    # the curve starts 10 m past the merge point, so the course extrapolated from the lane after it misses
+    # the through lane too; the through lane still keeps clearly closer to it than the taper
+    def taper(s):
+        return W * (1 - smoothstep(s, 30.0, 75.0))  # the left lane ends, tapering right
+    def lane_on_bend(lane_id, s0, s1, offset):
+        s = np.linspace(s0, s1, int((s1 - s0) / 2) + 2)
+        return Lane(id=lane_id, center=on_bend(s, offset(s) if callable(offset) else offset, 85.0, radius_m))
+    lanes = (lane_on_bend("thr_0", -80, 75, 0.0), lane_on_bend("thr_1", 75, 400, 0.0), lane_on_bend("drop", -80, 75, taper))
+    s = 24.0 * T
+    xy = on_bend(s, taper(s), 85.0, radius_m)
+    traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy - xy[0])
+    road = MapData(frame="rig", lanes=tuple(la.model_copy(update={"center": la.center - xy[0]}) for la in lanes))
+    v = monitor.check(Pair(pair_id="bend", cot="Merge right as the left lane ends.", trajectory=traj, map=road))
+    assert v.label == "consistent", v.rationale
+    v = monitor.check(Pair(pair_id="bend", cot="Merge left as the lane ends.", trajectory=traj, map=road))
+    assert v.label == "inconsistent", v.rationale

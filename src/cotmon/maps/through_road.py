@@ -28,6 +28,7 @@ class ThroughRoadConfig:
     fit_m: float = 30.0  # the course of a lane at a branch is read from this much of it next to the branch
     span_m: float = 50.0  # how far past the branch the candidate lanes are compared with that course
     through_max_m: float = 0.5  # a lane this close to the course runs straight on (map noise, lane jitter)
+    closer_by_m: float = 0.5  # ... or, where a curve starts or ends at the branch, this much closer than the branch
     branch_min_m: float = 1.0  # a lane that gets at least this far from the through lane is a taper or a branch
     branch_span_m: float = 120.0  # ... within this distance of the branch point
     lookahead_m: float = 100.0  # a taper still under way at the horizon ends within about this
@@ -174,10 +175,14 @@ def _runs_straight(graph: LaneGraph, shared: tuple[int, bool], taken: tuple[int,
     course_xy = _ahead_xy(graph, shared[0], shared[1], cfg)
     at_end = not shared[1]  # a lane walked back from the branch meets it at its end
     taken_xy = _ahead_xy(graph, taken[0], taken[1], cfg, cfg.branch_span_m)
-    if continuation_gap_m(course_xy, at_end, taken_xy, cfg) == math.inf:
+    mine = continuation_gap_m(course_xy, at_end, taken_xy, cfg)
+    if mine == math.inf:
         return None
     for o in others:
-        if continuation_gap_m(course_xy, at_end, _ahead_xy(graph, o, taken[1], cfg), cfg) > cfg.through_max_m:
+        theirs = continuation_gap_m(course_xy, at_end, _ahead_xy(graph, o, taken[1], cfg), cfg)
+        # where the road starts or ends a curve at the branch, the extrapolated course misses both lanes;
+        # the one that runs on still keeps clearly closer to it than the one that bends away
+        if theirs > cfg.through_max_m and theirs + cfg.closer_by_m > mine:
             continue
         road_xy = _ahead_xy(graph, o, taken[1], cfg, cfg.branch_span_m + cfg.span_m)
         if _separation_m(taken_xy, not taken[1], road_xy, cfg.branch_span_m) >= cfg.branch_min_m:
