@@ -251,3 +251,18 @@ def test_a_taper_where_the_road_starts_to_bend_is_still_a_merge(monitor, radius_
     assert v.label == "consistent", v.rationale
     v = monitor.check(Pair(pair_id="bend", cot="Merge left as the lane ends.", trajectory=traj, map=road))
     assert v.label == "inconsistent", v.rationale
+
+
+def test_keep_lane_rules_out_taking_an_exit_but_not_following_ones_own_lane_as_it_ends(monitor):
+    road, exit_ = fork(700.0)
+    takes_exit = plan(exit_, 700.0, 16.0)
+    v = monitor.check(Pair(pair_id="exit", cot="Keep lane to stay on the highway.", trajectory=takes_exit, map=road))
+    assert v.label == "inconsistent", v.rationale
+    stays = plan(lambda s: 0.0 * s, 700.0, 16.0)
+    assert monitor.check(Pair(pair_id="exit", cot="Keep lane to stay on the highway.", trajectory=stays,
+                              map=road)).label == "consistent"
+    # the lane ends and tapers into the next: following it is lane keeping under the routed lane's reading,
+    # and a contradiction must hold under every reading (whether this is "keep lane" is a matter of words)
+    road, taper = lane_drop(300.0, topology=True)
+    v = monitor.check(Pair(pair_id="drop", cot="Keep lane.", trajectory=plan(taper, 300.0), map=road))
+    assert v.label == "consistent", v.rationale

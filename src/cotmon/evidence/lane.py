@@ -130,6 +130,7 @@ class LaneEvidence:
     road_lanes: tuple[str, ...] = ()
     road_offset_m: np.ndarray | None = None
     road_branch_ahead: bool = False  # that branch lies past the plan's end (a taper still being followed)
+    road_left_by_branch: bool = False  # the route leaves that road by a branch (an exit, a fork) rather than joining it
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -367,6 +368,7 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         road_lanes=() if road is None or road_offset is None else tuple(graph.lane_id(k) for k in road.nodes),
         road_offset_m=road_offset,
         road_branch_ahead=road is not None and road_offset is not None and road.ahead,
+        road_left_by_branch=road is not None and road_offset is not None and road.leaves,
     )
 
 

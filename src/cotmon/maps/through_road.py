@@ -210,6 +210,7 @@ def _ahead_steps(graph: LaneGraph, nodes: list[int], cfg: ThroughRoadConfig) -> 
 class ThroughRoad:
     nodes: tuple[int, ...]  # the lanes that run straight on, in order along the road
     ahead: bool  # the branch lies past the plan's end (a taper the plan is still following)
+    leaves: bool = False  # the route leaves the road by a branch (an exit, a fork), rather than joining it
 
 
 def through_road(graph: LaneGraph, route_nodes: Sequence[int], cfg: ThroughRoadConfig = DEFAULT) -> ThroughRoad | None:
@@ -235,7 +236,7 @@ def through_road(graph: LaneGraph, route_nodes: Sequence[int], cfg: ThroughRoadC
         others = [o for o in graph.successors(a) if o != b and o not in nodes]
         if others and (o := _runs_straight(graph, (a, False), (b, True), others, cfg)) is not None:
             upto = nodes[: nodes.index(a) + 1]
-            return ThroughRoad(_extend(graph, [*upto, o], cfg), ahead=False)
+            return ThroughRoad(_extend(graph, [*upto, o], cfg), ahead=False, leaves=True)
     for n in nodes:
         joined = graph.joins(n)
         # a lane that really ends there: one that runs on into a successor only passes close to the other

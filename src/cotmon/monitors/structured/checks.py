@@ -640,9 +640,11 @@ def _lifted_by_later_step(c: Claim, p: ParsedCot) -> bool:
 def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later: bool) -> list[Check]:
     found: list[Check] = []
     for fn in CHECKS.get(c.maneuver, ()):
-        if fn is check_side_move and f.road is not None:
+        if f.road is not None and (fn is check_side_move or (fn is check_stay_in_lane and f.road_left_by_branch)):
             # where the routed lane itself leaves or joins the road, a stated side is the side the plan
-            # moves to on the road: taking an exit on the right is a move right, whatever the branch does
+            # moves to on the road: taking an exit on the right is a move right, whatever the branch does.
+            # Following a branch off the road (an exit, a fork) leaves the lane too; following one's own
+            # lane as it tapers into the next keeps the most lenient reading (reviewers differ there)
             checks = fn(c, p, replace(f, lateral=f.road, alternatives=()), cfg)
         else:
             checks = _most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg)

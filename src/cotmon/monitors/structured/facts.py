@@ -98,6 +98,7 @@ class Facts:
     # where the route leaves or joins the road by a branch (maps.through_road), the plan against the lanes
     # that run straight on: a stated side move is judged on it alone (it is also one of the alternatives)
     road: LateralFacts | None = None
+    road_left_by_branch: bool = False  # the route leaves that road by an exit or a fork (not a taper joining it)
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -499,4 +500,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         alternatives=tuple(lateral_facts(a, t, source, width, cfg) for a in alternatives),
         jitter_m=jitter_m,
         road=road,
+        road_left_by_branch=road is not None and lane is not None and lane.road_left_by_branch,
     )
