@@ -58,7 +58,9 @@ def _course(xy: np.ndarray, at_end: bool, fit_m: float) -> tuple[np.ndarray, flo
         return None
     h = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
     mid = np.cumsum(ln) - ln / 2
-    curvature = float(np.polyfit(mid, h, 1)[0]) if len(h) >= 2 and np.ptp(mid) > 0 else 0.0
+    dm = mid - mid.mean()
+    var = float(dm @ dm)
+    curvature = float(dm @ (h - h.mean())) / var if var > 0 else 0.0  # least-squares slope of heading
     heading = float(h[-1]) + curvature * ln[-1] / 2
     return pts[-1], heading, curvature
 
