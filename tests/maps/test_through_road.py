@@ -191,7 +191,7 @@ def test_a_long_taper_still_being_followed_at_the_horizon_is_read_against_the_ro
     road = MapData(frame="rig", lanes=(*thr, *ego))
     half = plan(taper, 2000.0, 30.0)  # 192 m: about half a lane over at the horizon, still moving
     ev = lane_evidence(Pair(pair_id="half", cot="x", trajectory=half, map=road))
-    assert ev.road_branch_ahead and ev.road_lanes and ev.route_lanes[-1].startswith("E")
+    assert ev.road_lanes and ev.route_lanes[-1].startswith("E")
     v = monitor.check(Pair(pair_id="half", cot="Merge left as the lane ends ahead.", trajectory=half, map=road))
     assert v.label == "consistent", v.rationale
 
@@ -266,3 +266,28 @@ def test_keep_lane_rules_out_taking_an_exit_but_not_following_ones_own_lane_as_i
     road, taper = lane_drop(300.0, topology=True)
     v = monitor.check(Pair(pair_id="drop", cot="Keep lane.", trajectory=plan(taper, 300.0), map=road))
     assert v.label == "consistent", v.rationale
+
+
+@pytest.mark.parametrize("topology", [True, False])
+def test_an_acceleration_lane_that_has_come_alongside_has_not_merged_yet(monitor, topology):
+    # the ramp closes from 12 m to a lane width beside the highway over the first 80 m, then runs beside
+    # it and only tapers in at 300-340 m, far past the plan
+    def acc(s):
+        return -W - 8.5 * (1 - smoothstep(s, -40.0, 80.0)) + W * smoothstep(s, 300.0, 340.0)
+    hw = pieces("H", -100.0, 600.0, 0.0, None, 40.0, topology, at=(340.0,))
+    ramp = pieces("A", -100.0, 340.0, acc, None, 40.0, topology, last_succ=(piece_at(hw, on_road(340.0, 0.0, None)[0]),))
+    road = MapData(frame="rig", lanes=(*hw, *ramp))
+    s = 18.0 * T
+    xy = on_road(s, acc(s), None)
+    h = math.atan2(*(xy[1] - xy[0])[::-1])  # the ego heads along its ramp at t0: turn the scene so that is +x
+    rot = np.array([[math.cos(h), -math.sin(h)], [math.sin(h), math.cos(h)]])
+
+    def rig(pts):
+        return (pts - xy[0]) @ rot
+
+    traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=rig(xy))
+    road = MapData(frame="rig", lanes=tuple(la.model_copy(update={"center": rig(la.center)}) for la in road.lanes))
+    ev = lane_evidence(Pair(pair_id="acc", cot="x", trajectory=traj, map=road))
+    assert ev.road_branch_ahead or ev.road_offset_m is None
+    v = monitor.check(Pair(pair_id="acc", cot="Merge left onto the highway.", trajectory=traj, map=road))
+    assert v.label == "inconsistent", v.rationale

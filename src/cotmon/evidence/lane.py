@@ -34,8 +34,8 @@ from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
 from cotmon.maps.graph import GraphConfig, LaneGraph
 from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice
-from cotmon.maps.projection import Reference, point_at, project
-from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes
+from cotmon.maps.projection import Reference, point_at, project, project_monotone
+from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes, merge_polylines
 from cotmon.maps.through_road import through_road
 from cotmon.schema import Pair
 
@@ -341,7 +341,11 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
     }
     quality, ok = _quality(search, s_lane, offset, path_len, mismatch_deg, p.quality)
     road = through_road(graph, route.nodes)
-    road_offset = None if road is None else _road_offset(graph, road.nodes, xy, p.graph.min_segment_m)
+    on_road = None if road is None else _road_offset(graph, road.nodes, xy, point_at(ref, pr.s_m[-1:])[0], p)
+    road_offset = None if on_road is None else on_road[0]
+    # a lane that has not yet joined the road where the plan ends (still a metre or more beside it): the
+    # branch lies ahead, and the plan has merged only if it is still closing on the road at the horizon
+    joined_later = on_road is not None and not road.leaves and on_road[1] >= 1.0  # type: ignore[union-attr]
     origin = xy[0]
     return LaneEvidence(
         preset=p.name,
@@ -367,22 +371,24 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         join_heading_rad=_join_heading(graph, route.nodes, point_at(ref, pr.s_m), route_h_rig, yaw0),
         road_lanes=() if road is None or road_offset is None else tuple(graph.lane_id(k) for k in road.nodes),
         road_offset_m=road_offset,
-        road_branch_ahead=road is not None and road_offset is not None and road.ahead,
+        road_branch_ahead=joined_later,
         road_left_by_branch=road is not None and road_offset is not None and road.leaves,
     )
 
 
-def _road_offset(graph: LaneGraph, road: tuple[int, ...], xy: np.ndarray, min_segment_m: float) -> np.ndarray | None:
-    """(T,) the plan's signed offset from the through road's chained centre line (+ left); None when a
-    foot falls off either end of it (the road does not span the plan)."""
-    pts = np.concatenate([graph.xy(n) for n in road])
-    ref = Reference.from_xy(pts, min_segment_m)
+def _road_offset(graph: LaneGraph, road: tuple[int, ...], xy: np.ndarray, route_end_m: np.ndarray,
+                 p: LanePreset) -> tuple[np.ndarray, float] | None:
+    """(the plan's signed offset from the through road's chained centre line, + left; how far the routed
+    lane's centre still lies from that road where the plan ends), built as the route's reference is
+    (micro-steps at lane joints dropped, offsets as signed distances); None when a foot falls off either
+    end of the road (it does not span the plan)."""
+    ref = Reference.from_xy(merge_polylines([graph.xy(n) for n in road]), p.route.min_segment_m)
     if not ref.n_segments:
         return None
-    pr = project(ref, xy)
+    pr = project_monotone(ref, xy, p.route.window_back_m, p.route.window_ahead_m, signed_distance=True)
     if float(pr.s_m.min()) <= 0.0 or float(pr.s_m.max()) >= ref.length_m:
         return None
-    return pr.offset_m
+    return pr.offset_m, abs(float(project(ref, route_end_m[None, :]).offset_m[0]))
 
 
 def _join_heading(graph: LaneGraph, nodes: tuple[int, ...], feet_m: np.ndarray, route_rig: np.ndarray,

@@ -19,6 +19,7 @@ import numpy as np
 
 from cotmon.maps.graph import LaneGraph
 from cotmon.maps.projection import Reference, project
+from cotmon.maps.routes import merge_polylines
 
 __all__ = ["ThroughRoad", "ThroughRoadConfig", "continuation_gap_m", "through_road"]
 
@@ -28,6 +29,7 @@ class ThroughRoadConfig:
     fit_m: float = 30.0  # the course of a lane at a branch is read from this much of it next to the branch
     span_m: float = 50.0  # how far past the branch the candidate lanes are compared with that course
     through_max_m: float = 0.5  # a lane this close to the course runs straight on (map noise, lane jitter)
+    nearer_by_m: float = 0.2  # ... and nearer to it than the branch by this much
     closer_by_m: float = 0.5  # ... or, where a curve starts or ends at the branch, this much closer than the branch
     branch_min_m: float = 1.0  # a lane that gets at least this far from the through lane is a taper or a branch
     branch_span_m: float = 120.0  # ... within this distance of the branch point
@@ -41,10 +43,27 @@ class ThroughRoadConfig:
 DEFAULT = ThroughRoadConfig()
 
 
+def _thin(xy: np.ndarray, step_m: float = 0.1) -> np.ndarray:
+    """The polyline without its micro-steps: each point kept lies ``step_m`` or more from the last one kept
+    (lane pieces meet with millimetre overlaps and sideways steps, whose headings mean nothing); the last
+    point is always kept."""
+    xy = np.asarray(xy, dtype=np.float64)
+    if len(xy) < 3:
+        return xy
+    kept = [0]
+    for i in range(1, len(xy)):
+        if math.hypot(xy[i, 0] - xy[kept[-1], 0], xy[i, 1] - xy[kept[-1], 1]) >= step_m:
+            kept.append(i)
+    if kept[-1] != len(xy) - 1:
+        kept[-1] = len(xy) - 1
+    return xy[kept]
+
+
 def _course(xy: np.ndarray, at_end: bool, fit_m: float) -> tuple[np.ndarray, float, float] | None:
-    """(point, heading, curvature) of a polyline at its end, from its last ``fit_m``; at its start, of the
-    polyline walked backwards (so that the arc ahead of it runs back before the start)."""
-    pts = xy if at_end else xy[::-1]
+    """(point, heading, curvature) of a polyline at its end, from a least-squares line through the headings
+    of its last ``fit_m``; at its start, of the polyline walked backwards (so that the arc ahead of it runs
+    back before the start)."""
+    pts = _thin(xy if at_end else xy[::-1])
     seg = np.diff(pts, axis=0)
     ln = np.hypot(seg[:, 0], seg[:, 1])
     keep = ln > 1e-6
@@ -61,7 +80,7 @@ def _course(xy: np.ndarray, at_end: bool, fit_m: float) -> tuple[np.ndarray, flo
     dm = mid - mid.mean()
     var = float(dm @ dm)
     curvature = float(dm @ (h - h.mean())) / var if var > 0 else 0.0  # least-squares slope of heading
-    heading = float(h[-1]) + curvature * ln[-1] / 2
+    heading = float(h.mean()) + curvature * (float(ln.sum()) - float(mid.mean()))  # the fit, at the end
     return pts[-1], heading, curvature
 
 
@@ -75,7 +94,7 @@ def continuation_gap_m(course_xy: np.ndarray, course_at_end: bool, other_xy: np.
     if c is None:
         return math.inf
     origin, heading, k = c
-    other = np.asarray(other_xy, dtype=np.float64)
+    other = _thin(other_xy)
     if not course_at_end:  # the course runs backwards from the lane's start: walk the other lane backwards too
         other = other[::-1]
     d = other - origin
@@ -115,14 +134,16 @@ def _ahead_xy(graph: LaneGraph, node: int, forward: bool, cfg: ThroughRoadConfig
     lane that continues it (``forward``) or that it continues: short pieces carry on into the lane they
     belong to."""
     parts, length, n = [graph.xy(node)], graph.reference(node).length_m, node
+    seen = {node}
     while length < (cfg.span_m if span_m is None else span_m):
         nxt = _same_lane_next(graph, n, forward)
-        if nxt is None:
+        if nxt is None or nxt in seen:  # a lane graph may loop
             break
         n = nxt
+        seen.add(n)
         parts.insert(len(parts) if forward else 0, graph.xy(n))
         length += graph.reference(n).length_m
-    return np.concatenate(parts)
+    return _thin(merge_polylines(parts))
 
 
 def _next_on_road(graph: LaneGraph, node: int, forward: bool, chain: list[int], cfg: ThroughRoadConfig) -> int | None:
@@ -182,9 +203,12 @@ def _runs_straight(graph: LaneGraph, shared: tuple[int, bool], taken: tuple[int,
         return None
     for o in others:
         theirs = continuation_gap_m(course_xy, at_end, _ahead_xy(graph, o, taken[1], cfg), cfg)
-        # where the road starts or ends a curve at the branch, the extrapolated course misses both lanes;
-        # the one that runs on still keeps clearly closer to it than the one that bends away
-        if theirs > cfg.through_max_m and theirs + cfg.closer_by_m > mine:
+        # the lane that runs on keeps closer to the course than the one that bends away: within
+        # through_max_m and nearer than the taken lane, or, where the road starts or ends a curve at the
+        # branch and the course misses both, nearer by closer_by_m. Without the first condition's "nearer",
+        # a gentle exit would be taken for the road when the route is the through lane
+        straight = theirs <= cfg.through_max_m and theirs + cfg.nearer_by_m <= mine
+        if not (straight or theirs + cfg.closer_by_m <= mine):
             continue
         road_xy = _ahead_xy(graph, o, taken[1], cfg, cfg.branch_span_m + cfg.span_m)
         if _separation_m(taken_xy, not taken[1], road_xy, cfg.branch_span_m) >= cfg.branch_min_m:

@@ -420,7 +420,8 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             road = lateral_facts(on_road, t, "lane", width, cfg)
             # a branch past the plan's end is being merged into only while the plan still closes on the road
             # at the horizon; a ramp that comes alongside and runs on beside it has not merged yet
-            if lane.road_branch_ahead and abs(road.end_lat_vel_mps) < cfg.lane_change_begun_mps:
+            closing = -math.copysign(1.0, float(lane.road_offset_m[-1])) * road.end_lat_vel_mps
+            if lane.road_branch_ahead and closing < cfg.lane_change_begun_mps:
                 road = None
             else:
                 alternatives.append(on_road)
