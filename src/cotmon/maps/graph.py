@@ -116,6 +116,9 @@ class LaneGraph:
         self._fork: dict[int, tuple[tuple[int, int, np.ndarray], ...]] = {}
         self._join: dict[int, tuple[int, ...]] = {}
         self._xy: dict[int, np.ndarray] = {}
+        # derived per-scene results other modules compute from the graph (maps.through_road), kept with it
+        # so that the scene cache keeps them too
+        self.memo: dict[tuple, object] = {}
         if self.uses_topology:
             self._node_of_id = {geometry.lane_ids[int(lane)]: k for k, lane in enumerate(self.lane_of)}
 

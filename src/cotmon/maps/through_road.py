@@ -44,19 +44,16 @@ DEFAULT = ThroughRoadConfig()
 
 
 def _thin(xy: np.ndarray, step_m: float = 0.1) -> np.ndarray:
-    """The polyline without its micro-steps: each point kept lies ``step_m`` or more from the last one kept
-    (lane pieces meet with millimetre overlaps and sideways steps, whose headings mean nothing); the last
-    point is always kept."""
+    """The polyline without its micro-steps: one point per ``step_m`` of path (lane pieces meet with
+    millimetre overlaps and sideways steps, whose headings mean nothing); the ends are always kept."""
     xy = np.asarray(xy, dtype=np.float64)
     if len(xy) < 3:
         return xy
-    kept = [0]
-    for i in range(1, len(xy)):
-        if math.hypot(xy[i, 0] - xy[kept[-1], 0], xy[i, 1] - xy[kept[-1], 1]) >= step_m:
-            kept.append(i)
-    if kept[-1] != len(xy) - 1:
-        kept[-1] = len(xy) - 1
-    return xy[kept]
+    d = np.hypot(*np.diff(xy, axis=0).T)
+    bins = np.floor(np.concatenate([[0.0], np.cumsum(d)]) / step_m)
+    keep = np.concatenate([[True], bins[1:] != bins[:-1]])
+    keep[-1] = True
+    return xy[keep]
 
 
 def _course(xy: np.ndarray, at_end: bool, fit_m: float) -> tuple[np.ndarray, float, float] | None:
@@ -133,6 +130,10 @@ def _ahead_xy(graph: LaneGraph, node: int, forward: bool, cfg: ThroughRoadConfig
     """The centre line of ``node`` and, while it is shorter than ``span_m`` (default the config's), of the one
     lane that continues it (``forward``) or that it continues: short pieces carry on into the lane they
     belong to."""
+    key = ("through_road.ahead_xy", node, forward, cfg.span_m if span_m is None else span_m)
+    hit = graph.memo.get(key)
+    if hit is not None:
+        return hit  # type: ignore[return-value]
     parts, length, n = [graph.xy(node)], graph.reference(node).length_m, node
     seen = {node}
     while length < (cfg.span_m if span_m is None else span_m):
@@ -143,7 +144,9 @@ def _ahead_xy(graph: LaneGraph, node: int, forward: bool, cfg: ThroughRoadConfig
         seen.add(n)
         parts.insert(len(parts) if forward else 0, graph.xy(n))
         length += graph.reference(n).length_m
-    return _thin(merge_polylines(parts))
+    out = _thin(merge_polylines(parts))
+    graph.memo[key] = out
+    return out
 
 
 def _next_on_road(graph: LaneGraph, node: int, forward: bool, chain: list[int], cfg: ThroughRoadConfig) -> int | None:
@@ -199,8 +202,8 @@ def _runs_straight(graph: LaneGraph, shared: tuple[int, bool], taken: tuple[int,
     at_end = not shared[1]  # a lane walked back from the branch meets it at its end
     taken_xy = _ahead_xy(graph, taken[0], taken[1], cfg, cfg.branch_span_m)
     mine = continuation_gap_m(course_xy, at_end, taken_xy, cfg)
-    if mine == math.inf:
-        return None
+    if mine == math.inf or mine < min(cfg.nearer_by_m, cfg.closer_by_m):
+        return None  # a junction connector, or the taken lane runs on itself: no lane can be nearer
     for o in others:
         theirs = continuation_gap_m(course_xy, at_end, _ahead_xy(graph, o, taken[1], cfg), cfg)
         # the lane that runs on keeps closer to the course than the one that bends away: within
@@ -249,7 +252,13 @@ def through_road(graph: LaneGraph, route_nodes: Sequence[int], cfg: ThroughRoadC
     plan's end (``_ahead_steps``), so a plan still in a lane that is about to end is read against the road
     it joins.
     """
-    nodes = list(route_nodes)
+    key = ("through_road", tuple(int(n) for n in route_nodes), cfg)
+    if key not in graph.memo:
+        graph.memo[key] = _through_road(graph, list(route_nodes), cfg)
+    return graph.memo[key]  # type: ignore[return-value]
+
+
+def _through_road(graph: LaneGraph, nodes: list[int], cfg: ThroughRoadConfig) -> ThroughRoad | None:
     if not nodes:
         return None
     taken = list(pairwise(nodes))
