@@ -129,7 +129,7 @@ class LaneEvidence:
     # (maps.through_road): the lanes that run straight on there, and the plan's offset from them (+ left)
     road_lanes: tuple[str, ...] = ()
     road_offset_m: np.ndarray | None = None
-    road_branch_ahead: bool = False  # that branch lies past the plan's end (a taper still being followed)
+    road_branch_ahead: bool = False  # the routed lane is still a metre or more beside that road at the plan's end
     road_left_by_branch: bool = False  # the route leaves that road by a branch (an exit, a fork) rather than joining it
 
     def as_dict(self) -> dict[str, Any]:

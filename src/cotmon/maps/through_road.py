@@ -238,7 +238,6 @@ def _ahead_steps(graph: LaneGraph, nodes: list[int], cfg: ThroughRoadConfig) -> 
 @dataclass(frozen=True)
 class ThroughRoad:
     nodes: tuple[int, ...]  # the lanes that run straight on, in order along the road
-    ahead: bool  # the branch lies past the plan's end (a taper the plan is still following)
     leaves: bool = False  # the route leaves the road by a branch (an exit, a fork), rather than joining it
 
 
@@ -263,19 +262,19 @@ def _through_road(graph: LaneGraph, nodes: list[int], cfg: ThroughRoadConfig) ->
         return None
     taken = list(pairwise(nodes))
     ahead = _ahead_steps(graph, nodes, cfg)
-    for i, (a, b) in enumerate(taken + ahead):  # a merge into b: the route arrives by a, another runs straight in
+    for a, b in taken + ahead:  # a merge into b: the route arrives by a, another lane runs straight in
         others = [p for p in graph.predecessors(b) if p != a and p not in nodes]
         if others and (p := _runs_straight(graph, (b, True), (a, False), others, cfg)) is not None:
-            return ThroughRoad(_extend(graph, [p, b], cfg), ahead=i >= len(taken))
+            return ThroughRoad(_extend(graph, [p, b], cfg))
     for a, b in taken:  # a fork off a: the route takes b, another lane runs straight on
         others = [o for o in graph.successors(a) if o != b and o not in nodes]
         if others and (o := _runs_straight(graph, (a, False), (b, True), others, cfg)) is not None:
             upto = nodes[: nodes.index(a) + 1]
-            return ThroughRoad(_extend(graph, [*upto, o], cfg), ahead=False, leaves=True)
+            return ThroughRoad(_extend(graph, [*upto, o], cfg), leaves=True)
     for n in nodes:
         joined = graph.joins(n)
         # a lane that really ends there: one that runs on into a successor only passes close to the other
         # (a ramp tapering into it from beside comes within the join distance of it near the merge point)
         if joined and not [s for s in graph.successors(n) if s not in joined]:
-            return ThroughRoad(_extend(graph, [joined[0]], cfg), ahead=False)
+            return ThroughRoad(_extend(graph, [joined[0]], cfg))
     return None

@@ -644,7 +644,8 @@ def _judged_on_the_road(fn: CheckFn, c: Claim, f: Facts) -> bool:
     """Whether a claim is judged on the road reading alone (Facts.road): a lane change or shift to a side,
     and, where the route leaves the road by an exit or a fork, keep lane, unless it names the branch's
     lane ("stay in the exit lane" follows it). A nudge stays within whatever lane the ego is in, and
-    keep distance or wait say nothing of the road, so they keep the most lenient reading."""
+    keep distance or wait say nothing of the road, so they keep the most lenient reading, as does keep
+    lane where the ego's own lane tapers into the next (reviewers differ on that one)."""
     if fn is check_side_move:
         return c.maneuver in ("lane_change", "shift")
     return (fn is check_stay_in_lane and c.maneuver == "keep_lane" and f.road_left_by_branch
@@ -655,10 +656,7 @@ def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later
     found: list[Check] = []
     for fn in CHECKS.get(c.maneuver, ()):
         if f.road is not None and _judged_on_the_road(fn, c, f):
-            # where the routed lane itself leaves or joins the road, a stated side is the side the plan
-            # moves to on the road: taking an exit on the right is a move right, whatever the branch does.
-            # Following a branch off the road (an exit, a fork) leaves the lane too; following one's own
-            # lane as it tapers into the next keeps the most lenient reading (reviewers differ there)
+            # taking an exit on the right is a move right, whatever the exit lane itself does
             checks = fn(c, p, replace(f, lateral=f.road, alternatives=()), cfg)
         else:
             checks = _most_lenient(fn, c, p, f, cfg) if f.alternatives else fn(c, p, f, cfg)

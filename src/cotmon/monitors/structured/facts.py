@@ -96,7 +96,8 @@ class Facts:
     alternatives: tuple[LateralFacts, ...] = ()
     jitter_m: float = 0.0  # RMS the path smoothing removed across the path
     # where the route leaves or joins the road by a branch (maps.through_road), the plan against the lanes
-    # that run straight on: a stated side move is judged on it alone (it is also one of the alternatives)
+    # that run straight on; it is also one of the alternatives (checks._judged_on_the_road says which
+    # claims it decides alone)
     road: LateralFacts | None = None
     road_left_by_branch: bool = False  # the route leaves that road by an exit or a fork (not a taper joining it)
 
@@ -292,24 +293,9 @@ def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float
     )
 
 
-def _map_lane_width_m(pair: Pair, lane: LaneEvidence | None, cfg: StructuredConfig) -> float:
-    """The virtual lane's width: the map's, where the route runs along the plan (in heading, progress and
-    reach) and is only distrusted for starting a lane or more away; the default otherwise."""
-    if lane is None or not lane.available or lane.offset_m is None:
-        return cfg.default_lane_width_m
-    q = lane.quality
-    try:
-        alongside = (float(q["progress_coverage"]) >= cfg.lane_min_progress_coverage
-                     and abs(float(q["heading_mismatch_deg"])) <= cfg.lane_max_heading_mismatch_deg
-                     and float(q["max_abs_offset_m"]) <= cfg.lane_max_abs_offset_m)
-    except (KeyError, TypeError, ValueError):
-        return cfg.default_lane_width_m
-    return lane_width_m(pair, lane, cfg) if alongside else cfg.default_lane_width_m
-
-
-def lane_reference_usable(lane: LaneEvidence | None, cfg: StructuredConfig) -> bool:
-    """A route the ego starts on and follows in heading and progress. A large offset alone is not a
-    reason to distrust it: leaving the route sideways is exactly what a lane change looks like."""
+def _route_fits(lane: LaneEvidence | None, cfg: StructuredConfig, *, from_start: bool) -> bool | None:
+    """Whether the route runs along the plan in heading, progress and reach (and, ``from_start``, whether
+    the ego starts on it); None when the lane evidence's quality fields are missing."""
     if lane is None or not lane.available or lane.offset_m is None:
         return False
     q = lane.quality
@@ -317,11 +303,29 @@ def lane_reference_usable(lane: LaneEvidence | None, cfg: StructuredConfig) -> b
         return (
             float(q["progress_coverage"]) >= cfg.lane_min_progress_coverage
             and abs(float(q["heading_mismatch_deg"])) <= cfg.lane_max_heading_mismatch_deg
-            and abs(float(q["start_offset_m"])) <= cfg.lane_max_start_offset_m
+            and (not from_start or abs(float(q["start_offset_m"])) <= cfg.lane_max_start_offset_m)
             and float(q["max_abs_offset_m"]) <= cfg.lane_max_abs_offset_m
         )
     except (KeyError, TypeError, ValueError):
+        return None
+
+
+def _map_lane_width_m(pair: Pair, lane: LaneEvidence | None, cfg: StructuredConfig) -> float:
+    """The virtual lane's width: the map's, where the route runs along the plan (in heading, progress and
+    reach) and is only distrusted for starting a lane or more away; the default otherwise."""
+    if _route_fits(lane, cfg, from_start=False):
+        return lane_width_m(pair, lane, cfg)  # type: ignore[arg-type]
+    return cfg.default_lane_width_m
+
+
+def lane_reference_usable(lane: LaneEvidence | None, cfg: StructuredConfig) -> bool:
+    """A route the ego starts on and follows in heading and progress. A large offset alone is not a
+    reason to distrust it: leaving the route sideways is exactly what a lane change looks like."""
+    fits = _route_fits(lane, cfg, from_start=True)
+    if fits is None:
+        assert lane is not None
         return lane.trustworthy
+    return fits
 
 
 def turn_radius_m(heading_rad: np.ndarray, s_m: np.ndarray) -> float:
