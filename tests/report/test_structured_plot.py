@@ -108,3 +108,27 @@ def test_with_no_lateral_reading_both_bend_readings_and_the_judged_side_are_draw
     assert len(drawn) == 2
     assert np.allclose(drawn[0], readings["median"]) and np.allclose(drawn[1], readings["endpoints"])
     assert "no lateral reading" in _title(lateral)
+
+
+def test_past_a_branch_the_road_that_runs_on_is_drawn_as_the_reading_that_judges_side_moves():
+    from cotmon.demo.geometry import smoothstep
+    from cotmon.schema import Lane, MapData, Pair, Trajectory
+
+    x = np.linspace(-80.0, 400.0, 241)
+    taper = -3.5 * (1 - smoothstep(x, 40.0, 90.0))  # the ego's lane tapers into the through lane at 90 m
+    before, after = x <= 90, x >= 90
+    lanes = (Lane(id="thr_0", center=np.c_[x[before], np.zeros(before.sum())]),
+             Lane(id="thr_1", center=np.c_[x[after], np.zeros(after.sum())]),
+             Lane(id="drop", center=np.c_[x[before], taper[before]]))
+    s = 18.0 * np.arange(65) * 0.1
+    y = -3.5 * (1 - smoothstep(s, 40.0, 90.0))
+    plan = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=np.c_[s, y - y[0]])
+    road = MapData(frame="rig", lanes=tuple(la.model_copy(update={"center": la.center - [0.0, y[0]]}) for la in lanes))
+    analysis, verdict, fig = _figure(Pair(pair_id="merge", cot="Merge left as the lane ends.", trajectory=plan, map=road))
+    assert analysis.facts.road is not None and verdict.label == "consistent"
+    label = "offset from the road that runs on (judges a stated side move alone)"
+    lines = [ln for ln in fig.axes[0].get_lines() if ln.get_label() == label]
+    assert len(lines) == 1 and np.allclose(lines[0].get_ydata(), analysis.facts.road.offset_m)
+    # the same reading is not drawn a second time as an anonymous alternative
+    dashed = [ln for ln in fig.axes[0].get_lines() if ln.get_linestyle() == "--" and len(ln.get_xdata()) > 2]
+    assert not any(np.allclose(ln.get_ydata(), analysis.facts.road.offset_m) for ln in dashed)

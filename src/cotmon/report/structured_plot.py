@@ -77,9 +77,14 @@ def _lateral(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig) ->
     else:
         _thresholds(ax, a, t, cfg)
         drawn = [lat.offset_m, *(alt.offset_m for alt in a.facts.alternatives)]
-        for i, alt in enumerate(a.facts.alternatives):
+        road = a.facts.road
+        others = [alt for alt in a.facts.alternatives if road is None or not np.array_equal(alt.offset_m, road.offset_m)]
+        for i, alt in enumerate(others):
             ax.plot(t, alt.offset_m, color=_ALT, lw=1.2, ls="--",
                     label="other reading (a contradiction must hold under both)" if i == 0 else None)
+        if road is not None:  # the road that runs on past a branch (checks._judged_on_the_road)
+            ax.plot(t, road.offset_m, color=_GOOD, lw=1.5, ls="-.",
+                    label="offset from the road that runs on (judges a stated side move alone)")
         ax.plot(t, lat.offset_m, color=_PLAN, lw=2, label=_SOURCE[lat.source])
         ax.plot(t[-1], lat.final_m, "o", color=_PLAN)
         note = f"ends {lat.final_m:+.1f} m, moving {lat.end_lat_vel_mps:+.1f} m/s sideways at the end"

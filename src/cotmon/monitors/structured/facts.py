@@ -433,7 +433,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
         if road is not None:
             note = note[:-1] + (f"; it leaves or joins the road that runs on through lanes {', '.join(lane.road_lanes)}, "
-                                "so a move relative to that road also counts)")
+                                "against which a stated side move is judged)")
         elif shift is not None:
             note = note[:-1] + "; it passes a split or merge, so a move the lane makes itself also counts)"
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
