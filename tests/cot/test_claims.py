@@ -538,3 +538,13 @@ def test_a_lane_named_by_what_it_is_like_is_still_a_lane_change_to_its_side(cot,
 ])
 def test_highway_and_street_lane_names_are_read_as_lanes(cot, expected):
     assert named(cot) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Move into the lane on the left.", ["lane_change left"]),
+    ("Move into the new lane that opens on the right to prepare for the next exit.", ["lane_change right"]),
+    ("Change into the lane to our right.", ["lane_change right"]),
+    ("Stay in the lane on the right.", ["keep_lane"]),  # staying is no change, whichever lane it is
+])
+def test_the_side_of_a_lane_may_follow_the_lane(cot, expected):
+    assert named(cot) == expected
