@@ -78,7 +78,7 @@ def _lateral(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig) ->
         _thresholds(ax, a, t, cfg)
         drawn = [lat.offset_m, *(alt.offset_m for alt in a.facts.alternatives)]
         road = a.facts.road
-        others = [alt for alt in a.facts.alternatives if road is None or not np.array_equal(alt.offset_m, road.offset_m)]
+        others = [alt for alt in a.facts.alternatives if alt is not road]
         for i, alt in enumerate(others):
             ax.plot(t, alt.offset_m, color=_ALT, lw=1.2, ls="--",
                     label="other reading (a contradiction must hold under both)" if i == 0 else None)

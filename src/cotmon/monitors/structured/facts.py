@@ -427,8 +427,6 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             closing = -math.copysign(1.0, float(lane.road_offset_m[-1])) * road.end_lat_vel_mps
             if lane.road_branch_ahead and closing < cfg.lane_change_begun_mps:
                 road = None
-            else:
-                alternatives.append(on_road)
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
         if road is not None:
@@ -502,7 +500,8 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         ),
         horizon_s=float(t[-1]),
         lane_note=note,
-        alternatives=tuple(lateral_facts(a, t, source, width, cfg) for a in alternatives),
+        # the road reading is also an alternative; its facts are the ones computed above, not built again
+        alternatives=(*(lateral_facts(a, t, source, width, cfg) for a in alternatives), *((road,) if road is not None else ())),
         jitter_m=jitter_m,
         road=road,
         road_left_by_branch=road is not None and lane is not None and lane.road_left_by_branch,
