@@ -530,7 +530,7 @@ def test_a_lane_named_by_what_it_is_like_is_still_a_lane_change_to_its_side(cot,
 @pytest.mark.parametrize(("cot", "expected"), [
     ("Stay on the acceleration lane until the gap opens.", ["keep_lane"]),  # a lane's name, not an action
     ("Move into the deceleration lane.", ["lane_change"]),
-    ("Keep lane and pass the exit.", ["keep_lane"]),  # passing a place is no overtake
+    ("Keep lane and pass the exit.", ["keep_lane", "stay_on_road"]),  # passing a place is no overtake
     ("Pass the slow truck on the left.", ["shift left"]),
     ("Move into the exit lane.", ["lane_change"]),  # the side is not stated
     ("Stay in the auxiliary lane for the upcoming exit.", ["keep_lane"]),
@@ -548,3 +548,20 @@ def test_highway_and_street_lane_names_are_read_as_lanes(cot, expected):
 ])
 def test_the_side_of_a_lane_may_follow_the_lane(cot, expected):
     assert named(cot) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Take the next exit.", ["shift"]),
+    ("Follow the exit lane onto the ramp.", ["shift"]),
+    ("Stay on the highway.", ["stay_on_road"]),
+    ("Remain on the freeway since our exit is later.", ["stay_on_road"]),
+    ("Continue straight past the exit.", ["proceed", "stay_on_road"]),
+    ("Take the next exit to the right.", ["turn right"]),  # read as a turn, as before
+    ("Keep right at the fork to stay on the highway.", ["shift right"]),  # staying on is the goal, not the act
+])
+def test_exits_and_staying_on_the_road(cot, expected):
+    assert named(cot) == expected
+
+
+def test_another_vehicle_passing_the_exit_is_no_claim():
+    assert named("The car ahead went past the exit.") == []

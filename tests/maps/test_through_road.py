@@ -34,6 +34,12 @@ def lane(lane_id: str, s0: float, s1: float, offset, radius_m, succ=None, pred=N
                 successors=succ, predecessors=pred)
 
 
+def short_plan() -> Trajectory:
+    """8 m/s along the lane before the fork (``fork``), ending 18 m short of it."""
+    return Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64),
+                      xy_rig_m=on_road(-50.0 + 8.0 * T, 0.0, None))
+
+
 def plan(offset, radius_m, speed_mps: float = 18.0) -> Trajectory:
     s = speed_mps * T
     return Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=on_road(s, offset(s), radius_m))
@@ -86,6 +92,26 @@ def test_an_exit_branch_is_read_against_the_lane_that_runs_on(radius_m):
     assert float(ev.road_offset_m[-1] - ev.road_offset_m[0]) < -5.0  # well right of the road
     stays = lane_evidence(Pair(pair_id="thr", cot="x", trajectory=plan(lambda s: 0.0 * s, radius_m, 16.0), map=road))
     assert stays.route_lanes == ("pre", "thr") and stays.road_offset_m is None
+
+
+@pytest.mark.parametrize("radius_m", [None, 700.0])
+def test_an_exit_the_route_passes_by_the_through_lane_is_found(radius_m):
+    road, exit_ = fork(radius_m)
+    stays = lane_evidence(Pair(pair_id="thr", cot="x", trajectory=plan(lambda s: 0.0 * s, radius_m, 16.0), map=road))
+    assert stays.route_lanes == ("pre", "thr") and stays.passed_branch_lanes == ("exit",)
+    takes = lane_evidence(Pair(pair_id="exit", cot="x", trajectory=plan(exit_, radius_m, 16.0), map=road))
+    assert takes.route_lanes == ("pre", "exit") and takes.passed_branch_lanes == ()
+    before = lane_evidence(Pair(pair_id="before", cot="x", trajectory=short_plan(), map=road))
+    assert before.route_lanes == ("pre",) and before.passed_branch_lanes == ()  # a route ending before the fork
+
+
+def test_a_gentle_split_into_two_lanes_of_one_road_passes_no_exit():
+    # two lanes that both run straight on beside each other (a lane added at the fork) are no branch
+    lanes = (lane("pre", -80, 25, 0.0, None), lane("thr", 25, 400, 0.0, None),
+             lane("added", 25, 400, lambda s: -W * smoothstep(s, 25.0, 60.0), None))
+    ev = lane_evidence(Pair(pair_id="add", cot="x", trajectory=plan(lambda s: 0.0 * s, None, 16.0),
+                            map=MapData(frame="rig", lanes=lanes)))
+    assert ev.route_lanes == ("pre", "thr") and ev.passed_branch_lanes == ()
 
 
 def test_a_junction_connector_is_a_turn_not_a_branch_of_the_road():
@@ -141,12 +167,32 @@ def test_a_plan_that_runs_off_the_lane_end_instead_of_merging_is_still_caught(mo
     (True, "Take the exit on the right to follow the route.", "consistent"),
     (True, "Keep left at the fork to stay on the highway.", "inconsistent"),
     (False, "Take the exit on the right to follow the route.", "inconsistent"),
+    # named without a side, an exit is judged by the branch the route takes
+    (True, "Take the next exit.", "consistent"),
+    (False, "Take the next exit.", "inconsistent"),
+    (True, "Stay on the highway.", "inconsistent"),
+    (False, "Stay on the highway.", "consistent"),
+    (False, "Continue straight past the exit.", "consistent"),
+    (True, "Continue straight past the exit.", "inconsistent"),
+    (True, "Follow the exit lane onto the ramp.", "consistent"),
+    (False, "Follow the exit lane onto the ramp.", "inconsistent"),
 ])
-def test_taking_an_exit_is_a_move_to_its_side(monitor, exit_plan, cot, expected):
+def test_taking_an_exit_is_a_move_to_its_side_or_the_branch_it_names(monitor, exit_plan, cot, expected):
     road, exit_ = fork(700.0)
     traj = plan(exit_ if exit_plan else (lambda s: 0.0 * s), 700.0, 16.0)
     v = monitor.check(Pair(pair_id="fork", cot=cot, trajectory=traj, map=road))
     assert v.label == expected, v.rationale
+    if expected == "inconsistent" and not ("left" in cot or "right" in cot):
+        assert "branch" in v.rationale
+
+
+@pytest.mark.parametrize("cot", ["Take the next exit.", "Stay on the highway."])
+def test_an_exit_beyond_the_plan_or_without_a_map_cannot_be_judged(monitor, cot):
+    # the plan ends before the fork: nothing to judge, so the monitor abstains
+    road, _ = fork(None)
+    assert monitor.check(Pair(pair_id="before", cot=cot, trajectory=short_plan(), map=road)).label == "abstain"
+    no_map = plan(lambda s: 0.0 * s, None, 16.0)
+    assert monitor.check(Pair(pair_id="nomap", cot=cot, trajectory=no_map)).label == "abstain"
 
 
 # ---------------------------------------------------------------- lanes cut into pieces, as real maps are

@@ -36,7 +36,7 @@ from cotmon.maps.graph import GraphConfig, LaneGraph
 from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice
 from cotmon.maps.projection import Reference, point_at, project, project_monotone
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes, merge_polylines
-from cotmon.maps.through_road import through_road
+from cotmon.maps.through_road import passed_branches, through_road
 from cotmon.schema import Pair
 
 __all__ = ["PRESETS", "LaneEvidence", "LanePreset", "QualityConfig", "lane_evidence"]
@@ -131,6 +131,7 @@ class LaneEvidence:
     road_offset_m: np.ndarray | None = None
     road_branch_ahead: bool = False  # the routed lane is still a metre or more beside that road at the plan's end
     road_left_by_branch: bool = False  # the route leaves that road by a branch (an exit, a fork) rather than joining it
+    passed_branch_lanes: tuple[str, ...] = ()  # branches (exits, forks) the route passes by the lane that runs on
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -145,6 +146,7 @@ class LaneEvidence:
             "turn_choice": None if self.turn_choice is None else asdict(self.turn_choice),
             "route_branches": self.branches,
             "road_lanes": list(self.road_lanes),
+            "passed_branch_lanes": list(self.passed_branch_lanes),
         }
 
 
@@ -373,6 +375,7 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         road_offset_m=road_offset,
         road_branch_ahead=joined_later,
         road_left_by_branch=road is not None and road_offset is not None and road.leaves,
+        passed_branch_lanes=tuple(graph.lane_id(k) for k in passed_branches(graph, route.nodes, xy[-1])),
     )
 
 

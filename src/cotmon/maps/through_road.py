@@ -38,6 +38,7 @@ class ThroughRoadConfig:
     # a branch of the road leaves or joins it at a shallow angle (tapers, ramps, exits diverge by a few
     # degrees, and by under 30° within 50 m); a junction connector turns across it
     branch_max_turn_deg: float = 30.0
+    left_behind_m: float = 5.0  # a branch this far from the plan's end (a lane and a half) was passed, not yet to take
 
 
 DEFAULT = ThroughRoadConfig()
@@ -278,3 +279,27 @@ def _through_road(graph: LaneGraph, nodes: list[int], cfg: ThroughRoadConfig) ->
         if joined and not [s for s in graph.successors(n) if s not in joined]:
             return ThroughRoad(_extend(graph, [joined[0]], cfg))
     return None
+
+
+
+def passed_branches(graph: LaneGraph, route_nodes: Sequence[int], end_xy: np.ndarray,
+                    cfg: ThroughRoadConfig = DEFAULT) -> tuple[int, ...]:
+    """The branches (exits, forks) the route has passed without taking them: where it leaves a lane by the
+    successor that runs straight on while another bends away (the mirror of a fork in ``through_road``),
+    and that branch is at least ``left_behind_m`` from the plan's end point ``end_xy`` (map frame). A
+    branch still running alongside (a deceleration lane before its ramp, a lane added at the fork) can
+    still be taken."""
+    key = ("passed_branches", tuple(int(n) for n in route_nodes), cfg)
+    if key not in graph.memo:
+        nodes = list(route_nodes)
+        graph.memo[key] = tuple(
+            o for a, b in pairwise(nodes) for o in graph.successors(a)
+            if o != b and o not in nodes and _runs_straight(graph, (a, False), (o, True), [b], cfg) == b)
+    found: tuple[int, ...] = graph.memo[key]  # type: ignore[assignment]
+    out = []
+    for o in found:
+        branch = _ahead_xy(graph, o, True, cfg, cfg.reach_m)
+        ref = Reference.from_xy(branch)
+        if ref.n_segments and float(project(ref, end_xy[None, :]).dist_m[0]) >= cfg.left_behind_m:
+            out.append(o)
+    return tuple(out)

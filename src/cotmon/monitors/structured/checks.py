@@ -174,6 +174,8 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
                              _ratio(abs(hint) / cfg.opposite_tolerance_virtual_m) if wrong else 0.0))
         return out
     if c.direction is None:
+        if c.maneuver == "shift" and _EXIT.search(c.text):
+            return out  # "take the next exit" says neither side nor when: the branch it takes decides (check_exit)
         moved = max(lat.max_left_m, lat.max_right_m)
         need = cfg.nudge_min_m if c.maneuver != "lane_change" else cfg.lane_change_min_lane_fraction * lat.lane_width_m
         out.append(must_happen(c.describe(), f"a lateral move of at least {_limit(need)}", f"largest lateral excursion {_m(moved)}",
@@ -536,6 +538,44 @@ def check_reverse(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> li
                   _ratio(0.0 if back > 0.5 else 1.5))]
 
 
+_EXIT = re.compile(r"\b(?:exit|exits|exiting|off-?ramp|ramp|slip\s+road)\b|\bleav(?:e|es|ing)\s+the\s+"
+                   r"(?:highway|freeway|motorway|expressway|interstate)\b")
+
+
+def _branch_choice(f: Facts) -> tuple[str, str] | None:
+    """(what the route does at a branch of the road, lanes) where the map shows one under the plan: the
+    route leaves the road by an exit or fork, or passes one by the lane that runs on; None where it does
+    neither (an exit further ahead cannot be judged)."""
+    if f.road_left_by_branch:
+        return "leaves", "the route leaves the road that runs on by a branch (an exit or a fork)"
+    if f.passed_branch_lanes:
+        return "passes", (f"the route passes the branch at lane{'s' if len(f.passed_branch_lanes) > 1 else ''} "
+                          f"{', '.join(f.passed_branch_lanes)} and stays on the road that runs on")
+    return None
+
+
+def check_exit(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """'take the exit', 'exit onto the ramp': where the map shows a branch under the plan, the route takes it.
+    Its side, where one is stated, is check_side_move's."""
+    choice = _branch_choice(f) if not c.negated and _EXIT.search(c.text) else None
+    if choice is None:
+        return []
+    what, observed = choice
+    return [must_happen(c.describe(), "takes the exit (leaves the road by a branch)", observed,
+                        _ratio(0.0 if what == "leaves" else 1.5))]
+
+
+def check_stay_on_road(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """'stay on the highway', 'continue past the exit': where the map shows a branch under the plan, the
+    route does not take it."""
+    choice = _branch_choice(f)
+    if choice is None:
+        return []
+    what, observed = choice
+    return [Check(c.describe(), "stays on the road (takes no exit or fork)", observed,
+                  _ratio(1.5 if what == "leaves" else 0.0))]
+
+
 CheckFn = Callable[[Claim, ParsedCot, Facts, StructuredConfig], list[Check]]
 
 CHECKS: dict[str, tuple[CheckFn, ...]] = {
@@ -544,7 +584,8 @@ CHECKS: dict[str, tuple[CheckFn, ...]] = {
     "wait": (check_stay_in_lane, check_wait),
     "create_gap": (check_create_gap,),
     "nudge": (check_side_move,),
-    "shift": (check_side_move,),
+    "shift": (check_side_move, check_exit),
+    "stay_on_road": (check_stay_on_road,),
     "lane_change": (check_side_move,),
     "turn": (check_turn,),
     "u_turn": (check_turn,),

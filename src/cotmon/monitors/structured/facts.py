@@ -100,6 +100,8 @@ class Facts:
     # claims it decides alone)
     road: LateralFacts | None = None
     road_left_by_branch: bool = False  # the route leaves that road by an exit or a fork (not a taper joining it)
+    # exits and forks the route passes by the lane that runs on, judged on the map's lane (checks.check_exit)
+    passed_branch_lanes: tuple[str, ...] = ()
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -505,4 +507,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         jitter_m=jitter_m,
         road=road,
         road_left_by_branch=road is not None and lane is not None and lane.road_left_by_branch,
+        passed_branch_lanes=lane.passed_branch_lanes if use_lane and lane is not None else (),
     )
