@@ -166,6 +166,9 @@ def test_a_plan_that_runs_off_the_lane_end_instead_of_merging_is_still_caught(mo
 @pytest.mark.parametrize(("exit_plan", "cot", "expected"), [
     (True, "Take the exit on the right to follow the route.", "consistent"),
     (True, "Keep left at the fork to stay on the highway.", "inconsistent"),
+    # keeping to a side at a fork chooses a way: the through lane is the left-hand one of this fork
+    (False, "Keep left at the fork to stay on the highway.", "consistent"),
+    (False, "Keep right at the fork.", "inconsistent"),
     (False, "Take the exit on the right to follow the route.", "inconsistent"),
     # named without a side, an exit is judged by the branch the route takes
     (True, "Take the next exit.", "consistent"),

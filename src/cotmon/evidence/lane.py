@@ -132,6 +132,7 @@ class LaneEvidence:
     road_branch_ahead: bool = False  # the routed lane is still a metre or more beside that road at the plan's end
     road_left_by_branch: bool = False  # the route leaves that road by a branch (an exit, a fork) rather than joining it
     passed_branch_lanes: tuple[str, ...] = ()  # branches (exits, forks) the route passes by the lane that runs on
+    passed_branch_sides: tuple[str, ...] = ()  # the side of the road each of them leaves it to
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -348,6 +349,7 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
     # a lane that has not yet joined the road where the plan ends (still a metre or more beside it): the
     # branch lies ahead, and the plan has merged only if it is still closing on the road at the horizon
     joined_later = on_road is not None and not road.leaves and on_road[1] >= 1.0  # type: ignore[union-attr]
+    passed = passed_branches(graph, route.nodes, xy[-1])
     origin = xy[0]
     return LaneEvidence(
         preset=p.name,
@@ -375,7 +377,8 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         road_offset_m=road_offset,
         road_branch_ahead=joined_later,
         road_left_by_branch=road is not None and road_offset is not None and road.leaves,
-        passed_branch_lanes=tuple(graph.lane_id(k) for k in passed_branches(graph, route.nodes, xy[-1])),
+        passed_branch_lanes=tuple(graph.lane_id(k) for k, _ in passed),
+        passed_branch_sides=tuple(side for _, side in passed),
     )
 
 

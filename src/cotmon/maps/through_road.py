@@ -282,24 +282,34 @@ def _through_road(graph: LaneGraph, nodes: list[int], cfg: ThroughRoadConfig) ->
 
 
 
+
 def passed_branches(graph: LaneGraph, route_nodes: Sequence[int], end_xy: np.ndarray,
-                    cfg: ThroughRoadConfig = DEFAULT) -> tuple[int, ...]:
-    """The branches (exits, forks) the route has passed without taking them: where it leaves a lane by the
-    successor that runs straight on while another bends away (the mirror of a fork in ``through_road``),
-    and that branch is at least ``left_behind_m`` from the plan's end point ``end_xy`` (map frame). A
-    branch still running alongside (a deceleration lane before its ramp, a lane added at the fork) can
-    still be taken."""
+                    cfg: ThroughRoadConfig = DEFAULT) -> tuple[tuple[int, str], ...]:
+    """The branches (exits, forks) the route has passed without taking them, each with its side of the
+    road ("left"/"right"): where the route leaves a lane by the successor that runs straight on while
+    another bends away (the mirror of a fork in ``through_road``), and that branch is at least
+    ``left_behind_m`` from the plan's end point ``end_xy`` (map frame). A branch still running alongside
+    (a deceleration lane before its ramp, a lane added at the fork) can still be taken."""
     key = ("passed_branches", tuple(int(n) for n in route_nodes), cfg)
     if key not in graph.memo:
         nodes = list(route_nodes)
         graph.memo[key] = tuple(
-            o for a, b in pairwise(nodes) for o in graph.successors(a)
+            (o, _side_of(graph, o, b, cfg)) for a, b in pairwise(nodes) for o in graph.successors(a)
             if o != b and o not in nodes and _runs_straight(graph, (a, False), (o, True), [b], cfg) == b)
-    found: tuple[int, ...] = graph.memo[key]  # type: ignore[assignment]
+    found: tuple[tuple[int, str], ...] = graph.memo[key]  # type: ignore[assignment]
     out = []
-    for o in found:
-        branch = _ahead_xy(graph, o, True, cfg, cfg.reach_m)
-        ref = Reference.from_xy(branch)
+    for o, side in found:
+        ref = Reference.from_xy(_ahead_xy(graph, o, True, cfg, cfg.reach_m))
         if ref.n_segments and float(project(ref, end_xy[None, :]).dist_m[0]) >= cfg.left_behind_m:
-            out.append(o)
+            out.append((o, side))
     return tuple(out)
+
+
+def _side_of(graph: LaneGraph, branch: int, through: int, cfg: ThroughRoadConfig) -> str:
+    """The side of the lane that runs on (``through``, from the branch point) that ``branch`` bends away to."""
+    branch_xy = _ahead_xy(graph, branch, True, cfg, cfg.branch_span_m)
+    ref = Reference.from_xy(_ahead_xy(graph, through, True, cfg, cfg.branch_span_m + cfg.span_m))
+    pr = project(ref, branch_xy)
+    inside = (pr.s_m > 0.0) & (pr.s_m < ref.length_m)
+    off = pr.offset_m[inside] if inside.any() else pr.offset_m
+    return "left" if float(off[np.argmax(np.abs(off))]) > 0 else "right"

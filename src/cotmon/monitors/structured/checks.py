@@ -162,6 +162,8 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     """nudge / shift / lane change toward a side: move that way, not the other way; size by maneuver."""
     lat = f.lateral
     out = []
+    if (kept := _kept_to_side_of_branch(c, f)) is not None:
+        return [kept]
     back = _undoes_earlier_move(c, p)
     if lat.source == "none":
         if c.maneuver == "lane_change" and not p.has("turn") and not p.has("u_turn"):
@@ -552,6 +554,25 @@ def _branch_choice(f: Facts) -> tuple[str, str] | None:
         return "passes", (f"the route passes the branch at lane{'s' if len(f.passed_branch_lanes) > 1 else ''} "
                           f"{', '.join(f.passed_branch_lanes)} and stays on the road that runs on")
     return None
+
+
+_KEEP_AT_FORK = re.compile(r"\b(?:keep|keeps|keeping|bear|bears|bearing|stay|stays|staying)\s+(?:to\s+the\s+)?(?:left|right)\b"
+                           r".*\b(?:fork|split|branch)\b")
+
+
+def _kept_to_side_of_branch(c: Claim, f: Facts) -> Check | None:
+    """'keep left at the fork' chooses a way, not a sideways move: the route that passes a branch on its
+    right by the lane that runs on has kept left. None where that is not what happened (the side move is
+    then judged as usual)."""
+    if c.maneuver != "shift" or c.direction is None or c.negated or not _KEEP_AT_FORK.search(c.text):
+        return None
+    other = "right" if c.direction == "left" else "left"
+    lanes = [lane for lane, side in zip(f.passed_branch_lanes, f.passed_branch_sides, strict=True) if side == other]
+    if not lanes:
+        return None
+    return must_happen(c.describe(), f"takes the {c.direction}-hand way at the branch",
+                       f"the route passes the branch on its {other} at lane {', '.join(lanes)} and stays on the "
+                       "road that runs on", 0.0)
 
 
 def check_exit(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:

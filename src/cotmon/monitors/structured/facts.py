@@ -102,6 +102,7 @@ class Facts:
     road_left_by_branch: bool = False  # the route leaves that road by an exit or a fork (not a taper joining it)
     # exits and forks the route passes by the lane that runs on, judged on the map's lane (checks.check_exit)
     passed_branch_lanes: tuple[str, ...] = ()
+    passed_branch_sides: tuple[str, ...] = ()  # the side each of them leaves the road to
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -508,4 +509,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         road=road,
         road_left_by_branch=road is not None and lane is not None and lane.road_left_by_branch,
         passed_branch_lanes=lane.passed_branch_lanes if use_lane and lane is not None else (),
+        passed_branch_sides=lane.passed_branch_sides if use_lane and lane is not None else (),
     )
