@@ -565,3 +565,26 @@ def test_exits_and_staying_on_the_road(cot, expected):
 
 def test_another_vehicle_passing_the_exit_is_no_claim():
     assert named("The car ahead went past the exit.") == []
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Wait for a gap in oncoming traffic before turning left", True),
+    ("Wait for the cross traffic to clear", True),
+    ("Wait for a gap in the left lane", False),  # a lane change's gap: the ego keeps driving
+])
+def test_waiting_for_a_gap_in_crossing_traffic_is_standing(cot, expected):
+    (wait,) = [c for c in parse_cot(cot).firm if c.maneuver == "wait"]
+    assert wait.standstill is expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Follow the lane as it curves left", ["follow_curve left"]),
+    ("Keep lane and follow the curve to the right", ["keep_lane", "follow_curve right"]),
+    ("Follow the lane", ["keep_lane"]),
+    ("Go now that the light is green", ["proceed"]),
+    ("Go ahead since the intersection is clear", ["proceed"]),
+    ("Drive off now that the light is green", ["accelerate"]),
+    ("Let the cyclist go ahead", ["yield"]),
+])
+def test_curves_and_going(cot, expected):
+    assert named(cot) == expected

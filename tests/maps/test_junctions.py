@@ -341,3 +341,88 @@ def test_following_a_taper_into_the_next_lane_is_the_merge_it_makes(cot, offset,
     assert ev.available and ev.branches and ev.join_heading_rad is not None
     v = create_monitor("structured").check(pair)
     assert v.label == expected, v.rationale
+
+
+# ---------------------------------------------------------------- turns past the horizon, and U-turns
+
+
+def _approach_plan(speed_mps: float, start_x: float = -40.0, decel_mps2: float = 0.0) -> Trajectory:
+    """Straight along the approach lane from ``start_x``, slowing at ``decel_mps2`` (never reversing)."""
+    t = np.arange(65) * 0.1
+    v = np.maximum(speed_mps - decel_mps2 * t, 0.0)
+    x = start_x + np.concatenate([[0.0], np.cumsum((v[1:] + v[:-1]) / 2 * 0.1)])
+    x -= x[0]
+    return Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=np.column_stack([x, 0 * x]))
+
+
+def _lanes(lanes: dict[str, np.ndarray], shift_x: float) -> MapData:
+    """The junction moved so that the rig origin (the plan's start) lies ``shift_x`` m before the stop."""
+    return MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - shift_x, 0.0]))
+                                            for k, c in lanes.items()))
+
+
+def test_the_turns_ahead_of_a_plan_that_ends_before_the_junction_are_measured_along_the_lanes():
+    road = _lanes(_junction(through=True), 70.0)
+    ev = lane_evidence(Pair(pair_id="far", cot="x", trajectory=_approach_plan(8.0, decel_mps2=0.8), map=road))
+    ahead = dict(ev.turns_ahead)
+    end_x = float(_approach_plan(8.0, decel_mps2=0.8).xy_rig_m[-1, 0])
+    assert set(ahead) == {"left", "right"}
+    assert ahead["left"] == pytest.approx(70.0 - end_x, abs=1.0) and ev.turns_passed == ()
+
+
+def test_a_route_straight_through_a_junction_has_passed_its_turns():
+    road = _lanes(_junction(through=True), 20.0)
+    ev = lane_evidence(Pair(pair_id="thr", cot="x", trajectory=_approach_plan(10.0), map=road))
+    assert "through" in ev.route_lanes and set(ev.turns_passed) == {"left", "right"}
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Turn left at the intersection since the left-turn light is green", "consistent"),
+    ("Turn right at the intersection", "consistent"),
+    ("Make a U-turn at the intersection", "inconsistent"),  # no lane of the map makes one
+])
+def test_a_turn_the_plan_has_not_reached_is_not_contradicted_where_the_map_shows_it_ahead(cot, expected):
+    far = _approach_plan(8.0, decel_mps2=0.8)  # ends about 25 m short of the junction 70 m ahead
+    v = create_monitor("structured").check(Pair(pair_id="far", cot=cot, trajectory=far,
+                                                map=_lanes(_junction(through=True), 70.0)))
+    assert v.label == expected, v.rationale
+    # without the map nothing says the turn is still to come: a plan that goes straight does not turn
+    assert create_monitor("structured").check(Pair(pair_id="far", cot=cot, trajectory=far)).label == "inconsistent"
+
+
+def test_a_turn_passed_by_is_no_turn_ahead():
+    v = create_monitor("structured").check(Pair(pair_id="thr", cot="Turn left at the intersection",
+                                                trajectory=_approach_plan(10.0), map=_lanes(_junction(through=True), 20.0)))
+    assert v.label == "inconsistent", v.rationale
+
+
+def test_a_turn_under_way_at_the_horizon_holds_where_the_plan_is_in_the_turning_lane():
+    # the plan reaches the left connector late and is some 10-20° into it at 6.4 s
+    left = arc((JX, 0.0), 0.0, 12.0, math.pi / 2)
+    path = chain(straight((JX - 45.0, 0.0), 0.0, 45.0), left)
+    s = np.linspace(0.0, 7.6 * 6.4, 65)
+    xy = np.column_stack([np.interp(s, arclength(path), path[:, 0]), np.interp(s, arclength(path), path[:, 1])])
+    xy -= xy[0]
+    traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy)
+    road = MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - 45.0, 0.0]))
+                                            for k, c in _junction(through=True).items()))
+    m = create_monitor("structured")
+    heading = math.degrees(math.atan2(*(xy[-1] - xy[-2])[::-1]))
+    assert 5.0 < heading < 20.0
+    assert m.check(Pair(pair_id="late", cot="Turn left at the intersection", trajectory=traj, map=road)).label == "consistent"
+    assert m.check(Pair(pair_id="late", cot="Turn right at the intersection", trajectory=traj,
+                        map=road)).label == "inconsistent"
+
+
+def test_a_u_turn_is_not_a_left_turn():
+    r = 6.0
+    th = np.linspace(0.0, math.pi, 60)
+    u = np.column_stack([r * np.sin(th), r * (1 - np.cos(th))])
+    path = chain(straight((-10.0, 0.0), 0.0, 10.0), u, straight(tuple(u[-1]), math.pi, 40.0))
+    s = np.linspace(0.0, 5.0 * 6.4, 65)
+    xy = np.column_stack([np.interp(s, arclength(path), path[:, 0]), np.interp(s, arclength(path), path[:, 1])])
+    traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy - xy[0])
+    m = create_monitor("structured")
+    v = m.check(Pair(pair_id="u", cot="Turn left at the intersection", trajectory=traj))
+    assert v.label == "inconsistent" and "U-turn" in v.rationale, v.rationale
+    assert m.check(Pair(pair_id="u", cot="Make a U-turn", trajectory=traj)).label == "consistent"

@@ -33,7 +33,7 @@ from cotmon.kinematics.frames import rig_from_world
 from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
 from cotmon.maps.graph import GraphConfig, LaneGraph
-from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice
+from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice, turns_ahead, turns_passed
 from cotmon.maps.projection import Reference, point_at, project, project_monotone
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes, merge_polylines
 from cotmon.maps.through_road import passed_branches, through_road
@@ -121,6 +121,10 @@ class LaneEvidence:
     route_lanes: tuple[str, ...] = ()  # lane ids of the chosen route in order
     route_nodes: tuple[int, ...] = ()  # the same as lane-graph nodes (lane + orientation)
     turn_choice: TurnChoice | None = None  # at the route's first turn: was there a way straight on?
+    # turns the lanes offer where the plan ends ((side, metres past the plan's end; 0: the plan ends in the
+    # turning lane), maps.junctions.turns_ahead), and the sides of turns the route passed by without taking
+    turns_ahead: tuple[tuple[str, float], ...] = ()
+    turns_passed: tuple[str, ...] = ()
     branches: bool = False  # the route passes a split, merge or fork (maps.junctions.route_branches)
     # where a route lane ends inside another (a taper, LaneGraph.joins): that lane's heading at each
     # route foot point, rig frame, so the taper's own sideways move can be read against the road it joins
@@ -371,6 +375,8 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         route_lanes=tuple(graph.lane_id(k) for k in route.nodes),
         route_nodes=tuple(int(k) for k in route.nodes),
         turn_choice=turn_choice(graph, route.nodes),
+        turns_ahead=turns_ahead(graph, route.nodes, xy[-1]),
+        turns_passed=turns_passed(graph, route.nodes),
         branches=route_branches(graph, route.nodes),
         join_heading_rad=_join_heading(graph, route.nodes, point_at(ref, pr.s_m), route_h_rig, yaw0),
         road_lanes=() if road is None or road_offset is None else tuple(graph.lane_id(k) for k in road.nodes),

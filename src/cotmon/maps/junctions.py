@@ -17,6 +17,7 @@ from itertools import pairwise
 import numpy as np
 
 from cotmon.maps.graph import LaneGraph
+from cotmon.maps.projection import project_point
 
 __all__ = ["TurnChoice", "route_branches", "turn_choice"]
 
@@ -136,3 +137,60 @@ def route_branches(graph: LaneGraph, route_nodes: Sequence[int], *, max_angle_de
         if any(p != a and alike(p, a) for p in graph.predecessors(b)):
             return True
     return False
+
+
+def turns_ahead(graph: LaneGraph, route_nodes: Sequence[int], end_m: np.ndarray, *, reach_m: float = 150.0,
+                turn_deg: float = 30.0, u_turn_deg: float = 150.0) -> tuple[tuple[str, float], ...]:
+    """The turns the lanes offer where the plan ends: (side, metres from the plan's end ``end_m`` (map
+    frame) to the start of the lane that turns), side "left", "right" or "u"; 0 where the plan ends in a
+    lane that turns from the one before it (the turn is under way). Lanes are followed from the route's
+    last lane up to ``reach_m``; a lane turns when its end leaves the direction at the plan's end by
+    ``turn_deg`` (a turn drawn as several short arcs is found at the arc that completes it)."""
+    if not route_nodes:
+        return ()
+    last = route_nodes[-1]
+    before = _deg(graph.end_tan[route_nodes[-2]]) if len(route_nodes) > 1 else _deg(graph.start_tan[last])
+
+    def side(rel: float) -> str | None:
+        if abs(rel) >= u_turn_deg:
+            return "u"
+        return None if abs(rel) < turn_deg else ("left" if rel > 0 else "right")
+
+    found: dict[str, float] = {}
+    own = side(_wrap(_deg(graph.end_tan[last]) - before))
+    if own is not None:
+        found[own] = 0.0
+        return tuple(found.items())
+    approach = _deg(graph.end_tan[last])
+    ref = graph.reference(last)
+    left_m = max(0.0, ref.length_m - project_point(ref, end_m).s_m)
+    frontier, seen = [(n, left_m) for n in graph.successors(last)], {last}
+    while frontier:
+        n, dist = frontier.pop(0)
+        if n in seen or dist > reach_m:
+            continue
+        seen.add(n)
+        turned = side(_wrap(_deg(graph.end_tan[n]) - approach))
+        if turned is not None:
+            found[turned] = min(found.get(turned, math.inf), dist)
+            continue
+        frontier += [(m, dist + graph.reference(n).length_m) for m in graph.successors(n)]
+    return tuple(found.items())
+
+
+def turns_passed(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0,
+                 u_turn_deg: float = 150.0) -> tuple[str, ...]:
+    """The sides ("left", "right", "u") of the turns the route passed by: successors of its lanes that
+    turn from them by ``turn_deg`` and that it did not take."""
+    on_route = set(route_nodes)
+    out: set[str] = set()
+    for a, b in pairwise(route_nodes):
+        for o in graph.successors(a):
+            if o == b or o in on_route:
+                continue
+            rel = _wrap(_deg(graph.end_tan[o]) - _deg(graph.end_tan[a]))
+            if abs(rel) >= u_turn_deg:
+                out.add("u")
+            elif abs(rel) >= turn_deg:
+                out.add("left" if rel > 0 else "right")
+    return tuple(sorted(out))

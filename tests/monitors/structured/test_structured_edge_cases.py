@@ -275,3 +275,34 @@ def test_a_distrusted_route_still_gives_the_virtual_lane_its_width(monitor, cot,
     v = label(monitor, cot, change, map=_narrow_road(2.9))
     assert v.evidence["facts"]["lateral_source"] == "virtual_lane", v.rationale
     assert v.label == label_, v.rationale
+
+
+# ---------------------------------------------------------------- review H (junctions and speed), kept as regressions
+
+
+@pytest.mark.parametrize(("speeds", "expected"), [
+    (np.clip(8 - 2 * T, 0, None), "consistent"),  # brakes to a standstill and waits
+    (np.clip(-4 + 2.5 * T, 0, 10), "consistent"),  # stands 1.6 s, then goes as the gap opens
+    (np.clip(2.5 * T, 0, 10), "inconsistent"),  # drives off at once: it did not wait
+    (np.full(65, 5.5), "inconsistent"),  # rolls on without stopping
+])
+def test_waiting_for_a_gap_in_oncoming_traffic_is_standing(monitor, speeds, expected):
+    v = label(monitor, "Wait for a gap in oncoming traffic before turning left", by_speed(speeds))
+    assert v.label == expected, v.rationale
+    # a gap to change lanes into says nothing of speed: on a road the ego keeps driving until it comes
+    assert label(monitor, "Wait for a gap in the left lane before changing lanes", by_speed(speeds)).label == "consistent"
+
+
+@pytest.mark.parametrize(("side", "expected"), [("left", "consistent"), ("right", "inconsistent")])
+def test_following_the_lane_as_it_curves_keeps_the_side_of_the_curve(monitor, side, expected):
+    bend = arc((0.0, 0.0), 0.0, 150.0, 0.5)  # about 29° to the left over 75 m
+    lanes = (Lane(id="bend", center=chain(straight((-30.0, 0.0), 0.0, 30.0), bend)),)
+    v = label(monitor, f"Follow the lane as it curves {side}", along(bend, 11.0), map=MapData(frame="rig", lanes=lanes))
+    assert v.label == expected, v.rationale
+    # a straight plan does not contradict the side: a gentle curve turns a few degrees within 6.4 s
+    assert label(monitor, f"Follow the road as it curves {side}", by_speed(12.0)).label == "consistent"
+
+
+def test_go_now_is_proceeding(monitor):
+    assert label(monitor, "Go now that the light is green", by_speed(np.clip(2.5 * T, 0, 9))).label == "consistent"
+    assert label(monitor, "Go now that the light is green", by_speed(np.zeros(65))).label == "inconsistent"

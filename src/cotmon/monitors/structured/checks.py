@@ -236,9 +236,13 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
                       judged=False)]
     h = _turning(f)
     if c.maneuver == "u_turn":
+        if abs(h) < cfg.u_turn_min_deg and (held := _turn_on_the_map(c, "u", abs(h), f, cfg)) is not None:
+            return [held]
         return [must_happen(c.describe(), f"rotates ≥ {cfg.u_turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                       _ratio(cfg.u_turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.u_turn_min_deg else 0.0))]
     if c.direction is None:
+        if abs(h) < cfg.turn_min_deg and (held := _turn_on_the_map(c, None, abs(h), f, cfg)) is not None:
+            return [held]
         return [must_happen(c.describe(), f"rotates ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                       _ratio(cfg.turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.turn_min_deg else 0.0))]
     signed = h if c.direction == "left" else -h
@@ -246,9 +250,54 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     if signed < 0:
         out.append(Check(c.describe(), f"turns {c.direction}", f"turns {abs(h):.0f}° {OTHER[c.direction]}",
                          _ratio(-signed / cfg.turn_opposite_deg)))
-    out.append(must_happen(c.describe(), f"turns {c.direction} by ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
-                     _ratio(cfg.turn_min_deg / max(signed, 1.0) if signed < cfg.turn_min_deg else 0.0)))
+    course = f.heading.final_course_deg
+    if "u_turn" not in (m for m, _ in c.options) and course is not None:
+        # rotating as far as a U-turn is one ("turn left" is not "make a U-turn", as the reverse is not); read
+        # where the plan also ends heading back, so that the headings of a plan come to rest do not count
+        rotated = min(abs(h), abs(course))
+        out.append(Check(c.describe(), f"a turn, not a U-turn (< {cfg.u_turn_min_deg:.0f}°)",
+                         f"turns {h:+.0f}° (ends travelling at {course:+.0f}°)", _ratio(rotated / cfg.u_turn_min_deg)))
+    held = _turn_on_the_map(c, c.direction, signed, f, cfg) if 0 <= signed < cfg.turn_min_deg else None
+    out.append(held or must_happen(c.describe(), f"turns {c.direction} by ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
+                                   _ratio(cfg.turn_min_deg / max(signed, 1.0) if signed < cfg.turn_min_deg else 0.0)))
     return out
+
+
+def _turn_on_the_map(c: Claim, side: str | None, turned_deg: float, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """A passing check where the map shows a turn ``side`` (None: either way) the plan has not completed
+    within the horizon: it ends in the lane that turns, having begun to turn (``turn_begun_deg``), or its
+    lane leads into one within ``turn_ahead_max_m`` and the route passed no such turn on the way. None
+    otherwise (the turn is then judged on the plan's heading alone)."""
+    hd = f.heading
+    sides = ("left", "right") if side is None else (side,)
+    if any(s in hd.turns_passed for s in sides):
+        return None
+    ahead = [d for s, d in hd.turns_ahead if s in sides]
+    if not ahead:
+        return None
+    dist = min(ahead)
+    what = "a U-turn" if side == "u" else f"a turn {side}" if side else "a turn"
+    if dist <= 0.0:
+        if turned_deg < cfg.turn_begun_deg:
+            return None
+        observed = f"turns {turned_deg:.0f}° by the horizon, in the lane of the map that makes {what}: under way"
+    elif dist <= cfg.turn_ahead_max_m:
+        observed = f"turns {turned_deg:.0f}°; its lane leads into {what} {dist:.0f} m past the plan's end: still ahead"
+    else:
+        return None
+    return must_happen(c.describe(), f"{what} (under way or ahead on the map)", observed, 0.0)
+
+
+def check_follow_curve(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """'follow the lane as it curves left': lane keeping on a bend that way. A plan that bends the other way
+    contradicts the side; a straight one does not (a gentle curve turns a few degrees in 6.4 s)."""
+    if c.direction is None or f.speed.path_m < cfg.min_path_for_heading_m:
+        return []
+    h = f.heading.route_net_deg if f.heading.route_net_deg is not None else _turning(f)
+    signed = h if c.direction == "left" else -h
+    source = "the route" if f.heading.route_net_deg is not None else "the plan"
+    return [Check(c.describe(), f"bends {c.direction} (not {OTHER[c.direction]} by ≥ {cfg.turn_opposite_deg:.0f}°)",
+                  f"{source} turns {h:+.0f}°", _ratio(-signed / cfg.turn_opposite_deg) if signed < 0 else 0.0)]
 
 
 def check_straight(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -607,6 +656,7 @@ CHECKS: dict[str, tuple[CheckFn, ...]] = {
     "nudge": (check_side_move,),
     "shift": (check_side_move, check_exit),
     "stay_on_road": (check_stay_on_road,),
+    "follow_curve": (check_stay_in_lane, check_follow_curve),
     "lane_change": (check_side_move,),
     "turn": (check_turn,),
     "u_turn": (check_turn,),

@@ -45,6 +45,13 @@ class StructuredConfig:
     lane_change_max_heading_deg: float = 60.0  # a "lane change" that rotates this much is a turn
     straight_max_deg: float = 30.0  # "go straight" / "through the intersection" tolerates road curvature
     u_turn_min_deg: float = 150.0
+    course_chord_m: float = 5.0  # the direction of travel at the end is read over this much of the path
+    # on a map, a turn the plan has not completed within the horizon still holds where the lanes show it:
+    # the plan ends in the turning lane and has begun to turn that way by this much, or ...
+    turn_begun_deg: float = 5.0
+    # ... the route's lane leads into a lane turning that way within this far of the plan's end (the next
+    # junction; at urban speeds the 6.4 s horizon covers 30-80 m)
+    turn_ahead_max_m: float = 100.0
     min_path_for_heading_m: float = 8.0  # a plan shorter than this cannot show a turn
     min_path_for_lateral_m: float = 5.0
     # turning more than a lane change does (its heading stays under ~10°) while the two virtual-lane readings

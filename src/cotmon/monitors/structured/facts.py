@@ -56,6 +56,13 @@ class HeadingFacts:
     route_net_deg: float | None  # the lane route's own turning, when a lane reference exists
     turn_radius_m: float  # path length per radian over the middle 80 % of the net heading change
     through_option: bool | None = None  # where the route turns, the map also offered a way straight on
+    # on the map: the turns the lanes offer where the plan ends ((side, metres past its end; 0: under way))
+    # and the sides of the turns the route passed by (maps.junctions.turns_ahead, turns_passed)
+    turns_ahead: tuple[tuple[str, float], ...] = ()
+    turns_passed: tuple[str, ...] = ()
+    # the direction of travel over the plan's last ``course_chord_m`` of path relative to t0 (deg, wrapped to
+    # ±180; None on a shorter plan): a U-turn reads from it without the headings of a plan come to rest
+    final_course_deg: float | None = None
 
     @property
     def relative_deg(self) -> float | None:
@@ -394,6 +401,15 @@ def _end_accel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
     return float(speed_mps[-1] - speed_mps[-1 - n]) / (n * dt_s) if n > 0 else 0.0
 
 
+def _final_course_deg(xy: np.ndarray, step_m: np.ndarray, chord_m: float) -> float | None:
+    s = np.concatenate([[0.0], np.cumsum(step_m)])
+    if s[-1] < chord_m:
+        return None
+    i = int(np.searchsorted(s, s[-1] - chord_m, side="right")) - 1
+    d = xy[-1] - xy[max(i, 0)]
+    return float(math.degrees(math.atan2(d[1], d[0])))
+
+
 def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig,
                      jitter_m: float = 0.0) -> Facts:
     """Facts of ``pair``'s plan (already smoothed); ``jitter_m`` is what smoothing removed (smoothed_plan)."""
@@ -404,6 +420,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
     net_heading_deg = float(math.degrees(k.net_heading_rad)) if turning else 0.0
     radius_m = turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)])) if turning else math.inf
     final_forward_m = float(ego.xy_m[-1, 0])
+    final_course = _final_course_deg(ego.xy_m, k.step_len_m, cfg.course_chord_m) if turning else None
     reversing = final_forward_m < -cfg.creep_min_path_m
     use_lane = lane_reference_usable(lane, cfg)
     side_hint: float | None = None
@@ -486,6 +503,9 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             route_net_deg=None if route_net is None else float(route_net),
             turn_radius_m=radius_m,
             through_option=through,
+            turns_ahead=lane.turns_ahead if use_lane and lane is not None else (),
+            turns_passed=lane.turns_passed if use_lane and lane is not None else (),
+            final_course_deg=final_course,
         ),
         speed=SpeedFacts(
             v0_mps=float(smooth[0]),
