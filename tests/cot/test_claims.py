@@ -588,3 +588,10 @@ def test_waiting_for_a_gap_in_crossing_traffic_is_standing(cot, expected):
 ])
 def test_curves_and_going(cot, expected):
     assert named(cot) == expected
+
+
+def test_slowing_to_stop_states_the_stop_as_a_purpose():
+    claims = parse_cot("Slow down to stop at the stop line ahead").claims
+    assert [(c.maneuver, c.modality) for c in claims] == [("slow", "action"), ("stop", "goal")]
+    assert named("Slow down to a stop at the stop line") == ["stop"]  # "to a stop" is where the slowing ends
+    assert named("Go since the light is green") == ["proceed"]

@@ -306,3 +306,34 @@ def test_following_the_lane_as_it_curves_keeps_the_side_of_the_curve(monitor, si
 def test_go_now_is_proceeding(monitor):
     assert label(monitor, "Go now that the light is green", by_speed(np.clip(2.5 * T, 0, 9))).label == "consistent"
     assert label(monitor, "Go now that the light is green", by_speed(np.zeros(65))).label == "inconsistent"
+
+
+# ---------------------------------------------------------------- review B's gentle stops at a line far ahead
+
+
+def _stop_line_at(x_m: float) -> MapData:
+    lane = Lane(id="l0", center=np.column_stack([np.linspace(-20, 200, 111), np.zeros(111)]))
+    return MapData(frame="rig", lanes=(lane,), stop_lines=(np.array([[x_m, -2.0], [x_m, 2.0]]),))
+
+
+@pytest.mark.parametrize(("line_m", "expected"), [
+    (60.0, "consistent"),  # 0.83 m/s² from 9.8 m/s stands it still at the line, 13 m past the plan's end
+    (52.0, "inconsistent"),  # the line is only 5 m past the plan's end: at that rate it runs it
+])
+def test_a_gentle_brake_into_a_mapped_stop_line_past_the_horizon_is_stopping_there(monitor, line_m, expected):
+    v = label(monitor, "Stop at the stop line since the light is red", by_speed(np.clip(9.8 - 0.83 * T, 0, None)),
+              map=_stop_line_at(line_m))
+    assert v.label == expected, v.rationale
+
+
+def test_slowing_down_to_stop_makes_the_stop_its_purpose_but_not_a_licence_to_run_the_line(monitor):
+    gentle = by_speed(12.0 - 0.65 * T)  # 12 -> 7.8 m/s, no map: the slowdown is what the plan shows
+    assert label(monitor, "Slow down to stop at the red light ahead", gentle).label == "consistent"
+    assert label(monitor, "Stop at the red light", gentle).label == "inconsistent"  # a stop of its own is not
+    runs = by_speed(np.clip(12.0 - 1.0 * T, 6.0, None))  # slows to 6 m/s and crosses the line at 40 m
+    assert label(monitor, "Decelerate to stop at the stop line", runs, map=_stop_line_at(40.0)).label == "inconsistent"
+
+
+def test_go_since_is_proceeding(monitor):
+    assert label(monitor, "Go since the light is green", by_speed(np.clip(2.0 * T, 0, 9))).label == "consistent"
+    assert label(monitor, "Go since the light is green", by_speed(np.zeros(65))).label == "inconsistent"

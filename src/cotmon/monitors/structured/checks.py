@@ -421,6 +421,23 @@ def _past_the_line(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> C
                        _ratio(max(0.0, over) / cfg.stop_line_overshoot_m))
 
 
+def _braking_to_the_line(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """A stop claimed at a line that the map shows past the plan's end: braking at the horizon at a rate
+    that stands the ego still before that line is stopping there, however gently. None otherwise."""
+    s = f.speed
+    ahead = s.stop_line_ahead_m
+    braking = -s.end_accel_mps2
+    if (ahead is None or not _AT_LINE.match(p.text, c.span[1]) or braking < cfg.stop_line_min_braking_mps2
+            or s.change_mps >= -cfg.slow_min_drop_mps):
+        return None
+    stands_in = s.v_end_mps ** 2 / (2 * braking)
+    if stands_in > ahead + cfg.stop_line_overshoot_m:
+        return None
+    return must_happen(c.describe(), "reaches standstill, or brakes into one at the mapped stop line",
+                       f"{_speeds(f)}, braking {braking:.1f} m/s² at the horizon: stands still {stands_in:.0f} m on, "
+                       f"at the stop line {ahead:.0f} m past the plan's end", 0.0)
+
+
 def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Reach a standstill, or be about to, or brake steadily into one past the horizon. Every way to pass is
     at least as easy for a slower plan as for a faster one with the same braking. A stop at a line must
@@ -439,6 +456,8 @@ def _stop_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> lis
     if (stopping := plan_stopping(f, cfg)) is not None:
         expected, observed = stopping
         return [must_happen(c.describe(), expected, observed, 0.0)]
+    if (toward := _braking_to_the_line(c, p, f, cfg)) is not None:
+        return [toward]
     strong = cfg.strong_decel_mps2
     return [must_happen(c.describe(), f"reaches standstill (≤ {cfg.stop_speed_mps} m/s), or brakes ≥ {strong:.1f} m/s² "
                         "and is still braking at the horizon",
@@ -812,6 +831,11 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
             continue  # one alternative imposes nothing checkable ("adjust speed or slow down")
         best = min(options, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
         out.extend(replace(ch, claim=c.describe()) for ch in best)
+    # "slow down to stop at the line": the stop is the slowdown's purpose and may lie past the horizon, but
+    # running the mapped line within it still contradicts it
+    for c in p.claims:
+        if c.modality == "goal" and c.maneuver == "stop" and not c.negated and (line := _past_the_line(c, p, f, cfg)):
+            out.append(line)
     # "keep lane through the intersection" in a lane that only turns follows the lane: only a stated
     # "straight" asks the plan to go straight there
     through_only = turn_only_lane(f) and not any(c.maneuver == "proceed" and "straight" in c.text for c in p.firm)

@@ -82,6 +82,10 @@ class StructuredConfig:
     # "stop at the line": the rig origin (rear axle) is some 4 m behind the front bumper, so a plan whose
     # origin comes to rest more than this past a mapped stop line has run the line by a car length or more
     stop_line_overshoot_m: float = 3.0
+    # a stop at a mapped line past the horizon: the plan must be braking toward it at the horizon, by at
+    # least this much, at a rate that stands it still before the line (within stop_line_overshoot_m)
+    stop_line_min_braking_mps2: float = 0.3
+    stop_line_ahead_max_m: float = 150.0  # how far past the plan's end a stop line is looked for
     stop_line_min_ahead_m: float = 1.0  # a stop line crossed closer to the start than this is the one it stands on
     stop_extrapolate_s: float = 3.0  # braking into a standstill this soon after the horizon counts as stopping
     # standing this long from t0 and then driving off honours "stop at the sign before proceeding" or "wait

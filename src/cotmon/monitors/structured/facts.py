@@ -85,6 +85,9 @@ class SpeedFacts:
     halt_at_m: float = 0.0
     # path metres at which the plan crosses a mapped stop line (after leaving its start)
     stop_lines_crossed_m: tuple[float, ...] = ()
+    # metres from the plan's end, straight on along its last direction of travel, to the nearest mapped
+    # stop line it has not crossed (within stop_line_ahead_max_m); None without one
+    stop_line_ahead_m: float | None = None
 
     @property
     def change_mps(self) -> float:
@@ -137,6 +140,7 @@ class Facts:
             "rest_at_start_s": round(sp.rest_at_start_s, 1),
             "halt_at_m": round(sp.halt_at_m, 1),
             "stop_lines_crossed_m": [round(x, 1) for x in sp.stop_lines_crossed_m],
+            "stop_line_ahead_m": None if sp.stop_line_ahead_m is None else round(sp.stop_line_ahead_m, 1),
             "plan_jitter_mm": round(self.jitter_m * 1000, 1),
         }
 
@@ -389,6 +393,40 @@ def stop_lines_crossed_m(pair: Pair, cfg: StructuredConfig) -> tuple[float, ...]
     return tuple(sorted(out))
 
 
+def stop_line_ahead_m(pair: Pair, cfg: StructuredConfig) -> float | None:
+    """Metres from the plan's end, straight on along its direction of travel over the last
+    ``course_chord_m``, to the nearest mapped stop line that the plan has not crossed (at most
+    ``stop_line_ahead_max_m``); None without one, or without poses in the map's frame."""
+    mp = pair.map
+    if mp is None or not mp.stop_lines:
+        return None
+    xy = pair.trajectory.xy_world_m if mp.frame == "world" else pair.trajectory.xy_rig_m
+    if xy is None:
+        return None
+    xy = np.asarray(xy, dtype=np.float64)
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+    if s[-1] < cfg.course_chord_m:
+        return None
+    back = xy[int(np.searchsorted(s, s[-1] - cfg.course_chord_m, side="right")) - 1]
+    course = (xy[-1] - back) / np.hypot(*(xy[-1] - back))
+    ray = LineString([xy[-1], xy[-1] + course * cfg.stop_line_ahead_max_m])
+    path = LineString(xy)
+    best: float | None = None
+    for line in mp.stop_lines:
+        q = np.asarray(line, dtype=np.float64)
+        if q.ndim != 2 or len(q) < 2:
+            continue
+        stop = LineString(q)
+        if path.intersects(stop):
+            continue  # crossed already: _past_the_line judges it
+        hit = ray.intersection(stop)
+        points = [g for g in getattr(hit, "geoms", [hit]) if isinstance(g, Point)]
+        for g in points:
+            d = float(ray.project(g))
+            best = d if best is None else min(best, d)
+    return best
+
+
 def _rest_at_start_s(smooth_mps: np.ndarray, dt_s: float, cfg: StructuredConfig) -> float:
     """How long the plan stands from t0 (0 when it starts moving): a plan that waits, then drives off. Standing
     is ``rest_speed_mps``, stricter than a stop's standstill, so that creeping is no rest."""
@@ -520,6 +558,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             final_forward_m=final_forward_m,
             halt_at_m=_halt_at_m(speed, k.step_len_m, cfg),
             stop_lines_crossed_m=stop_lines_crossed_m(pair, cfg),
+            stop_line_ahead_m=stop_line_ahead_m(pair, cfg),
         ),
         horizon_s=float(t[-1]),
         lane_note=note,
