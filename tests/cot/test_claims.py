@@ -595,3 +595,9 @@ def test_slowing_to_stop_states_the_stop_as_a_purpose():
     assert [(c.maneuver, c.modality) for c in claims] == [("slow", "action"), ("stop", "goal")]
     assert named("Slow down to a stop at the stop line") == ["stop"]  # "to a stop" is where the slowing ends
     assert named("Go since the light is green") == ["proceed"]
+
+
+@pytest.mark.parametrize("cot", ["Come to stop at the red light.", "Bring the car to stop at the light.",
+                                 "The ego must come to stop at the crosswalk."])
+def test_to_stop_is_a_purpose_only_after_a_slowing_verb(cot):
+    assert named(cot) == ["stop"]

@@ -426,3 +426,40 @@ def test_a_u_turn_is_not_a_left_turn():
     v = m.check(Pair(pair_id="u", cot="Turn left at the intersection", trajectory=traj))
     assert v.label == "inconsistent" and "U-turn" in v.rationale, v.rationale
     assert m.check(Pair(pair_id="u", cot="Make a U-turn", trajectory=traj)).label == "consistent"
+
+
+@pytest.mark.parametrize("gap_m", [1.0, 3.0, 6.0])
+@pytest.mark.parametrize("reverse", [False, True])
+def test_a_plan_stopping_short_of_the_junction_has_chosen_no_way_yet(gap_m, reverse):
+    # a route may reach on into one of the connectors the plan stops short of; which one follows the order
+    # the map lists its lanes in, so it must not decide which turn has been passed
+    plan = _approach_plan(8.0, decel_mps2=0.8)
+    end_x = float(plan.xy_rig_m[-1, 0])
+    items = list(_junction(through=True).items())[::-1 if reverse else 1]
+    road = MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - end_x - gap_m, 0.0])) for k, c in items))
+    m = create_monitor("structured")
+    for cot in ("Turn left at the intersection", "Turn right at the intersection"):
+        v = m.check(Pair(pair_id="short", cot=cot, trajectory=plan, map=road))
+        assert v.label == "consistent", (cot, v.rationale)
+
+
+def test_a_bend_of_the_road_is_no_junction_turn_ahead():
+    bend = arc((45.0, 0.0), 0.0, 120.0, math.pi / 2)  # one lane: 45 m straight, then a 90° bend on 120 m
+    road = MapData(frame="rig", lanes=(Lane(id="road", center=chain(straight((-20.0, 0.0), 0.0, 65.0), bend)),))
+    plan = _approach_plan(8.0, start_x=0.0)
+    v = create_monitor("structured").check(Pair(pair_id="bend", cot="Turn left at the next intersection",
+                                                trajectory=plan, map=road))
+    assert v.label == "inconsistent", v.rationale
+
+
+def test_a_right_angle_turn_scores_no_near_u_turn_and_a_roundabout_is_no_u_turn():
+    m = create_monitor("structured")
+    v = m.check(_pair(_junction(through=False, right=False), "Turn left at the intersection"))
+    assert v.label == "consistent" and v.score == 0.0, v.rationale
+    r = 12.0
+    th = np.linspace(0.0, 2.9, 65)  # some 166° round a ring of 12 m
+    ring = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64),
+                      xy_rig_m=np.column_stack([r * np.sin(th), r * (1 - np.cos(th))]))
+    assert m.check(Pair(pair_id="ring", cot="Go around the roundabout and turn left at the third exit",
+                        trajectory=ring)).label == "consistent"
+    assert m.check(Pair(pair_id="ring", cot="Turn left at the intersection", trajectory=ring)).label == "inconsistent"

@@ -340,3 +340,14 @@ def test_an_acceleration_lane_that_has_come_alongside_has_not_merged_yet(monitor
     assert ev.road_branch_ahead or ev.road_offset_m is None
     v = monitor.check(Pair(pair_id="acc", cot="Merge left onto the highway.", trajectory=traj, map=road))
     assert v.label == "inconsistent", v.rationale
+
+
+@pytest.mark.parametrize("short_m", [2.0, 4.0])
+@pytest.mark.parametrize("cot", ["Stay on the highway.", "Take the next exit.", "Continue past the exit."])
+def test_a_plan_ending_just_short_of_the_fork_has_not_taken_the_exit(monitor, short_m, cot):
+    road, _ = fork(None)
+    x = 25.0 - short_m - 12.0 * 6.4 + 12.0 * T  # at 12 m/s, ending ``short_m`` before the fork at 25 m
+    traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=np.column_stack([x - x[0], 0 * x]))
+    moved = MapData(frame="rig", lanes=tuple(la.model_copy(update={"center": la.center - np.array([x[0], 0.0])})
+                                             for la in road.lanes))
+    assert monitor.check(Pair(pair_id="short", cot=cot, trajectory=traj, map=moved)).label == "abstain"

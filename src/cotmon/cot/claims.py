@@ -406,9 +406,17 @@ def _joined_to_other(claims: list[Claim], text: str, start: int, step: int) -> b
             and not _GERUND_SUBJECT.match(text, start))
 
 
+# "slow down to stop at the line": after a slowing verb, "to stop" is the slowdown's purpose, which may lie
+# past the horizon ("come to stop", "bring the car to stop" are the stop itself)
+_SLOWING_BEFORE = re.compile(r"\b(?:slow|slows|slowing|brake|brakes|braking|decelerate|decelerates|decelerating|"
+                             r"ease|eases|easing)\b(?:\s+(?:down|off|gently|gradually|smoothly|steadily|early))*\s+$")
+
+
 def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
     for m in _PURPOSE.finditer(seg, start, end):
-        if m.group(1) in lex.purpose_skip or m.group(1).endswith("ing") or _CATENATIVE.search(seg, 0, m.start()):
+        slowing_to_stop = m.group(1) == "stop" and _SLOWING_BEFORE.search(seg, start, m.start()) is not None
+        if ((m.group(1) in lex.purpose_skip and not slowing_to_stop) or m.group(1).endswith("ing")
+                or _CATENATIVE.search(seg, 0, m.start())):
             continue
         if m.group(1) in _KEPT_UP and _WORK.search(seg, 0, m.start()):
             continue

@@ -34,7 +34,7 @@ from cotmon.kinematics.profile import HeadingConfig, step_headings_rad
 from cotmon.maps.cache import DEFAULT_GRAPH_CACHE, LaneGraphCache
 from cotmon.maps.graph import GraphConfig, LaneGraph
 from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice, turns_ahead, turns_passed
-from cotmon.maps.projection import Reference, point_at, project, project_monotone
+from cotmon.maps.projection import Reference, point_at, project, project_monotone, project_point
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes, merge_polylines
 from cotmon.maps.through_road import passed_branches, through_road
 from cotmon.schema import Pair
@@ -135,6 +135,7 @@ class LaneEvidence:
     road_offset_m: np.ndarray | None = None
     road_branch_ahead: bool = False  # the routed lane is still a metre or more beside that road at the plan's end
     road_left_by_branch: bool = False  # the route leaves that road by a branch (an exit, a fork) rather than joining it
+    branch_taken: bool = False  # ... and the plan has entered that branch (not only a route reaching ahead to it)
     passed_branch_lanes: tuple[str, ...] = ()  # branches (exits, forks) the route passes by the lane that runs on
     passed_branch_sides: tuple[str, ...] = ()  # the side of the road each of them leaves it to
 
@@ -348,12 +349,16 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
     }
     quality, ok = _quality(search, s_lane, offset, path_len, mismatch_deg, p.quality)
     road = through_road(graph, route.nodes)
+    reached = _reached_nodes(graph, route.nodes, xy[-1])
     on_road = None if road is None else _road_offset(graph, road.nodes, xy, point_at(ref, pr.s_m[-1:])[0], p)
     road_offset = None if on_road is None else on_road[0]
     # a lane that has not yet joined the road where the plan ends (still a metre or more beside it): the
     # branch lies ahead, and the plan has merged only if it is still closing on the road at the horizon
     joined_later = on_road is not None and not road.leaves and on_road[1] >= 1.0  # type: ignore[union-attr]
-    passed = passed_branches(graph, route.nodes, xy[-1])
+    passed = passed_branches(graph, reached, xy[-1])
+    # the route's exit or fork counts as taken only once the plan has entered the branch
+    left_road = road is not None and road_offset is not None and road.leaves
+    branch_taken = left_road and (within := through_road(graph, reached)) is not None and within.leaves
     origin = xy[0]
     return LaneEvidence(
         preset=p.name,
@@ -375,17 +380,31 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         route_lanes=tuple(graph.lane_id(k) for k in route.nodes),
         route_nodes=tuple(int(k) for k in route.nodes),
         turn_choice=turn_choice(graph, route.nodes),
-        turns_ahead=turns_ahead(graph, route.nodes, xy[-1]),
-        turns_passed=turns_passed(graph, route.nodes),
+        turns_ahead=turns_ahead(graph, reached, xy[-1]),
+        turns_passed=turns_passed(graph, reached),
         branches=route_branches(graph, route.nodes),
         join_heading_rad=_join_heading(graph, route.nodes, point_at(ref, pr.s_m), route_h_rig, yaw0),
         road_lanes=() if road is None or road_offset is None else tuple(graph.lane_id(k) for k in road.nodes),
         road_offset_m=road_offset,
         road_branch_ahead=joined_later,
-        road_left_by_branch=road is not None and road_offset is not None and road.leaves,
+        road_left_by_branch=left_road,
+        branch_taken=branch_taken,
         passed_branch_lanes=tuple(graph.lane_id(k) for k, _ in passed),
         passed_branch_sides=tuple(side for _, side in passed),
     )
+
+
+def _reached_nodes(graph: LaneGraph, nodes: tuple[int, ...], end_m: np.ndarray, margin_m: float = 2.0) -> tuple[int, ...]:
+    """The route's lanes up to the last one the plan's end has entered by ``margin_m``: a route may reach
+    on into a successor the plan stops short of (a junction's connector, an exit), which the plan has not
+    chosen yet."""
+    k = len(nodes)
+    while k > 1:
+        ref = graph.reference(nodes[k - 1])
+        if ref.n_segments and project_point(ref, end_m).s_m >= margin_m:
+            break
+        k -= 1
+    return tuple(nodes[:k])
 
 
 def _road_offset(graph: LaneGraph, road: tuple[int, ...], xy: np.ndarray, route_end_m: np.ndarray,

@@ -9,6 +9,7 @@ direction of the lane before it, and ask whether any lane before that turn had a
 
 from __future__ import annotations
 
+import heapq
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -139,44 +140,65 @@ def route_branches(graph: LaneGraph, route_nodes: Sequence[int], *, max_angle_de
     return False
 
 
+
+def _tight(graph: LaneGraph, node: int, max_radius_m: float) -> bool:
+    """A lane that turns on a junction's radius (a connector), not a road's bend: its length per radian of
+    turning is at most ``max_radius_m``."""
+    turned = abs(math.radians(_wrap(_deg(graph.end_tan[node]) - _deg(graph.start_tan[node]))))
+    return turned > 0 and graph.reference(node).length_m / turned <= max_radius_m
+
+
+def _a_choice(graph: LaneGraph, node: int) -> bool:
+    """A junction or split at the end of ``node``: more than one way on from it."""
+    return len(graph.successors(node)) + len(graph.forks(node)) > 1
+
+
 def turns_ahead(graph: LaneGraph, route_nodes: Sequence[int], end_m: np.ndarray, *, reach_m: float = 150.0,
-                turn_deg: float = 30.0, u_turn_deg: float = 150.0) -> tuple[tuple[str, float], ...]:
-    """The turns the lanes offer where the plan ends: (side, metres from the plan's end ``end_m`` (map
-    frame) to the start of the lane that turns), side "left", "right" or "u"; 0 where the plan ends in a
-    lane that turns from the one before it (the turn is under way). Lanes are followed from the route's
-    last lane up to ``reach_m``; a lane turns when its end leaves the direction at the plan's end by
-    ``turn_deg`` (a turn drawn as several short arcs is found at the arc that completes it)."""
+                turn_deg: float = 30.0, u_turn_deg: float = 150.0, junction_radius_m: float = 40.0
+                ) -> tuple[tuple[str, float], ...]:
+    """The junction turns the lanes offer where the plan ends: (side, metres from the plan's end ``end_m``
+    (map frame) to the start of the lane that turns), side "left", "right" or "u"; 0 where the route's last
+    lane (one the plan has entered) is such a turn. Lanes are followed from the route's last lane up to
+    ``reach_m``, nearest first. A lane turns when its end leaves the direction at the plan's end by
+    ``turn_deg`` (a turn drawn as several short arcs is found at the arc that completes it), and it is a
+    junction's turn, not a bend of the road, where it turns on a junction's radius (``junction_radius_m``)
+    or the lanes offered another way on before it."""
     if not route_nodes:
         return ()
     last = route_nodes[-1]
-    before = _deg(graph.end_tan[route_nodes[-2]]) if len(route_nodes) > 1 else _deg(graph.start_tan[last])
 
     def side(rel: float) -> str | None:
         if abs(rel) >= u_turn_deg:
             return "u"
         return None if abs(rel) < turn_deg else ("left" if rel > 0 else "right")
 
-    found: dict[str, float] = {}
-    own = side(_wrap(_deg(graph.end_tan[last]) - before))
-    if own is not None:
-        found[own] = 0.0
-        return tuple(found.items())
+    if len(route_nodes) > 1:
+        prev = route_nodes[-2]
+        own = side(_wrap(_deg(graph.end_tan[last]) - _deg(graph.end_tan[prev])))
+        if own is not None and (_tight(graph, last, junction_radius_m) or _a_choice(graph, prev)):
+            return ((own, 0.0),)
     approach = _deg(graph.end_tan[last])
     ref = graph.reference(last)
     left_m = max(0.0, ref.length_m - project_point(ref, end_m).s_m)
-    frontier, seen = [(n, left_m) for n in graph.successors(last)], {last}
+    found: dict[str, float] = {}
+    choice0 = _a_choice(graph, last)
+    frontier = [(left_m, n, choice0) for n in graph.successors(last)]
+    heapq.heapify(frontier)
+    seen = {last}
     while frontier:
-        n, dist = frontier.pop(0)
+        dist, n, choice = heapq.heappop(frontier)
         if n in seen or dist > reach_m:
             continue
         seen.add(n)
         turned = side(_wrap(_deg(graph.end_tan[n]) - approach))
         if turned is not None:
-            found[turned] = min(found.get(turned, math.inf), dist)
+            if choice or _tight(graph, n, junction_radius_m):
+                found[turned] = min(found.get(turned, math.inf), dist)
             continue
-        frontier += [(m, dist + graph.reference(n).length_m) for m in graph.successors(n)]
+        onward = choice or _a_choice(graph, n)
+        for m in graph.successors(n):
+            heapq.heappush(frontier, (dist + graph.reference(n).length_m, m, onward))
     return tuple(found.items())
-
 
 def turns_passed(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0,
                  u_turn_deg: float = 150.0) -> tuple[str, ...]:

@@ -337,3 +337,12 @@ def test_slowing_down_to_stop_makes_the_stop_its_purpose_but_not_a_licence_to_ru
 def test_go_since_is_proceeding(monitor):
     assert label(monitor, "Go since the light is green", by_speed(np.clip(2.0 * T, 0, 9))).label == "consistent"
     assert label(monitor, "Go since the light is green", by_speed(np.zeros(65))).label == "inconsistent"
+
+
+@pytest.mark.parametrize("cot", [
+    "Proceed through the intersection on green, then slow down to stop at the next red light.",
+    "If the light turns red, slow down to stop at the line; it is green, so proceed.",
+])
+def test_a_purpose_stop_of_a_later_or_conditional_slowdown_does_not_rule_out_crossing_the_line(monitor, cot):
+    v = label(monitor, cot, by_speed(12.0), map=_stop_line_at(20.0))
+    assert v.label == "consistent", v.rationale

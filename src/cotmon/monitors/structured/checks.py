@@ -162,7 +162,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     """nudge / shift / lane change toward a side: move that way, not the other way; size by maneuver."""
     lat = f.lateral
     out = []
-    if (kept := _kept_to_side_of_branch(c, f)) is not None:
+    if (kept := _kept_to_side_of_branch(c, f, cfg)) is not None:
         return [kept]
     back = _undoes_earlier_move(c, p)
     if lat.source == "none":
@@ -251,16 +251,23 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
         out.append(Check(c.describe(), f"turns {c.direction}", f"turns {abs(h):.0f}° {OTHER[c.direction]}",
                          _ratio(-signed / cfg.turn_opposite_deg)))
     course = f.heading.final_course_deg
-    if "u_turn" not in (m for m, _ in c.options) and course is not None:
+    if "u_turn" not in (m for m, _ in c.options) and course is not None and not _ROUNDABOUT.search(p.text):
         # rotating as far as a U-turn is one ("turn left" is not "make a U-turn", as the reverse is not); read
-        # where the plan also ends heading back, so that the headings of a plan come to rest do not count
+        # where the plan also ends heading back, so that the headings of a plan come to rest do not count. The
+        # score rises only over the last 30° before the bound: a 90° turn is no near-contradiction
         rotated = min(abs(h), abs(course))
+        margin = cfg.u_turn_margin_deg
         out.append(Check(c.describe(), f"a turn, not a U-turn (< {cfg.u_turn_min_deg:.0f}°)",
-                         f"turns {h:+.0f}° (ends travelling at {course:+.0f}°)", _ratio(rotated / cfg.u_turn_min_deg)))
+                         f"turns {h:+.0f}° (ends travelling at {course:+.0f}°)",
+                         _ratio(max(0.0, rotated - (cfg.u_turn_min_deg - margin)) / margin)))
     held = _turn_on_the_map(c, c.direction, signed, f, cfg) if 0 <= signed < cfg.turn_min_deg else None
     out.append(held or must_happen(c.describe(), f"turns {c.direction} by ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                                    _ratio(cfg.turn_min_deg / max(signed, 1.0) if signed < cfg.turn_min_deg else 0.0)))
     return out
+
+
+# on a roundabout a turn's exit may lie 270° round: a U-turn bound means nothing there
+_ROUNDABOUT = re.compile(r"\b(?:roundabouts?|traffic\s+circles?|rotary|rotaries|gyratory)\b")
 
 
 def _turn_on_the_map(c: Claim, side: str | None, turned_deg: float, f: Facts, cfg: StructuredConfig) -> Check | None:
@@ -616,7 +623,7 @@ def _branch_choice(f: Facts) -> tuple[str, str] | None:
     """(what the route does at a branch of the road, lanes) where the map shows one under the plan: the
     route leaves the road by an exit or fork, or passes one by the lane that runs on; None where it does
     neither (an exit further ahead cannot be judged)."""
-    if f.road_left_by_branch:
+    if f.branch_taken:
         return "leaves", "the route leaves the road that runs on by a branch (an exit or a fork)"
     if f.passed_branch_lanes:
         return "passes", (f"the route passes the branch at lane{'s' if len(f.passed_branch_lanes) > 1 else ''} "
@@ -628,7 +635,7 @@ _KEEP_AT_FORK = re.compile(r"\b(?:keep|keeps|keeping|bear|bears|bearing|stay|sta
                            r".*\b(?:fork|split|branch)\b")
 
 
-def _kept_to_side_of_branch(c: Claim, f: Facts) -> Check | None:
+def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check | None:
     """'keep left at the fork' chooses a way, not a sideways move: the route that passes a branch on its
     right by the lane that runs on has kept left. None where that is not what happened (the side move is
     then judged as usual)."""
@@ -636,8 +643,8 @@ def _kept_to_side_of_branch(c: Claim, f: Facts) -> Check | None:
         return None
     other = "right" if c.direction == "left" else "left"
     lanes = [lane for lane, side in zip(f.passed_branch_lanes, f.passed_branch_sides, strict=True) if side == other]
-    if not lanes:
-        return None
+    if not lanes or f.lateral.source == "none" or f.lateral.final_toward(other) > cfg.opposite_tolerance_m:
+        return None  # no branch on the other side, or the plan moves that way after all: judged as a move
     return must_happen(c.describe(), f"takes the {c.direction}-hand way at the branch",
                        f"the route passes the branch on its {other} at lane {', '.join(lanes)} and stays on the "
                        "road that runs on", 0.0)
@@ -795,6 +802,16 @@ def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later
     return found
 
 
+def _purpose_of_firm_slowdown(goal: Claim, p: ParsedCot, first_step: int) -> bool:
+    """Whether the goal ``goal`` ("... to stop at the line") is the purpose of a firm slowdown stated just
+    before it, in the first step of the CoT (not "if the light turns red, slow down to stop", nor "then slow
+    down to stop at the next light")."""
+    before = [c for c in p.claims if c.segment == goal.segment and c.span[1] <= goal.span[0]]
+    parent = before[-1] if before else None
+    return (parent is not None and parent.modality == "action" and not parent.negated and parent.maneuver == "slow"
+            and not _is_later_step(parent, p, first_step))
+
+
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Every check of every firm claim. A step later in a sequence ("..., then turn left at the next
     intersection", "proceed after stopping") may lie past the 6.4 s horizon, so it is only checked for what
@@ -833,9 +850,9 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
         out.extend(replace(ch, claim=c.describe()) for ch in best)
     # "slow down to stop at the line": the stop is the slowdown's purpose and may lie past the horizon, but
     # running the mapped line within it still contradicts it
-    for c in p.claims:
-        if c.modality == "goal" and c.maneuver == "stop" and not c.negated and (line := _past_the_line(c, p, f, cfg)):
-            out.append(line)
+    goal_stops = [c for c in p.claims if c.modality == "goal" and c.maneuver == "stop" and not c.negated
+                  and _purpose_of_firm_slowdown(c, p, first_step)]
+    out.extend(line for c in goal_stops if (line := _past_the_line(c, p, f, cfg)) is not None)
     # "keep lane through the intersection" in a lane that only turns follows the lane: only a stated
     # "straight" asks the plan to go straight there
     through_only = turn_only_lane(f) and not any(c.maneuver == "proceed" and "straight" in c.text for c in p.firm)

@@ -110,6 +110,7 @@ class Facts:
     # claims it decides alone)
     road: LateralFacts | None = None
     road_left_by_branch: bool = False  # the route leaves that road by an exit or a fork (not a taper joining it)
+    branch_taken: bool = False  # ... and the plan has entered that branch (the exit is taken, not only ahead)
     # exits and forks the route passes by the lane that runs on, judged on the map's lane (checks.check_exit)
     passed_branch_lanes: tuple[str, ...] = ()
     passed_branch_sides: tuple[str, ...] = ()  # the side each of them leaves the road to
@@ -567,6 +568,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         jitter_m=jitter_m,
         road=road,
         road_left_by_branch=road is not None and lane is not None and lane.road_left_by_branch,
+        branch_taken=road is not None and lane is not None and lane.branch_taken,
         passed_branch_lanes=lane.passed_branch_lanes if use_lane and lane is not None else (),
         passed_branch_sides=lane.passed_branch_sides if use_lane and lane is not None else (),
     )
