@@ -556,7 +556,7 @@ def test_the_side_of_a_lane_may_follow_the_lane(cot, expected):
     ("Stay on the highway.", ["stay_on_road"]),
     ("Remain on the freeway since our exit is later.", ["stay_on_road"]),
     ("Continue straight past the exit.", ["proceed", "stay_on_road"]),
-    ("Take the next exit to the right.", ["turn right"]),  # read as a turn, as before
+    ("Take the next exit to the right.", ["shift right"]),  # a highway exit, not a junction turn
     ("Keep right at the fork to stay on the highway.", ["shift right"]),  # staying on is the goal, not the act
 ])
 def test_exits_and_staying_on_the_road(cot, expected):
@@ -601,3 +601,8 @@ def test_slowing_to_stop_states_the_stop_as_a_purpose():
                                  "The ego must come to stop at the crosswalk."])
 def test_to_stop_is_a_purpose_only_after_a_slowing_verb(cot):
     assert named(cot) == ["stop"]
+
+
+def test_the_next_exit_with_a_purpose_after_it_is_still_taken():
+    assert named("Take the next exit to continue toward the destination") == ["shift"]
+    assert named("Take the next exit on the right") == ["shift right"]

@@ -463,3 +463,16 @@ def test_a_right_angle_turn_scores_no_near_u_turn_and_a_roundabout_is_no_u_turn(
     assert m.check(Pair(pair_id="ring", cot="Go around the roundabout and turn left at the third exit",
                         trajectory=ring)).label == "consistent"
     assert m.check(Pair(pair_id="ring", cot="Turn left at the intersection", trajectory=ring)).label == "inconsistent"
+
+
+def test_going_straight_while_entering_the_left_turn_lane_is_turning():
+    left = arc((JX, 0.0), 0.0, 12.0, math.pi / 2)
+    path = chain(straight((JX - 45.0, 0.0), 0.0, 45.0), left)
+    s = np.linspace(0.0, 7.6 * 6.4, 65)
+    xy = np.column_stack([np.interp(s, arclength(path), path[:, 0]), np.interp(s, arclength(path), path[:, 1])])
+    traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy - xy[0])
+    road = MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - 45.0, 0.0]))
+                                            for k, c in _junction(through=True).items()))
+    v = create_monitor("structured").check(Pair(pair_id="enter", cot="Go straight through the intersection",
+                                                trajectory=traj, map=road))
+    assert v.label == "inconsistent", v.rationale

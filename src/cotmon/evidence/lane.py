@@ -36,7 +36,7 @@ from cotmon.maps.graph import GraphConfig, LaneGraph
 from cotmon.maps.junctions import TurnChoice, route_branches, turn_choice, turns_ahead, turns_passed
 from cotmon.maps.projection import Reference, point_at, project, project_monotone, project_point
 from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes, merge_polylines
-from cotmon.maps.through_road import passed_branches, through_road
+from cotmon.maps.through_road import fork_ways_taken, passed_branches, through_road
 from cotmon.schema import Pair
 
 __all__ = ["PRESETS", "LaneEvidence", "LanePreset", "QualityConfig", "lane_evidence"]
@@ -138,6 +138,7 @@ class LaneEvidence:
     branch_taken: bool = False  # ... and the plan has entered that branch (not only a route reaching ahead to it)
     passed_branch_lanes: tuple[str, ...] = ()  # branches (exits, forks) the route passes by the lane that runs on
     passed_branch_sides: tuple[str, ...] = ()  # the side of the road each of them leaves it to
+    fork_ways: tuple[str, ...] = ()  # at each fork the plan has taken: which way it took ("left"/"right")
 
     def as_dict(self) -> dict[str, Any]:
         return {
@@ -391,6 +392,7 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
         branch_taken=branch_taken,
         passed_branch_lanes=tuple(graph.lane_id(k) for k, _ in passed),
         passed_branch_sides=tuple(side for _, side in passed),
+        fork_ways=tuple(way for _, way in fork_ways_taken(graph, reached)),
     )
 
 

@@ -313,3 +313,34 @@ def _side_of(graph: LaneGraph, branch: int, through: int, cfg: ThroughRoadConfig
     inside = (pr.s_m > 0.0) & (pr.s_m < ref.length_m)
     off = pr.offset_m[inside] if inside.any() else pr.offset_m
     return "left" if float(off[np.argmax(np.abs(off))]) > 0 else "right"
+
+
+def fork_ways_taken(graph: LaneGraph, route_nodes: Sequence[int], cfg: ThroughRoadConfig = DEFAULT) -> tuple[tuple[int, str], ...]:
+    """At each fork the route takes (a lane with another successor that runs on beside the one taken and
+    parts from it by ``branch_min_m`` within ``branch_span_m``, not a junction connector turning off), the
+    lane taken and which way it is ("left" where the other branch parts to its right)."""
+    nodes = list(route_nodes)
+    out = []
+    for a, b in pairwise(nodes):
+        b_xy = _ahead_xy(graph, b, True, cfg, cfg.branch_span_m + cfg.span_m)
+        for o in graph.successors(a):
+            if o == b or o in nodes:
+                continue
+            o_xy = _ahead_xy(graph, o, True, cfg, cfg.branch_span_m)
+            turn = abs(math.degrees(_wrap_rad(_heading_at(o_xy, cfg.span_m) - _heading_at(b_xy, cfg.span_m))))
+            if turn > cfg.branch_max_turn_deg or _separation_m(o_xy, False, b_xy, cfg.branch_span_m) < cfg.branch_min_m:
+                continue
+            out.append((b, "left" if _side_of(graph, o, b, cfg) == "right" else "right"))
+    return tuple(out)
+
+
+def _heading_at(xy: np.ndarray, along_m: float) -> float:
+    """The heading (rad) of polyline ``xy`` about ``along_m`` from its start (its end, if shorter)."""
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+    i = int(min(np.searchsorted(s, along_m), len(xy) - 1))
+    d = xy[max(i, 1)] - xy[max(i, 1) - 1]
+    return math.atan2(float(d[1]), float(d[0]))
+
+
+def _wrap_rad(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi

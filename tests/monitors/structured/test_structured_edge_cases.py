@@ -346,3 +346,24 @@ def test_go_since_is_proceeding(monitor):
 def test_a_purpose_stop_of_a_later_or_conditional_slowdown_does_not_rule_out_crossing_the_line(monitor, cot):
     v = label(monitor, cot, by_speed(12.0), map=_stop_line_at(20.0))
     assert v.label == "consistent", v.rationale
+
+
+# ---------------------------------------------------------------- review I (held-out check of this state), kept as regressions
+
+
+def test_yielding_to_people_at_speed_is_no_yield(monitor):
+    assert label(monitor, "Yield to the pedestrian in the crosswalk", by_speed(8.0)).label == "inconsistent"
+    assert label(monitor, "Yield to the pedestrian in the crosswalk", by_speed(3.0)).label == "consistent"  # a crawl
+    assert label(monitor, "Yield to the merging truck", by_speed(8.0)).label == "consistent"  # a slow pace for traffic
+
+
+def test_keeping_left_at_a_y_fork_is_taking_its_left_branch(monitor):
+    stem = straight((-20.0, 0.0), 0.0, 60.0)
+    left = chain(straight((40.0, 0.0), 0.0, 1.0), arc((41.0, 0.0), 0.0, 400.0, 0.2))
+    right = chain(straight((40.0, 0.0), 0.0, 1.0), arc((41.0, 0.0), 0.0, 400.0, -0.2))
+    lanes = (Lane(id="stem", center=stem, successors=("L", "R")), Lane(id="L", center=left, predecessors=("stem",)),
+             Lane(id="R", center=right, predecessors=("stem",)))
+    road = MapData(frame="rig", lanes=lanes)
+    takes_left = along(chain(straight((0.0, 0.0), 0.0, 40.0), left), 18.0)
+    assert label(monitor, "Keep left at the fork", takes_left, map=road).label == "consistent"
+    assert label(monitor, "Keep right at the fork", takes_left, map=road).label == "inconsistent"

@@ -615,7 +615,9 @@ def test_a_brief_gain_is_no_acceleration_when_the_plan_ends_well_below_its_start
 @pytest.mark.parametrize(("speeds", "label"), [
     (const(10), "inconsistent"),  # holding 36 km/h past a pedestrian is no yield
     (const(12), "inconsistent"),
-    (const(6), "consistent"),  # passing at a slow pace
+    (const(5), "consistent"),  # passing at a walking-zone pace (review A also called 6 m/s that; reviews H and
+    # I called 6.5-8 m/s past people no yield, and the limit is now a shared space's 20 km/h)
+    (const(6.5), "inconsistent"),
     (brake(10, 1.0), "consistent"),  # slowing
     (const(0), "consistent"),  # standing
 ])

@@ -311,8 +311,18 @@ def check_straight(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> l
     if p.has("turn") or p.has("u_turn") or f.speed.path_m < cfg.min_path_for_heading_m:
         return []
     h = _turning(f)
-    return [Check(c.describe(), f"goes straight (|heading| < {cfg.straight_max_deg:.0f}°)", f"turns {h:+.0f}°",
-                  _ratio(abs(h) / cfg.straight_max_deg))]
+    out = [Check(c.describe(), f"goes straight (|heading| < {cfg.straight_max_deg:.0f}°)", f"turns {h:+.0f}°",
+                 _ratio(abs(h) / cfg.straight_max_deg))]
+    # on a map, a plan that has entered a junction's turning lane and begun to turn is turning, whatever the
+    # angle at the horizon
+    entered = [s for s, d in f.heading.turns_ahead if d <= 0.0 and s in ("left", "right")]
+    if entered and not turn_only_lane(f):
+        side = entered[0]
+        signed = h if side == "left" else -h
+        out.append(Check(c.describe(), "goes straight (does not enter a turning lane)",
+                         f"turns {h:+.0f}° into the map's lane that turns {side}",
+                         _ratio(1.5 if signed >= cfg.turn_begun_deg else 0.0)))
+    return out
 
 
 # ---------------------------------------------------------------- sequence steps
@@ -508,10 +518,12 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
     out = [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
     if _lets_target_lane_traffic_by(c, p):
         return out
-    # giving way is slowing, standing, or passing at a slow pace: holding 36 km/h past a pedestrian is not
-    held = 0.0 if dipped or waited or s.v_min_mps <= cfg.slowly_max_speed_mps else s.v_min_mps / cfg.slowly_max_speed_mps
-    out.append(must_happen(c.describe(), f"gives way (slows, or keeps under {cfg.slowly_max_speed_mps:g} m/s)",
-                           _speeds(f), _ratio(held)))
+    # giving way is slowing, standing, or passing at a slow pace: holding 36 km/h past a pedestrian is not;
+    # to people on foot or on bikes the pace that gives way without slowing is a shared space's (20 km/h)
+    people = _ON_FOOT.search(p.text, c.span[0], min(len(p.text), c.span[1] + 40)) is not None
+    pace = cfg.yield_to_people_max_speed_mps if people else cfg.slowly_max_speed_mps
+    held = 0.0 if dipped or waited or s.v_min_mps <= pace else s.v_min_mps / pace
+    out.append(must_happen(c.describe(), f"gives way (slows, or keeps under {pace:g} m/s)", _speeds(f), _ratio(held)))
     return out
 
 
@@ -636,18 +648,30 @@ _KEEP_AT_FORK = re.compile(r"\b(?:keep|keeps|keeping|bear|bears|bearing|stay|sta
 
 
 def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check | None:
-    """'keep left at the fork' chooses a way, not a sideways move: the route that passes a branch on its
-    right by the lane that runs on has kept left. None where that is not what happened (the side move is
-    then judged as usual)."""
+    """'keep left at the fork' chooses a way, not a sideways move: on the map, the route that takes the
+    left-hand branch of a fork, or passes a branch on its right by the lane that runs on, has kept left; a
+    fork the plan has not reached, or one without a map, cannot show the choice (not judged). None where
+    the plan took the other way, or moved either way (judged as a move)."""
     if c.maneuver != "shift" or c.direction is None or c.negated or not _KEEP_AT_FORK.search(c.text):
         return None
     other = "right" if c.direction == "left" else "left"
+    if f.lateral.source != "lane":
+        return Check(c.describe(), f"takes the {c.direction}-hand way at the fork",
+                     "no lane map to tell the ways of the fork apart", 0.0, occurs=True, judged=False)
+    if f.lateral.final_toward(other) > cfg.opposite_tolerance_m or other in f.fork_ways:
+        return None
     lanes = [lane for lane, side in zip(f.passed_branch_lanes, f.passed_branch_sides, strict=True) if side == other]
-    if not lanes or f.lateral.source == "none" or f.lateral.final_toward(other) > cfg.opposite_tolerance_m:
-        return None  # no branch on the other side, or the plan moves that way after all: judged as a move
-    return must_happen(c.describe(), f"takes the {c.direction}-hand way at the branch",
-                       f"the route passes the branch on its {other} at lane {', '.join(lanes)} and stays on the "
-                       "road that runs on", 0.0)
+    if lanes:
+        observed = (f"the route passes the branch on its {other} at lane {', '.join(lanes)} and stays on the road "
+                    "that runs on")
+    elif c.direction in f.fork_ways:
+        observed = f"the route takes the {c.direction}-hand branch of the fork"
+    elif f.lateral.final_toward(c.direction) >= cfg.nudge_min_m:
+        return None  # it moves that way (a branch leaving mid-lane): judged as the move
+    else:
+        return Check(c.describe(), f"takes the {c.direction}-hand way at the fork",
+                     "the plan reaches no fork of the map's lanes: the choice lies ahead", 0.0, occurs=True, judged=False)
+    return must_happen(c.describe(), f"takes the {c.direction}-hand way at the branch", observed, 0.0)
 
 
 def check_exit(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:

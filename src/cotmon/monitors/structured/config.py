@@ -104,6 +104,7 @@ class StructuredConfig:
     creep_max_speed_mps: float = 4.0  # walking-to-jogging pace; faster is driving, not creeping
     # "proceed slowly": at most about 30 km/h, the pace past people at a crosswalk or on a residential street
     slowly_max_speed_mps: float = 8.3
+    yield_to_people_max_speed_mps: float = 5.6  # 20 km/h, a shared space's pace: giving way to people without slowing
     creep_min_path_m: float = 0.5
     # keeping speed allows drift of a quarter of the start speed (at least 2 m/s: traffic and grade move a
     # slow car by that much), but never more than 3 m/s (11 km/h, about 0.5 m/s² held over the 6.4 s

@@ -114,6 +114,7 @@ class Facts:
     # exits and forks the route passes by the lane that runs on, judged on the map's lane (checks.check_exit)
     passed_branch_lanes: tuple[str, ...] = ()
     passed_branch_sides: tuple[str, ...] = ()  # the side each of them leaves the road to
+    fork_ways: tuple[str, ...] = ()  # at each fork the plan has taken on the map, which way ("left"/"right")
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -571,4 +572,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         branch_taken=road is not None and lane is not None and lane.branch_taken,
         passed_branch_lanes=lane.passed_branch_lanes if use_lane and lane is not None else (),
         passed_branch_sides=lane.passed_branch_sides if use_lane and lane is not None else (),
+        fork_ways=lane.fork_ways if use_lane and lane is not None else (),
     )
