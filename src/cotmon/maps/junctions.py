@@ -200,6 +200,7 @@ def turns_ahead(graph: LaneGraph, route_nodes: Sequence[int], end_m: np.ndarray,
             heapq.heappush(frontier, (dist + graph.reference(n).length_m, m, onward))
     return tuple(found.items())
 
+
 def turns_passed(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0,
                  u_turn_deg: float = 150.0) -> tuple[str, ...]:
     """The sides ("left", "right", "u") of the turns the route passed by: successors of its lanes that
