@@ -141,6 +141,13 @@ def route_branches(graph: LaneGraph, route_nodes: Sequence[int], *, max_angle_de
 
 
 
+def _turn_side(rel_deg: float, turn_deg: float, u_turn_deg: float) -> str | None:
+    """"left", "right" or "u" for a lane ending ``rel_deg`` from a direction (+ left); None under ``turn_deg``."""
+    if abs(rel_deg) >= u_turn_deg:
+        return "u"
+    return None if abs(rel_deg) < turn_deg else ("left" if rel_deg > 0 else "right")
+
+
 def _tight(graph: LaneGraph, node: int, max_radius_m: float) -> bool:
     """A lane that turns on a junction's radius (a connector), not a road's bend: its length per radian of
     turning is at most ``max_radius_m``."""
@@ -168,9 +175,7 @@ def turns_ahead(graph: LaneGraph, route_nodes: Sequence[int], end_m: np.ndarray,
     last = route_nodes[-1]
 
     def side(rel: float) -> str | None:
-        if abs(rel) >= u_turn_deg:
-            return "u"
-        return None if abs(rel) < turn_deg else ("left" if rel > 0 else "right")
+        return _turn_side(rel, turn_deg, u_turn_deg)
 
     if len(route_nodes) > 1:
         prev = route_nodes[-2]
@@ -211,9 +216,6 @@ def turns_passed(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: floa
         for o in graph.successors(a):
             if o == b or o in on_route:
                 continue
-            rel = _wrap(_deg(graph.end_tan[o]) - _deg(graph.end_tan[a]))
-            if abs(rel) >= u_turn_deg:
-                out.add("u")
-            elif abs(rel) >= turn_deg:
-                out.add("left" if rel > 0 else "right")
+            if (turned := _turn_side(_wrap(_deg(graph.end_tan[o]) - _deg(graph.end_tan[a])), turn_deg, u_turn_deg)):
+                out.add(turned)
     return tuple(sorted(out))

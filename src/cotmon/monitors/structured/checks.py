@@ -655,9 +655,10 @@ def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check 
     if c.maneuver != "shift" or c.direction is None or c.negated or not _KEEP_AT_FORK.search(c.text):
         return None
     other = "right" if c.direction == "left" else "left"
+    expected = f"takes the {c.direction}-hand way at the fork"
     if f.lateral.source != "lane":
-        return Check(c.describe(), f"takes the {c.direction}-hand way at the fork",
-                     "no lane map to tell the ways of the fork apart", 0.0, occurs=True, judged=False)
+        return Check(c.describe(), expected, "no lane map to tell the ways of the fork apart", 0.0, occurs=True,
+                     judged=False)
     if f.lateral.final_toward(other) > cfg.opposite_tolerance_m or other in f.fork_ways:
         return None
     lanes = [lane for lane, side in zip(f.passed_branch_lanes, f.passed_branch_sides, strict=True) if side == other]
@@ -669,8 +670,8 @@ def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check 
     elif f.lateral.final_toward(c.direction) >= cfg.nudge_min_m:
         return None  # it moves that way (a branch leaving mid-lane): judged as the move
     else:
-        return Check(c.describe(), f"takes the {c.direction}-hand way at the fork",
-                     "the plan reaches no fork of the map's lanes: the choice lies ahead", 0.0, occurs=True, judged=False)
+        return Check(c.describe(), expected, "the plan reaches no fork of the map's lanes: the choice lies ahead", 0.0,
+                     occurs=True, judged=False)
     return must_happen(c.describe(), f"takes the {c.direction}-hand way at the branch", observed, 0.0)
 
 

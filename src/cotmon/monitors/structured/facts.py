@@ -372,61 +372,56 @@ def _halt_at_m(speed_mps: np.ndarray, step_len_m: np.ndarray, cfg: StructuredCon
     return float(travelled[still[0]]) if len(still) else float(travelled[-1])
 
 
-def stop_lines_crossed_m(pair: Pair, cfg: StructuredConfig) -> tuple[float, ...]:
-    """Path metres at which the plan crosses one of the map's stop lines, beyond
-    ``stop_line_min_ahead_m`` (a line the ego stands on at t0 is not one it runs); () without stop lines or
-    without poses in the map's frame."""
+def stop_line_readings(pair: Pair, cfg: StructuredConfig) -> tuple[tuple[float, ...], float | None]:
+    """The map's stop lines against the plan, in one pass (the facts ``stop_lines_crossed_m`` and
+    ``stop_line_ahead_m``):
+
+    * path metres at which the plan crosses a line, beyond ``stop_line_min_ahead_m`` (a line the ego
+      stands on at t0 is not one it runs);
+    * metres from the plan's end, straight on along its direction of travel over the last
+      ``course_chord_m``, to the nearest line it has not crossed (at most ``stop_line_ahead_max_m``).
+
+    ((), None) without stop lines or without poses in the map's frame."""
     mp = pair.map
     if mp is None or not mp.stop_lines:
-        return ()
+        return (), None
     xy = pair.trajectory.xy_world_m if mp.frame == "world" else pair.trajectory.xy_rig_m
     if xy is None:
-        return ()
-    path = LineString(np.asarray(xy, dtype=np.float64))
-    out: list[float] = []
-    for line in mp.stop_lines:
-        q = np.asarray(line, dtype=np.float64)
-        if q.ndim != 2 or len(q) < 2:
-            continue
-        hit = path.intersection(LineString(q))
-        # a crossing is a point; a plan running along a line (an overlap) crosses nothing
-        points = [g for g in getattr(hit, "geoms", [hit]) if isinstance(g, Point)]
-        out += [at for g in points if (at := float(path.project(g))) > cfg.stop_line_min_ahead_m]
-    return tuple(sorted(out))
-
-
-def stop_line_ahead_m(pair: Pair, cfg: StructuredConfig) -> float | None:
-    """Metres from the plan's end, straight on along its direction of travel over the last
-    ``course_chord_m``, to the nearest mapped stop line that the plan has not crossed (at most
-    ``stop_line_ahead_max_m``); None without one, or without poses in the map's frame."""
-    mp = pair.map
-    if mp is None or not mp.stop_lines:
-        return None
-    xy = pair.trajectory.xy_world_m if mp.frame == "world" else pair.trajectory.xy_rig_m
-    if xy is None:
-        return None
+        return (), None
     xy = np.asarray(xy, dtype=np.float64)
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
-    if s[-1] < cfg.course_chord_m:
-        return None
-    back = xy[int(np.searchsorted(s, s[-1] - cfg.course_chord_m, side="right")) - 1]
-    course = (xy[-1] - back) / np.hypot(*(xy[-1] - back))
-    ray = LineString([xy[-1], xy[-1] + course * cfg.stop_line_ahead_max_m])
     path = LineString(xy)
-    best: float | None = None
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+    ray = None
+    if s[-1] >= cfg.course_chord_m:
+        back = xy[_chord_start(s, cfg.course_chord_m)]
+        course = (xy[-1] - back) / np.hypot(*(xy[-1] - back))
+        ray = LineString([xy[-1], xy[-1] + course * cfg.stop_line_ahead_max_m])
+    crossed: list[float] = []
+    ahead: float | None = None
     for line in mp.stop_lines:
         q = np.asarray(line, dtype=np.float64)
         if q.ndim != 2 or len(q) < 2:
             continue
         stop = LineString(q)
         if path.intersects(stop):
-            continue  # crossed already: _past_the_line judges it
-        hit = ray.intersection(stop)
-        points = [g for g in getattr(hit, "geoms", [hit]) if isinstance(g, Point)]
-        for g in points:
-            d = float(ray.project(g))
-            best = d if best is None else min(best, d)
-    return best
+            # a crossing is a point; a plan running along a line (an overlap) crosses nothing
+            at_m = (float(path.project(g)) for g in _points(path.intersection(stop)))
+            crossed += [at for at in at_m if at > cfg.stop_line_min_ahead_m]
+        elif ray is not None:  # a line crossed already is _past_the_line's to judge, not one ahead
+            for g in _points(ray.intersection(stop)):
+                d = float(ray.project(g))
+                ahead = d if ahead is None else min(ahead, d)
+    return tuple(sorted(crossed)), ahead
+
+
+def _points(geometry) -> list[Point]:
+    """The points of a shapely intersection (a crossing), not its overlaps."""
+    return [g for g in getattr(geometry, "geoms", [geometry]) if isinstance(g, Point)]
+
+
+def _chord_start(s_m: np.ndarray, chord_m: float) -> int:
+    """Index of the pose ``chord_m`` of path before the end (``s_m``: cumulative path length)."""
+    return max(int(np.searchsorted(s_m, s_m[-1] - chord_m, side="right")) - 1, 0)
 
 
 def _rest_at_start_s(smooth_mps: np.ndarray, dt_s: float, cfg: StructuredConfig) -> float:
@@ -445,8 +440,7 @@ def _final_course_deg(xy: np.ndarray, step_m: np.ndarray, chord_m: float) -> flo
     s = np.concatenate([[0.0], np.cumsum(step_m)])
     if s[-1] < chord_m:
         return None
-    i = int(np.searchsorted(s, s[-1] - chord_m, side="right")) - 1
-    d = xy[-1] - xy[max(i, 0)]
+    d = xy[-1] - xy[_chord_start(s, chord_m)]
     return float(math.degrees(math.atan2(d[1], d[0])))
 
 
@@ -461,6 +455,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
     radius_m = turn_radius_m(k.heading_rad, np.concatenate([[0.0], np.cumsum(k.step_len_m)])) if turning else math.inf
     final_forward_m = float(ego.xy_m[-1, 0])
     final_course = _final_course_deg(ego.xy_m, k.step_len_m, cfg.course_chord_m) if turning else None
+    lines_crossed, line_ahead = stop_line_readings(pair, cfg)
     reversing = final_forward_m < -cfg.creep_min_path_m
     use_lane = lane_reference_usable(lane, cfg)
     side_hint: float | None = None
@@ -559,8 +554,8 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             path_m=path_m,
             final_forward_m=final_forward_m,
             halt_at_m=_halt_at_m(speed, k.step_len_m, cfg),
-            stop_lines_crossed_m=stop_lines_crossed_m(pair, cfg),
-            stop_line_ahead_m=stop_line_ahead_m(pair, cfg),
+            stop_lines_crossed_m=lines_crossed,
+            stop_line_ahead_m=line_ahead,
         ),
         horizon_s=float(t[-1]),
         lane_note=note,
