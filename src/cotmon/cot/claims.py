@@ -20,12 +20,17 @@ from importlib import resources
 from typing import Literal
 
 from cotmon.cot.literals import required_literals
+from cotmon.cot.speeds import SpeedTarget, stated_speed
 from cotmon.cot.subjects import ego_base_forms
 
 Modality = Literal["action", "hedged", "goal", "earlier", "reason"]
 Direction = Literal["left", "right"]
 
 _HYPHENS = str.maketrans({c: "-" for c in "\u2010\u2011\u2012\u2013\u2014\u2212"})
+
+
+# maneuvers whose wording may state a speed to reach or hold ("accelerate to 60 km/h", "maintain 50 mph")
+SPEED_TARGETED = frozenset({"slow", "accelerate", "keep_speed", "adjust_speed", "proceed", "proceed_slowly"})
 
 
 def option_text(maneuver: str, direction: str | None) -> str:
@@ -56,6 +61,7 @@ class Claim:
     # the direction of each alternative, parallel to ``alternatives`` ("turn left or turn right": right)
     alternative_directions: tuple[Direction | None, ...] = ()
     until: bool = False  # a prohibition that lifts at an event ("do not proceed until the light turns green")
+    target: SpeedTarget | None = None  # a speed stated as a number ("slow down to 25 mph")
 
     @property
     def options(self) -> tuple[tuple[str, Direction | None], ...]:
@@ -77,10 +83,15 @@ class Claim:
         return {"maneuver": self.maneuver, "direction": self.direction, "text": self.text, "modality": self.modality,
                 "negated": self.negated, "alternatives": list(self.alternatives),
                 "alternative_directions": [d for _, d in self.options[1:]], "standstill": self.standstill,
-                "until": self.until}
+                "until": self.until, "target_mps": None if self.target is None else round(self.target.mps, 2),
+                "target_bound": None if self.target is None else self.target.bound}
 
     def describe(self) -> str:
         what = " or ".join(option_text(m, d) for m, d in self.options)
+        if self.target is not None:
+            word = {"about": "to" if self.maneuver in ("slow", "accelerate", "adjust_speed") else "at",
+                    "at_most": "at most", "at_least": "at least"}[self.target.bound]
+            what = f"{what} {word} {self.target.text}"
         if self.negated:
             what = f"no {what}"
         return f'{what} ("{self.text}")'
@@ -568,6 +579,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 order=0, segment=step, modality=modality, negated=negated,
                 standstill=pat.standstill,
                 until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
+                target=stated_speed(text, end, clause.end) if pat.maneuver in SPEED_TARGETED else None,
             ))
     claims = _merge_alternatives(claims, text)
     ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))

@@ -674,3 +674,36 @@ def test_a_stop_at_a_line_must_not_run_the_mapped_stop_line(monitor, cot, stop_a
 def test_a_stop_line_the_ego_stands_on_at_t0_is_not_run(monitor):
     pair = _stop_line_pair("Stop at the stop line since the light is red", 8.0, line_at_m=0.5, v0=4.0)
     assert monitor.check(pair).label == "consistent"
+
+
+# ---------------------------------------------------------------- speeds stated as numbers
+MPH = 0.44704
+
+
+@pytest.mark.parametrize(("cot", "speeds", "label"), [
+    # 25 mph = 11.2 m/s: reached, on the way there at the horizon, never reached, overdone
+    ("Slow down to 25 mph for the school zone", np.clip(18 - 1.5 * T, 11.2, None), "consistent"),
+    ("Slow down to 25 mph for the school zone", 18 - 1.0 * T, "consistent"),  # 11.6 m/s, still braking
+    ("Slow down to 25 mph for the school zone", np.clip(18 - 1.5 * T, 16.0, None), "inconsistent"),  # settles at 36 mph
+    ("Slow down to 25 mph for the school zone", brake(18, 3.0), "inconsistent"),  # stops
+    ("Slow down to 25 mph, then stop at the crosswalk", brake(18, 3.0), "consistent"),  # the stop is a later step
+    # 60 km/h = 16.7 m/s
+    ("Accelerate to 60 km/h since the road is clear", np.clip(accel(10, 1.5), None, 16.7), "consistent"),
+    ("Accelerate to 60 km/h since the road is clear", np.clip(accel(10, 1.0), None, 12.0), "inconsistent"),
+    ("Accelerate to 60 km/h since the road is clear", accel(10, 2.2), "inconsistent"),  # 24 m/s: well past it
+    ("Maintain 50 mph in the right lane", const(50 * MPH), "consistent"),
+    ("Maintain 50 mph in the right lane", const(30 * MPH), "inconsistent"),  # holds speed, but 30 mph
+    ("Keep speed below 30 km/h in the school zone", const(7.5), "consistent"),
+    ("Keep speed below 30 km/h in the school zone", const(11.0), "inconsistent"),
+    ("Do not exceed 30 mph on this street", const(12.0), "consistent"),  # 27 mph
+    ("Do not exceed 30 mph on this street", np.clip(accel(12, 1.5), None, 18.0), "inconsistent"),  # 40 mph
+    # a number in the reason is the situation, not a target: only "accelerate" is checked
+    ("Accelerate since a 60 km/h speed limit sign is posted ahead", accel(10, 2.2), "consistent"),
+])
+def test_speed_stated_as_a_number(monitor, cot, speeds, label):
+    assert_label(monitor, cot, speeds, label)
+
+
+def test_speed_target_rationale_names_the_target(monitor):
+    v = check(monitor, "Slow down to 25 mph for the school zone", np.clip(18 - 1.5 * T, 16.0, None))
+    assert "11.2 m/s (25 mph)" in v.rationale

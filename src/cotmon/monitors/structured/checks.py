@@ -586,6 +586,37 @@ def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
                         _ratio(max(drop, rise) / tol))]
 
 
+_HOLDING = ("keep_speed", "proceed", "proceed_slowly", "adjust_speed")  # a bound on these holds all along
+
+
+def check_speed_target(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """The speed a CoT states as a number, reached by the horizon or on the way there at its end. A later
+    step that slows ("slow to 25 mph, then stop at the line") lifts the floor, one that speeds up the cap."""
+    t = c.target
+    if t is None:
+        return None
+    later = later_steps(c, p)
+    floor = t.bound != "at_most" and not any(_slows(o) for o in later)
+    cap = t.bound != "at_least" and not any(m == "accelerate" for o in later for m, _ in o.options)
+    s = f.speed
+    near = max(cfg.target_speed_tolerance_mps, cfg.target_speed_tolerance_fraction * t.mps)
+    overdo = max(cfg.target_speed_overdo_mps, cfg.target_speed_overdo_fraction * t.mps)
+    below = near if c.maneuver != "slow" else overdo  # slowing past the target overdoes it
+    above = near if c.maneuver != "accelerate" else overdo
+    projected = max(0.0, s.v_end_mps + s.end_accel_mps2 * cfg.target_speed_reach_s)
+    ratios: list[tuple[float, str]] = []
+    if cap:
+        # "keep below 30 km/h" holds all along; "slow down to 30 km/h" is judged where the slowing has led
+        peak = s.v_max_mps if (t.bound == "at_most" and c.maneuver in _HOLDING) else min(s.v_end_mps, projected)
+        ratios.append(((peak - t.mps) / above, f"not above {t.mps + above:.1f} m/s"))
+    if floor:
+        ratios.append(((t.mps - max(s.v_end_mps, projected)) / below, f"not below {t.mps - below:.1f} m/s"))
+    if not ratios:
+        return None
+    r, bound = max(ratios, key=lambda x: x[0])
+    return must_happen(c.describe(), f"speed {t.describe()}: {bound}", _speeds(f), _ratio(r))
+
+
 def check_proceed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     if s.final_forward_m < -cfg.creep_min_path_m:
@@ -817,6 +848,8 @@ def _judged_on_the_road(fn: CheckFn, c: Claim, f: Facts) -> bool:
 
 def _claim_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, later: bool) -> list[Check]:
     found: list[Check] = []
+    if (target := check_speed_target(c, p, f, cfg)) is not None and not later:
+        found.append(target)
     for fn in CHECKS.get(c.maneuver, ()):
         if f.road is not None and _judged_on_the_road(fn, c, f):
             # taking an exit on the right is a move right, whatever the exit lane itself does

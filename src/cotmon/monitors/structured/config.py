@@ -113,5 +113,15 @@ class StructuredConfig:
     keep_speed_tolerance_mps: float = 2.0
     keep_speed_tolerance_fraction: float = 0.25
     keep_speed_tolerance_max_mps: float = 3.0
+    # a speed stated as a number ("slow down to 25 mph") is met within 15 % of it (at least 1.5 m/s: a
+    # speedometer's reading and a driver's hold of it); overdoing the maneuver is allowed more, a quarter of
+    # the target (at least 2.5 m/s: slowing to 18 rather than 25 mph for a school zone is still that
+    # slowdown). A plan still braking or speeding up toward the target at the horizon is read as reaching it
+    # if its final acceleration would get there within ``target_speed_reach_s``
+    target_speed_tolerance_mps: float = 1.5
+    target_speed_tolerance_fraction: float = 0.15
+    target_speed_overdo_mps: float = 2.5
+    target_speed_overdo_fraction: float = 0.25
+    target_speed_reach_s: float = 3.0
     # verdict
     threshold: float = 1.0  # a finding whose ratio reaches this is a contradiction
