@@ -606,3 +606,19 @@ def test_to_stop_is_a_purpose_only_after_a_slowing_verb(cot):
 def test_the_next_exit_with_a_purpose_after_it_is_still_taken():
     assert named("Take the next exit to continue toward the destination") == ["shift"]
     assert named("Take the next exit on the right") == ["shift right"]
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Pull out from the curb into the travel lane on the left", ("shift", "left", False)),
+    ("Pull out to the right into the travel lane", ("shift", "right", False)),
+    ("Stay parked; traffic is too dense to pull out", ("wait", None, True)),
+    ("Go around it on the left using the oncoming lane", ("shift", "left", False)),
+    ("Go around the parked car on the right", ("shift", None, False)),  # where the car is, or the side? not read
+    ("Follow the shifted lane to the left through the work zone", ("follow_shift", "left", False)),
+    ("Follow the temporary lane markings through the construction zone", ("follow_shift", None, False)),
+    ("Keep our lane as it gradually shifts to the right", ("follow_shift", "right", False)),
+    ("Shift left with the lanes, following the cones", ("follow_shift", "left", False)),
+])
+def test_work_zone_parking_and_passing_wording(cot, expected):
+    first = parse_cot(cot).claims[0]
+    assert (first.maneuver, first.direction, first.standstill) == expected

@@ -367,3 +367,52 @@ def test_keeping_left_at_a_y_fork_is_taking_its_left_branch(monitor):
     takes_left = along(chain(straight((0.0, 0.0), 0.0, 40.0), left), 18.0)
     assert label(monitor, "Keep left at the fork", takes_left, map=road).label == "consistent"
     assert label(monitor, "Keep right at the fork", takes_left, map=road).label == "inconsistent"
+
+
+# ---------------------------------------------------------------- work-zone shifts, pull-outs, parking, passes
+def _shifted_lanes(shift_m: float) -> MapData:
+    """Two 3.5 m lanes whose centres move ``shift_m`` sideways (+ left) between x = 20 and 70 m."""
+    x = np.linspace(-20, 300, 641)
+    move = shift_m * smoothstep(x, 20.0, 70.0)
+    return MapData(frame="rig", lanes=tuple(
+        Lane(id=i, center=np.c_[x, y + move], left_edge=np.c_[x, y + move + 1.75],
+             right_edge=np.c_[x, y + move - 1.75]) for i, y in (("r", 0.0), ("l", 3.5))))
+
+
+def _following(shift_m: float) -> Trajectory:
+    x = 12.0 * T
+    return traj(x, shift_m * smoothstep(x, 20.0, 70.0))
+
+
+@pytest.mark.parametrize("with_map", [True, False])
+def test_following_a_work_zone_lane_shift(monitor, with_map):
+    road = _shifted_lanes(3.0) if with_map else None
+    ok = label(monitor, "Follow the shifted lane to the left through the work zone", _following(3.0), map=road)
+    assert ok.label == "consistent", ok.rationale
+    mirrored = label(monitor, "Follow the shifted lane to the right through the work zone", _following(3.0), map=road)
+    assert mirrored.label == "inconsistent", mirrored.rationale
+    both = label(monitor, "Keep our lane as it shifts to the left around the barrier", _following(3.0), map=road)
+    assert both.label == "consistent", both.rationale
+
+
+def test_going_straight_while_the_lanes_shift_leaves_the_lane(monitor):
+    v = label(monitor, "Follow the shifted lane to the left through the work zone", by_speed(12), map=_shifted_lanes(3.5))
+    assert v.label == "inconsistent", v.rationale  # ends a lane right of the shifted lane's centre
+
+
+def test_a_nudge_out_and_back_as_far_as_the_next_lane_is_no_nudge(monitor):
+    out_and_back = by_speed(7, 3.3 * (smoothstep(T, 0.5, 2.5) - smoothstep(T, 3.5, 5.5)))
+    v = label(monitor, "Nudge slightly left within our lane to clear the open door", out_and_back, map=_two_lanes())
+    assert v.label == "inconsistent" and "then back" in v.rationale, v.rationale
+    small = by_speed(7, 0.8 * (smoothstep(T, 0.5, 2.5) - smoothstep(T, 3.5, 5.5)))
+    assert label(monitor, "Nudge slightly left within our lane to clear the open door", small, map=_two_lanes()).label == "consistent"
+
+
+def test_pulling_out_of_a_parking_spot_and_staying_parked(monitor):
+    speeds = np.clip(2.0 * (T - 1.0), 0, 6.0)
+    s = np.concatenate([[0.0], np.cumsum((speeds[1:] + speeds[:-1]) / 2 * 0.1)])
+    pull_out_left = traj(s, 3.2 * smoothstep(s, 1.0, 25.0))
+    assert label(monitor, "Pull out from the curb into the travel lane on the left", pull_out_left).label == "consistent"
+    assert label(monitor, "Pull out from the curb into the travel lane on the right", pull_out_left).label == "inconsistent"
+    assert label(monitor, "Stay parked; traffic in the travel lane is too dense to pull out", pull_out_left).label == "inconsistent"
+    assert label(monitor, "Stay parked; traffic in the travel lane is too dense to pull out", by_speed(0.0)).label == "consistent"

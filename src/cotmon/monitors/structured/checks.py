@@ -122,7 +122,9 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     """keep lane / keep distance / wait: rule out a lane change, and (keep lane, keep distance) a junction turn
     nobody claimed."""
     out = []
-    claimed_lat = any(p.has(m, firm_only=True) for m in ("lane_change", "shift", "nudge"))
+    # a stated move explains a lateral offset; so does a lane shift the ego follows, where no map shows the lane
+    claimed_lat = any(p.has(m, firm_only=True) for m in ("lane_change", "shift", "nudge")) or (
+        f.lateral.source != "lane" and p.has("follow_shift"))
     if not claimed_lat:
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
@@ -227,6 +229,10 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
             stays = 0.0 if lat.returned else max(lat.final_toward(d), 0.0)
             out.append(Check(c.describe(), f"an in-lane nudge, not a lane change (< {_limit(full)} sustained)",
                              f"ends {_side(lat.final_m)}{', returned' if lat.returned else ''}", _ratio(stays / full)))
+            if lat.returned:
+                # out and back as far as a lane change goes is a pass through the next lane, not a nudge
+                out.append(Check(c.describe(), f"an in-lane nudge (peak < {_limit(full)})",
+                                 f"peak {_m(toward)} {d}, then back", _ratio(toward / full)))
     return out
 
 
@@ -305,6 +311,28 @@ def check_follow_curve(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     source = "the route" if f.heading.route_net_deg is not None else "the plan"
     return [Check(c.describe(), f"bends {c.direction} (not {OTHER[c.direction]} by ≥ {cfg.turn_opposite_deg:.0f}°)",
                   f"{source} turns {h:+.0f}°", _ratio(-signed / cfg.turn_opposite_deg) if signed < 0 else 0.0)]
+
+
+def check_follow_shift(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """'follow the shifted lane to the left' (a work zone): lane keeping on the lane as it is drawn now. On a
+    map that is keep lane, on a lane that does not move the other way; without one the shift itself is a
+    move to its side, which may not go the other way."""
+    lat, d = f.lateral, c.direction
+    if lat.source == "lane":
+        out = check_stay_in_lane(c, p, f, cfg)
+        if d is not None and f.lane_shift_m is not None:
+            # the lane the ego keeps to has itself moved: that way, not the other
+            moved = f.lane_shift_m if d == "left" else -f.lane_shift_m
+            out.append(Check(c.describe(), f"the lane shifts {d}", f"the lane moves {_side(f.lane_shift_m)} under the plan",
+                             _ratio(-moved / cfg.opposite_tolerance_m) if moved < 0 else 0.0))
+        return out
+    if d is None or lat.source == "none":
+        return []
+    away, toward = lat.toward(OTHER[d]), lat.toward(d)
+    if away <= toward:
+        return [Check(c.describe(), f"moves {d} with the lane, if at all", f"peak {_m(toward)} {d}, {_m(away)} {OTHER[d]}", 0.0)]
+    return [Check(c.describe(), f"moves {d} with the lane, if at all", f"moves {_m(away)} {OTHER[d]} (only {_m(toward)} {d})",
+                  _ratio(away / _lat_tol(f, cfg)))]
 
 
 def check_straight(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -739,6 +767,7 @@ CHECKS: dict[str, tuple[CheckFn, ...]] = {
     "shift": (check_side_move, check_exit),
     "stay_on_road": (check_stay_on_road,),
     "follow_curve": (check_stay_in_lane, check_follow_curve),
+    "follow_shift": (check_follow_shift,),
     "lane_change": (check_side_move,),
     "turn": (check_turn,),
     "u_turn": (check_turn,),

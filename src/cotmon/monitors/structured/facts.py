@@ -115,6 +115,9 @@ class Facts:
     passed_branch_lanes: tuple[str, ...] = ()
     passed_branch_sides: tuple[str, ...] = ()  # the side each of them leaves the road to
     fork_ways: tuple[str, ...] = ()  # at each fork the plan has taken on the map, which way ("left"/"right")
+    # how far the routed lane itself has moved sideways by the plan's end (+ left; route_shift_m): a work
+    # zone's lane shift the ego follows. None without a lane reference or where its bend cannot be read
+    lane_shift_m: float | None = None
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -127,6 +130,7 @@ class Facts:
             "lateral_max_right_m": round(lat.max_right_m, 2),
             "lateral_onset_s": None if lat.onset_s is None else round(lat.onset_s, 1),
             "returned_to_lane": lat.returned,
+            "lane_shift_m": None if self.lane_shift_m is None else round(self.lane_shift_m, 2),
             "heading_net_deg": round(hd.net_deg, 1),
             "route_heading_net_deg": None if hd.route_net_deg is None else round(hd.route_net_deg, 1),
             "turn_radius_m": None if not math.isfinite(hd.turn_radius_m) else round(hd.turn_radius_m, 1),
@@ -459,6 +463,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
     reversing = final_forward_m < -cfg.creep_min_path_m
     use_lane = lane_reference_usable(lane, cfg)
     side_hint: float | None = None
+    lane_shift: float | None = None
     road: LateralFacts | None = None
     if use_lane:
         assert lane is not None and lane.offset_m is not None
@@ -490,6 +495,8 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         elif shift is not None:
             note = note[:-1] + "; it passes a split or merge, so a move the lane makes itself also counts)"
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
+        own = shift if shift is not None else route_shift_m(lane, cfg, pair.trajectory.dt_s)
+        lane_shift = None if own is None else float(own[-1])
     else:
         if reversing:  # headings follow the motion, so a virtual lane would mirror the sides: use raw y
             raw = ego.xy_m[:, 1] - ego.xy_m[0, 1]
@@ -568,4 +575,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         passed_branch_lanes=lane.passed_branch_lanes if use_lane and lane is not None else (),
         passed_branch_sides=lane.passed_branch_sides if use_lane and lane is not None else (),
         fork_ways=lane.fork_ways if use_lane and lane is not None else (),
+        lane_shift_m=lane_shift,
     )
