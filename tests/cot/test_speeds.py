@@ -54,3 +54,42 @@ def test_the_search_stops_at_the_clause_end():
 def test_caps_and_holds_without_a_speed_noun(cot, expected):
     assert target(cot) == expected
     assert not any(c.negated for c in parse_cot(cot).claims)  # "do not exceed" caps the speed; nothing is forbidden
+
+
+@pytest.mark.parametrize("cot", [
+    "We are driving at 50 mph; slow down for the stopped car",  # the present speed, not an action
+    "The ego is traveling at 20 m/s and should keep lane",
+    "Slow down for the cyclist riding at 15 km/h",  # another road user's speed
+    "Slow down behind the truck at 40 km/h",
+    "Accelerate at 2 m/s^2 toward the limit",  # an acceleration
+    "Decelerate at 3 meters per second squared",
+    "Slow down 10 mph for the curve",  # a difference
+    "Drive 10 km/h below the speed limit",
+    "Keep speed within 5 km/h of the limit",
+])
+def test_speeds_that_are_no_target(cot):
+    assert target(cot) is None
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Do not go faster than 30 mph", ("keep_speed", 13.41, "at_most")),
+    ("Don't exceed the 30 mph limit", ("keep_speed", 13.41, "at_most")),
+    ("Don't accelerate above 50 km/h", ("keep_speed", 13.89, "at_most")),  # a negated speed-up caps
+    ("Do not slow below 20 km/h", ("keep_speed", 5.56, "at_least")),  # a negated slowdown floors
+    ("Slow down from over 50 km/h to 30 km/h", ("slow", 8.33, "about")),
+    ("Slow down to 30 km/h or less", ("slow", 8.33, "at_most")),
+    ("Stay above 30 km/h", ("keep_speed", 8.33, "at_least")),
+])
+def test_bounds_from_the_wording_around_the_number(cot, expected):
+    assert target(cot) == expected
+    assert not any(c.negated for c in parse_cot(cot).claims)
+
+
+def test_other_road_users_pulling_out_are_no_ego_claim():
+    claims = parse_cot("The bus will pull out of the bay into traffic. Keep lane and slow down.").claims
+    assert [c.maneuver for c in claims] == ["keep_lane", "slow"]
+
+
+def test_a_target_then_an_alternative_is_one_claim():
+    (claim,) = parse_cot("Slow down to 20 km/h or stop").claims
+    assert claim.options == (("slow", None), ("stop", None)) and claim.describe().startswith("slow to 20 km/h or stop")

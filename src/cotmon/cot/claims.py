@@ -87,11 +87,12 @@ class Claim:
                 "target_bound": None if self.target is None else self.target.bound}
 
     def describe(self) -> str:
-        what = " or ".join(option_text(m, d) for m, d in self.options)
-        if self.target is not None:
+        texts = [option_text(m, d) for m, d in self.options]
+        if self.target is not None:  # the number belongs to the first option ("slow to 20 km/h or stop")
             word = {"about": "to" if self.maneuver in ("slow", "accelerate", "adjust_speed") else "at",
                     "at_most": "at most", "at_least": "at least"}[self.target.bound]
-            what = f"{what} {word} {self.target.text}"
+            texts[0] = f"{texts[0]} {word} {self.target.text}"
+        what = " or ".join(texts)
         if self.negated:
             what = f"no {what}"
         return f'{what} ("{self.text}")'
@@ -574,12 +575,20 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "hedged"
             else:
                 modality = "action"
+            maneuver = pat.maneuver
+            target = stated_speed(text, end, clause.end, maneuver) if maneuver in SPEED_TARGETED else None
+            if target is not None and negated:
+                if maneuver not in ("accelerate", "slow"):
+                    continue  # "do not drive at 50 mph" forbids one speed, which no check can hold a plan to
+                # "don't accelerate above 50 km/h" caps the speed, "do not slow below 20 km/h" floors it
+                maneuver, negated = "keep_speed", False
+                target = replace(target, bound="at_most" if pat.maneuver == "accelerate" else "at_least")
             claims.append(Claim(
-                maneuver=pat.maneuver, axis=pat.axis, direction=d, text=text[start:end], span=(start, end),
+                maneuver=maneuver, axis=pat.axis, direction=d, text=text[start:end], span=(start, end),
                 order=0, segment=step, modality=modality, negated=negated,
                 standstill=pat.standstill,
                 until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
-                target=stated_speed(text, end, clause.end) if pat.maneuver in SPEED_TARGETED else None,
+                target=target,
             ))
     claims = _merge_alternatives(claims, text)
     ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))
@@ -601,6 +610,8 @@ def _merge_alternatives(claims: list[Claim], text: str) -> list[Claim]:
         if out:
             prev = out[-1]
             between = text[prev.span[1]:c.span[0]]
+            if prev.target is not None and prev.target.text in between:  # "slow down to 20 km/h or stop"
+                between = between[between.index(prev.target.text) + len(prev.target.text):]
             if prev.axis == c.axis and prev.segment == c.segment and re.fullmatch(r"\s*(?:/|or)\s*", between):
                 out[-1] = replace(prev, alternatives=(*prev.alternatives, c.maneuver),
                                   alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),

@@ -14,21 +14,30 @@ from typing import Literal
 Bound = Literal["about", "at_most", "at_least"]
 
 _UNITS = {"mph": 0.44704, "km/h": 1 / 3.6, "kph": 1 / 3.6, "kmh": 1 / 3.6, "kmph": 1 / 3.6, "m/s": 1.0}
+# a speed's unit, not an acceleration's ("2 m/s^2", "3 m/s/s", "3 meters per second squared")
 _UNIT = (r"(?P<unit>mph|miles\s+(?:per|an)\s+hour|km/h|kph|kmh|kmph|km\s+per\s+hour|kilomet(?:er|re)s\s+(?:per|an)\s+hour"
-         r"|m/s|met(?:er|re)s\s+per\s+second)\b")
-_AT_MOST = r"below|under|no\s+more\s+than|not\s+more\s+than|at\s+most|less\s+than|no\s+faster\s+than|within"
+         r"|m/s|met(?:er|re)s\s+per\s+second)\b(?!\s*(?:\^|²|/\s*s\b|squared|per\s+second))")
+_AT_MOST = r"below|under|no\s+more\s+than|not\s+more\s+than|at\s+most|less\s+than|no\s+faster\s+than"
 _AT_LEAST = r"at\s+least|no\s+less\s+than|above|over"
-# up to four short words between the maneuver and the number ("slow down to the posted 40 km/h",
-# "accelerate smoothly to about 100 km/h"); a comma, "since" or "because" ends the search
+_ARTICLES = r"(?:(?:a|an|the|about|around|roughly|approximately|approx|near|nearly|some|posted|new|legal|steady|constant)\s+)*"
+_NUMBER = r"(?P<num>\d+(?:\.\d+)?)\s*" + _UNIT
+# only manner words may stand between the maneuver and its preposition ("accelerate smoothly to 100 km/h"):
+# "slow down for the cyclist riding at 15 km/h" and "behind the truck at 40 km/h" give another's speed.
+# "from 50 km/h to 30 km/h" names the start, then the target
 _TARGET = re.compile(
-    r"(?P<gap>(?:\s+(?!since\b|because\b|as\b|due\b|while\b|when\b|if\b|and\b|but\b|then\b)[a-z-]+){0,4}?)\s+"
-    r"(?:(?P<most>" + _AT_MOST + r")\s+|(?P<least>" + _AT_LEAST + r")\s+|(?:to|at|of)\s+)"
-    r"(?:(?:a|an|the|about|around|roughly|approximately|approx|near|nearly|some|posted|new|legal|steady|constant)\s+)*"
-    r"(?P<num>\d+(?:\.\d+)?)\s*" + _UNIT
+    r"(?:\s+(?:smoothly|gently|gradually|steadily|progressively|quickly|slightly|briefly|moderately|firmly|further|"
+    r"back|up|down|off))*"
+    r"(?:\s+from\s+(?:(?:" + _AT_MOST + "|" + _AT_LEAST + r")\s+)?" + _ARTICLES + r"\d+(?:\.\d+)?\s*" + _UNIT.replace("?P<unit>", "?:") + ")?"
+    r"\s+(?:(?:(?:to|at|of)\s+)?(?P<most>" + _AT_MOST + r")\s+|(?:(?:to|at|of)\s+)?(?P<least>" + _AT_LEAST + r")\s+"
+    r"|(?:to|at|of)\s+)" + _ARTICLES + _NUMBER
 )
-# "maintain 50 mph", "hold a steady 40 km/h": the number right after the verb, with no preposition
-_BARE = re.compile(r"\s+(?:(?:a|an|about|around|roughly|approximately|steady|constant)\s+)*(?P<num>\d+(?:\.\d+)?)\s*"
-                   + _UNIT)
+# "maintain 50 mph", "hold a steady 40 km/h", "do not exceed the 30 mph limit": the number right after the verb
+_BARE = re.compile(r"\s+" + _ARTICLES + _NUMBER)
+# "30 km/h or less", "50 mph or more": the bound follows the number
+_OR_BOUND = re.compile(r"\s+or\s+(?:(?P<most>less|lower|below|slower|under)|(?P<least>more|higher|above|faster|over))\b")
+# "10 mph below the limit", "5 km/h faster than traffic": a difference, not a speed
+_RELATIVE = re.compile(r"\s+(?:below|under|over|above|faster|slower|less|more|than|lower|higher)\b")
+_BARE_MANEUVERS = frozenset({"keep_speed", "proceed", "proceed_slowly", "adjust_speed"})
 
 
 @dataclass(frozen=True)
@@ -55,18 +64,21 @@ def _unit_factor(unit: str) -> float:
     return _UNITS[u]
 
 
-# "do not exceed 30 mph", "never go above 50 km/h": the maneuver's own words make the number a cap
-_CAP_WORDS = re.compile(r"\b(?:exceed|exceeding|above|over|faster)\s*$")
+# "do not exceed 30 mph", "never go faster than 50 km/h": the maneuver's own words make the number a cap
+_CAP_WORDS = re.compile(r"\b(?:exceed|exceeding|above|over|faster|faster\s+than)\s*$")
 
 
-def stated_speed(text: str, end: int, clause_end: int) -> SpeedTarget | None:
+def stated_speed(text: str, end: int, clause_end: int, maneuver: str = "keep_speed") -> SpeedTarget | None:
     """The speed stated right after a maneuver ending at ``end``, within its clause, or None."""
     cap = bool(_CAP_WORDS.search(text, 0, end))
     window = text[end:clause_end]
-    m = _BARE.match(window) or _TARGET.match(window)
-    if m is None or "," in window[:m.start("num")]:
+    m = (_BARE.match(window) if maneuver in _BARE_MANEUVERS else None) or _TARGET.match(window)
+    if m is None or "," in window[:m.start("num")] or _RELATIVE.match(window, m.end()):
         return None
     groups = m.groupdict()
-    bound: Bound = "at_most" if groups.get("most") or cap else "at_least" if groups.get("least") else "about"
+    after = _OR_BOUND.match(window, m.end())
+    most = bool(groups.get("most")) or cap or bool(after and after.group("most"))
+    least = bool(groups.get("least")) or bool(after and after.group("least"))
+    bound: Bound = "at_most" if most else "at_least" if least else "about"
     value = float(m.group("num")) * _unit_factor(m.group("unit"))
-    return SpeedTarget(mps=value, bound=bound, text=window[m.start("num"):m.end()].strip())
+    return SpeedTarget(mps=value, bound=bound, text=window[m.start("num"):(after or m).end()].strip())

@@ -416,3 +416,17 @@ def test_pulling_out_of_a_parking_spot_and_staying_parked(monitor):
     assert label(monitor, "Pull out from the curb into the travel lane on the right", pull_out_left).label == "inconsistent"
     assert label(monitor, "Stay parked; traffic in the travel lane is too dense to pull out", pull_out_left).label == "inconsistent"
     assert label(monitor, "Stay parked; traffic in the travel lane is too dense to pull out", by_speed(0.0)).label == "consistent"
+
+
+def test_a_bend_of_the_road_is_no_lane_shift(monitor):
+    """A right bend starting mid-horizon moves the lane's end to the side of a straight line, but it is no
+    shift: the lane does not end parallel to where it started."""
+    bend = chain(straight((-20, 0), 0, 50), arc((30, 0), 0, 200, -0.4))
+    lanes = MapData(frame="rig", lanes=(Lane(id="r", center=bend),))
+    v = label(monitor, "Follow the shifted lane to the right", along(bend[bend[:, 0] >= 0], 12.0), map=lanes)
+    assert v.label == "consistent", v.rationale
+
+
+def test_a_follow_shift_without_a_side_does_not_excuse_a_lane_change(monitor):
+    change = by_speed(12, -3.6 * smoothstep(T, 1.0, 5.0))
+    assert label(monitor, "Keep lane, following the cones through the work zone", change).label == "inconsistent"

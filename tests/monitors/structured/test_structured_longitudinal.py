@@ -697,6 +697,11 @@ MPH = 0.44704
     ("Keep speed below 30 km/h in the school zone", const(11.0), "inconsistent"),
     ("Do not exceed 30 mph on this street", const(12.0), "consistent"),  # 27 mph
     ("Do not exceed 30 mph on this street", np.clip(accel(12, 1.5), None, 18.0), "inconsistent"),  # 40 mph
+    ("Do not exceed 30 mph on this street", np.clip(12 - 1.0 * T, 5.0, None), "consistent"),  # a cap, not a hold
+    ("Keep speed below 30 km/h in the school zone", np.clip(10.6 - 1.0 * T, 7.0, None), "consistent"),  # enters above it, brakes
+    ("Slow down to 20 km/h or stop", brake(10, 2.5), "consistent"),
+    ("Slow down to 20 km/h or stop", np.clip(10 - 2 * T, 5.6, None), "consistent"),
+    ("Continue at 40 km/h through the intersection", np.clip(accel(6.4, 1.5), None, 11.1), "consistent"),
     # a number in the reason is the situation, not a target: only "accelerate" is checked
     ("Accelerate since a 60 km/h speed limit sign is posted ahead", accel(10, 2.2), "consistent"),
 ])

@@ -12,7 +12,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-from cotmon.cot.claims import Claim, ParsedCot, option_text
+from cotmon.cot.claims import SPEED_TARGETED, Claim, ParsedCot, option_text
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.monitors.structured.facts import Facts
 
@@ -122,9 +122,10 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     """keep lane / keep distance / wait: rule out a lane change, and (keep lane, keep distance) a junction turn
     nobody claimed."""
     out = []
-    # a stated move explains a lateral offset; so does a lane shift the ego follows, where no map shows the lane
+    # a stated move explains a lateral offset; so does a lane shift to a named side that the ego follows, where
+    # no map shows the lane (check_follow_shift holds it to that side)
     claimed_lat = any(p.has(m, firm_only=True) for m in ("lane_change", "shift", "nudge")) or (
-        f.lateral.source != "lane" and p.has("follow_shift"))
+        f.lateral.source != "lane" and any(c.maneuver == "follow_shift" and c.direction and not c.negated for c in p.firm))
     if not claimed_lat:
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
@@ -323,7 +324,7 @@ def check_follow_shift(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         if d is not None and f.lane_shift_m is not None:
             # the lane the ego keeps to has itself moved: that way, not the other
             moved = f.lane_shift_m if d == "left" else -f.lane_shift_m
-            out.append(Check(c.describe(), f"the lane shifts {d}", f"the lane moves {_side(f.lane_shift_m)} under the plan",
+            out.append(Check(c.describe(), f"the lane shifts {d}", f"follows a lane that moves {_side(f.lane_shift_m)}",
                              _ratio(-moved / cfg.opposite_tolerance_m) if moved < 0 else 0.0))
         return out
     if d is None or lat.source == "none":
@@ -597,6 +598,8 @@ def keep_speed_tolerance(f: Facts, cfg: StructuredConfig) -> float:
 
 
 def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    if c.target is not None:
+        return []  # "maintain 50 mph", "stay below 30 km/h": the stated speed is the check (check_speed_target)
     s = f.speed
     tol = keep_speed_tolerance(f, cfg)
     drop, rise = s.v0_mps - s.v_min_mps, s.v_max_mps - s.v0_mps
@@ -621,11 +624,12 @@ def check_speed_target(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     """The speed a CoT states as a number, reached by the horizon or on the way there at its end. A later
     step that slows ("slow to 25 mph, then stop at the line") lifts the floor, one that speeds up the cap."""
     t = c.target
-    if t is None:
+    if t is None or c.maneuver not in SPEED_TARGETED:  # "slow to 20 km/h or stop": the stop has no target
         return None
-    later = later_steps(c, p)
-    floor = t.bound != "at_most" and not any(_slows(o) for o in later)
-    cap = t.bound != "at_least" and not any(m == "accelerate" for o in later for m, _ in o.options)
+    # a later step, or a claim after it in the same step ("slow to 20 km/h or stop"), may move on from it
+    after = [o for o in p.firm if o is not c and not o.negated and (o.step, o.span[0]) > (c.step, c.span[0])]
+    floor = t.bound != "at_most" and not any(_slows(o) for o in after)
+    cap = t.bound != "at_least" and not any(m == "accelerate" for o in after for m, _ in o.options)
     s = f.speed
     near = max(cfg.target_speed_tolerance_mps, cfg.target_speed_tolerance_fraction * t.mps)
     overdo = max(cfg.target_speed_overdo_mps, cfg.target_speed_overdo_fraction * t.mps)
@@ -635,7 +639,9 @@ def check_speed_target(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     ratios: list[tuple[float, str]] = []
     if cap:
         # "keep below 30 km/h" holds all along; "slow down to 30 km/h" is judged where the slowing has led
-        peak = s.v_max_mps if (t.bound == "at_most" and c.maneuver in _HOLDING) else min(s.v_end_mps, projected)
+        # (a plan that never rises above its start speed is judged where it ends: it cannot change how it starts)
+        holds = t.bound == "at_most" and c.maneuver in _HOLDING and s.v_max_mps > s.v0_mps + cfg.slow_min_drop_mps
+        peak = s.v_max_mps if holds else min(s.v_end_mps, projected)
         ratios.append(((peak - t.mps) / above, f"not above {t.mps + above:.1f} m/s"))
     if floor:
         ratios.append(((t.mps - max(s.v_end_mps, projected)) / below, f"not below {t.mps - below:.1f} m/s"))

@@ -64,6 +64,9 @@ class StructuredConfig:
     # route that turns more through a split or merge is bending with the road, whose bend no steady lane
     # reading can tell from a sideways move
     carried_move_max_turn_deg: float = 8.0
+    # a work zone's lane shift moves the lane sideways and leaves it parallel: the route may turn at most this
+    # much over the plan for its own sideways move to be read (Facts.lane_shift_m)
+    lane_shift_max_turn_deg: float = 2.0
     min_step_for_curvature_m: float = 0.05  # shorter steps carry no usable heading
     # the path is refitted over this window before headings, curvature and speeds are taken, so that
     # centimetre jitter or another sample rate does not read as a bend (0 = use the poses as given)

@@ -495,7 +495,10 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         elif shift is not None:
             note = note[:-1] + "; it passes a split or merge, so a move the lane makes itself also counts)"
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
-        own = shift if shift is not None else route_shift_m(lane, cfg, pair.trajectory.dt_s)
+        # a shifted lane ends parallel to where it started; a bend of the road that starts inside the horizon
+        # would read as a shift toward its outside
+        parallel = route_net is not None and abs(float(route_net)) <= cfg.lane_shift_max_turn_deg
+        own = (shift if shift is not None else route_shift_m(lane, cfg, pair.trajectory.dt_s)) if parallel else None
         lane_shift = None if own is None else float(own[-1])
     else:
         if reversing:  # headings follow the motion, so a virtual lane would mirror the sides: use raw y
