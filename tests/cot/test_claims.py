@@ -622,3 +622,39 @@ def test_the_next_exit_with_a_purpose_after_it_is_still_taken():
 def test_work_zone_parking_and_passing_wording(cot, expected):
     first = parse_cot(cot).claims[0]
     assert (first.maneuver, first.direction, first.standstill) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Start to change lanes left but abort and return to our lane", ("lane_change", "left", True, True)),
+    ("Abort the left lane change for now and try again after the car passes", ("lane_change", "left", True, True)),
+    ("Cancel the lane change and stay in our lane; the gap has closed", ("lane_change", None, True, True)),
+    ("Change lanes left and then slow down", ("lane_change", "left", False, False)),
+])
+def test_an_aborted_maneuver_is_not_made(cot, expected):
+    first = parse_cot(cot).claims[0]
+    assert (first.maneuver, first.direction, first.negated, first.aborted) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Brake hard for the car that cut in", [("slow", "hard")]),
+    ("Slam on the brakes, the truck ahead stopped", [("slow", "hard")]),
+    ("Emergency braking: traffic ahead has stopped", [("slow", "hard")]),
+    ("Brake gently for the speed bump", [("slow", "gentle")]),
+    ("Come to a gentle stop behind the car", [("stop", "gentle")]),
+    ("Ease off since the car ahead is slowing", [("slow", "gentle")]),
+    ("Slow down for the crosswalk", [("slow", None)]),
+    ("Make a slow U-turn to the left", [("u_turn", None)]),  # "slow" describes the U-turn
+])
+def test_how_hard_a_slowdown_brakes(cot, expected):
+    assert [(c.maneuver, c.strength) for c in parse_cot(cot).claims if c.modality == "action"] == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Swerve into the right lane to avoid the deer", ("lane_change", "right")),
+    ("Swerve onto the left shoulder to avoid the stalled car", ("shift", "left")),
+    ("Swerve left within our lane to avoid the debris", ("nudge", "left")),
+    ("Do not swerve into the oncoming lane", ("shift", None)),
+])
+def test_where_a_swerve_goes(cot, expected):
+    first = parse_cot(cot).claims[0]
+    assert (first.maneuver, first.direction) == expected

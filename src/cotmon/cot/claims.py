@@ -62,6 +62,8 @@ class Claim:
     alternative_directions: tuple[Direction | None, ...] = ()
     until: bool = False  # a prohibition that lifts at an event ("do not proceed until the light turns green")
     target: SpeedTarget | None = None  # a speed stated as a number ("slow down to 25 mph")
+    aborted: bool = False  # begun, then given up ("start to change lanes left but abort"): negated, with a side
+    strength: Literal["hard", "gentle"] | None = None  # how hard a slowdown or stop brakes ("brake hard", "gently")
 
     @property
     def options(self) -> tuple[tuple[str, Direction | None], ...]:
@@ -83,7 +85,7 @@ class Claim:
         return {"maneuver": self.maneuver, "direction": self.direction, "text": self.text, "modality": self.modality,
                 "negated": self.negated, "alternatives": list(self.alternatives),
                 "alternative_directions": [d for _, d in self.options[1:]], "standstill": self.standstill,
-                "until": self.until, "target_mps": None if self.target is None else round(self.target.mps, 2),
+                "until": self.until, "aborted": self.aborted, "strength": self.strength, "target_mps": None if self.target is None else round(self.target.mps, 2),
                 "target_bound": None if self.target is None else self.target.bound}
 
     def describe(self) -> str:
@@ -264,6 +266,36 @@ _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|whe
 # "do not proceed until the light turns green": a prohibition that lifts at an event holds now, and may lift
 # inside the horizon (Claim.until); an affirmed "hold position until the crosswalk is empty" commits the ego now
 _UNTIL = re.compile(r"\buntil\b")
+# "start to change lanes left but abort and return", "begin the lane change, then cancel it": begun, then
+# given up, so the maneuver is not made (an abort word before it is a negator: "abort the lane change")
+_ABORTED = re.compile(r"[^.;]{0,60}?\b(?:but|and|then)\s+(?:then\s+)?(?:abort|aborts|cancel|cancels|abandon|abandons|"
+                      r"give\s+up|gives\s+up|call\s+(?:it\s+)?off|calls\s+(?:it\s+)?off)\b")
+# how hard a slowdown or stop brakes, from words right before or after it in its clause
+_HARD_BEFORE = re.compile(r"\b(?:hard|harder|heavy|heavily|emergency|sudden|suddenly|abrupt|abruptly|full|panic|"
+                          r"sharp|sharply|slam(?:s|ming)?\s+on\s+the|stomp(?:s|ing)?\s+on\s+the)\s+$")
+_HARD_AFTER = re.compile(r"\s+(?:too\s+)?(?:hard|harder|heavily|sharply|abruptly|suddenly|aggressively)\b")
+_GENTLE_BEFORE = re.compile(r"\b(?:gentle|gently|gradual|gradually|smooth|smoothly|slight|slightly|soft|softly|light|lightly|"
+                            r"mild|mildly|progressive|progressively|easy|comfortable|comfortably)\s+$")
+_GENTLE_AFTER = re.compile(r"(?:\s+down)?\s+(?:gently|gradually|smoothly|slightly|softly|lightly|mildly|progressively|"
+                           r"comfortably|a\s+(?:little|bit|touch))\b")
+_GENTLE_ITSELF = re.compile(r"\b(?:ease|eases|easing|feather|feathering|coast|coasts|coasting|let\s+off|letting\s+off|"
+                            r"gentle|gradual|smooth|soft|comfortable)\b")
+_HARD_ITSELF = re.compile(r"\b(?:hard|sudden|abrupt|emergency|panic)\b")
+
+
+def _strength(text: str, start: int, end: int, clause: _Clause) -> Literal["hard", "gentle"] | None:
+    before = text[max(clause.start, start - 30):start]
+    if _HARD_BEFORE.search(before) or _HARD_AFTER.match(text, end, clause.end):
+        return "hard"
+    if _HARD_ITSELF.search(text, start, end):  # "come to a sudden stop"
+        return "hard"
+    if _GENTLE_BEFORE.search(before) or _GENTLE_AFTER.match(text, end, clause.end) or _GENTLE_ITSELF.search(text, start, end):
+        return "gentle"
+    return None
+
+
+_ABORT_BEFORE = re.compile(r"\b(?:abort|aborting|cancel|cancelling|canceling|call\s+off|calling\s+off|abandon|abandoning|"
+                           r"give\s+up\s+on|giving\s+up\s+on)\s+(?:the\s+|our\s+|this\s+|a\s+)?(?:planned\s+|attempted\s+)?$")
 # "If the pedestrian steps into the crosswalk, yield": a clause that opens with a condition hedges the
 # maneuver right after its comma however long the condition is (the hedge window only reaches 40 characters)
 _IF_OPENED = re.compile(r"(?:^|[,;])\s*(?:(?:and|but|so|or)\s+)?(?:only\s+)?(?:if|unless|in\s+case)\b[^,;]*,[^,;]*$")
@@ -556,6 +588,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             if ruled is not None and _RISK.search(ruled.group()) and _CONCESSION.match(text, ruled.end()):
                 ruled = None  # "merging is risky, but the gap is large enough": conceded, not ruled out
             negated = negated or (ruled is not None and ruled.group("out") is not None)
+            aborted = pat.axis == "lateral" and bool(_ABORTED.match(text, end, b) or _ABORT_BEFORE.search(prefix))
+            negated = negated or aborted  # "start to change lanes left but abort": no lane change is made
             if clause.reason:
                 modality: Modality = "reason"
             elif _GOAL_PREFIX.search(prefix) or _in_purpose(text, start, clause):
@@ -588,7 +622,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 order=0, segment=step, modality=modality, negated=negated,
                 standstill=pat.standstill,
                 until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
-                target=target,
+                target=target, aborted=aborted,
+                strength=_strength(text, start, end, clause) if maneuver in ("slow", "stop") else None,
             ))
     claims = _merge_alternatives(claims, text)
     ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))

@@ -430,3 +430,15 @@ def test_a_bend_of_the_road_is_no_lane_shift(monitor):
 def test_a_follow_shift_without_a_side_does_not_excuse_a_lane_change(monitor):
     change = by_speed(12, -3.6 * smoothstep(T, 1.0, 5.0))
     assert label(monitor, "Keep lane, following the cones through the work zone", change).label == "inconsistent"
+
+
+@pytest.mark.parametrize(("lateral", "with_map", "label_"), [
+    (1.2 * (smoothstep(T, 0.5, 2.5) - smoothstep(T, 3.5, 5.6)), True, "consistent"),  # begun left, then back
+    (1.2 * (smoothstep(T, 0.5, 2.5) - smoothstep(T, 3.5, 5.6)), False, "consistent"),
+    (3.6 * smoothstep(T, 0.5, 5.0), True, "inconsistent"),  # completed after all
+    (-1.2 * (smoothstep(T, 0.5, 2.5) - smoothstep(T, 3.5, 5.6)), True, "inconsistent"),  # began to the right
+])
+def test_an_aborted_lane_change(monitor, lateral, with_map, label_):
+    v = label(monitor, "Start to change lanes left but abort and return to our lane because a car is approaching fast",
+              by_speed(25, lateral), map=_two_lanes() if with_map else None)
+    assert v.label == label_, v.rationale

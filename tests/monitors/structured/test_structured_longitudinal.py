@@ -712,3 +712,26 @@ def test_speed_stated_as_a_number(monitor, cot, speeds, label):
 def test_speed_target_rationale_names_the_target(monitor):
     v = check(monitor, "Slow down to 25 mph for the school zone", np.clip(18 - 1.5 * T, 16.0, None))
     assert "11.2 m/s (25 mph)" in v.rationale
+
+
+# ---------------------------------------------------------------- how hard a stated braking is
+@pytest.mark.parametrize(("cot", "speeds", "label"), [
+    ("Brake hard for the car that cut in ahead of us", brake(15, 0.6), "inconsistent"),  # 0.6 m/s²
+    ("Brake hard for the car that cut in ahead of us", brake(15, 5.0), "consistent"),
+    ("Emergency braking: traffic ahead has come to a standstill", brake(25, 1.0), "inconsistent"),
+    ("Brake gently for the speed bump ahead", brake(12, 7.0), "inconsistent"),  # a panic stop
+    ("Brake gently for the speed bump ahead", brake(12, 1.5), "consistent"),
+    ("Slow down gently, there is no need to brake hard for the cyclist far ahead", brake(12, 1.2, 3.0), "consistent"),
+    ("Keep lane and do not brake suddenly since a car is tailgating", brake(12, 6.0), "inconsistent"),
+    ("Keep lane and do not brake suddenly since a car is tailgating", brake(12, 1.0, 4.0), "consistent"),
+    ("Creep forward for visibility, then turn right once the lane is clear", np.clip(2 * (T - 1.0), 0, 10), "inconsistent"),
+])
+def test_braking_strength(monitor, cot, speeds, label):
+    assert_label(monitor, cot, speeds, label)
+
+
+def test_creep_then_a_turn_may_speed_up_in_the_turn(monitor):
+    speeds = np.clip(np.where(T < 3.0, 1.0, 1.0 + 1.5 * (T - 3.0)), 0, 4.5)
+    near_turn = chain(straight((0, 0), 0, 4), arc((4, 0), 0, 8, -math.pi / 2), straight((12, -8), -math.pi / 2, 40))
+    assert_label(monitor, "Creep forward for visibility, then turn right once the lane is clear", speeds, "consistent",
+                 path=near_turn)

@@ -489,7 +489,23 @@ def check_stop(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     at least as easy for a slower plan as for a faster one with the same braking. A stop at a line must
     also not run the map's stop line."""
     line = _past_the_line(c, p, f, cfg)
-    return [*_stop_checks(c, p, f, cfg), *([line] if line is not None else [])]
+    strength = _braking_strength(c, f, cfg)
+    return [*_stop_checks(c, p, f, cfg), *([line] if line is not None else []), *([strength] if strength else [])]
+
+
+def _braking_strength(c: Claim, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """"brake hard" must brake at least ``hard_brake_min_mps2`` (a plan too slow to brake that hard for the
+    window is excused), "brake gently" at most ``gentle_brake_max_mps2``."""
+    s = f.speed
+    peak = s.peak_decel_mps2
+    if c.strength == "hard" and s.v0_mps >= cfg.hard_brake_min_mps2 * cfg.brake_window_s:
+        return must_happen(c.describe(), f"brakes hard (≥ {cfg.hard_brake_min_mps2:.1f} m/s² for {cfg.brake_window_s:g} s)",
+                           f"brakes at most {peak:.1f} m/s²", _ratio(cfg.hard_brake_min_mps2 / max(peak, 1e-3)) if
+                           peak < cfg.hard_brake_min_mps2 else 0.0)
+    if c.strength == "gentle":
+        return must_happen(c.describe(), f"brakes gently (≤ {cfg.gentle_brake_max_mps2:.1f} m/s²)",
+                           f"brakes at up to {peak:.1f} m/s²", _ratio(peak / cfg.gentle_brake_max_mps2))
+    return None
 
 
 def _stop_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -512,6 +528,11 @@ def _stop_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> lis
 
 
 def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    strength = _braking_strength(c, f, cfg)
+    return [*_slow_checks(c, f, cfg), *([strength] if strength else [])]
+
+
+def _slow_checks(c: Claim, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     drop = max(s.v0_mps - s.v_min_mps, s.v0_mps - s.v_end_mps)
     if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
@@ -675,6 +696,14 @@ def check_proceed_slowly(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig
     return [*check_proceed(c, p, f, cfg), must_happen(c.describe(), expected, _speeds(f), _ratio(r))]
 
 
+def _not_contradicted_turn(o: Claim, f: Facts, cfg: StructuredConfig) -> bool:
+    """A claim other than a sided turn, or a sided turn the plan makes."""
+    if o.maneuver != "turn" or o.direction is None:
+        return True
+    signed = f.heading.net_deg if o.direction == "left" else -f.heading.net_deg
+    return signed >= cfg.turn_min_deg
+
+
 def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Creeping is moving, slowly: neither standing still nor driving off at speed."""
     s = f.speed
@@ -682,6 +711,11 @@ def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
         return [must_happen(c.describe(), "creeps forward", f"ends {s.final_forward_m:+.1f} m forward (reverses)", 2.0)]
     if s.path_m < cfg.creep_min_path_m:
         return [must_happen(c.describe(), f"moves at least {cfg.creep_min_path_m} m", f"moves {_m(s.path_m)}", 1.5)]
+    if any(_moves(o) and _not_contradicted_turn(o, f, cfg) for o in later_steps(c, p)):
+        # "creep forward for visibility, then turn right": the later step may drive off inside the horizon
+        # (a plan that drives through instead of turning is still held to the creep)
+        return [must_happen(c.describe(), f"starts below {cfg.creep_max_speed_mps} m/s", _speeds(f),
+                            _ratio(s.v0_mps / cfg.creep_max_speed_mps))]
     return [must_happen(c.describe(), f"stays below {cfg.creep_max_speed_mps} m/s", _speeds(f),
                         _ratio(s.v_max_mps / cfg.creep_max_speed_mps))]
 
@@ -927,6 +961,20 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
                 # "do not proceed until the light turns green": it holds first; when it lifts is not known
                 out.append(Check(c.describe(), f"no {c.maneuver.replace('_', ' ')} before the event",
                                  f"{_speeds(f)}: holds first", 0.0))
+                continue
+            if c.aborted and c.direction is not None and f.lateral.source != "none":
+                # begun, then given up: whatever move it began went toward its side
+                lat, d = f.lateral, c.direction
+                away = lat.toward(OTHER[d])
+                wrong = lat.first_side == OTHER[d] and away > lat.toward(d)
+                out.append(Check(c.describe(), f"begins toward the {d}, if at all",
+                                 f"first moves {_m(away)} {OTHER[d]}" if wrong else f"first side {lat.first_side or 'none'}",
+                                 _ratio(away / _lat_tol(f, cfg)) if wrong else 0.0))
+            if c.strength == "hard" and c.maneuver in ("slow", "stop"):
+                # "no need to brake hard", "do not brake suddenly": only braking that hard is ruled out
+                peak = f.speed.peak_decel_mps2
+                out.append(Check(c.describe(), f"no braking as hard as {cfg.hard_brake_min_mps2:.1f} m/s²",
+                                 f"brakes at up to {peak:.1f} m/s²", _ratio(peak / cfg.hard_brake_min_mps2)))
                 continue
             judged = [(*occurrence(m, d, f, cfg), option_text(m, d)) for m, d in c.options]
             judged = [j for j in judged if j[1] != "not checkable"]

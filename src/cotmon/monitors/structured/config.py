@@ -101,6 +101,12 @@ class StructuredConfig:
     # with the same braking never passes where a slower one fails
     strong_decel_mps2: float = 1.0
     slow_min_drop_mps: float = 0.3  # slowing must lose at least this much speed
+    # how hard a stated braking is, from its strongest deceleration held over ``brake_window_s``: "brake
+    # hard", "emergency braking", "slam on the brakes" reach at least 3 m/s² (beyond a comfortable 2 m/s²;
+    # a panic stop reaches 6-9), "brake gently", "slow down gradually", "ease off" stay under 3.5 m/s²
+    brake_window_s: float = 1.0
+    hard_brake_min_mps2: float = 3.0
+    gentle_brake_max_mps2: float = 3.5
     speed_rise_tolerance_mps: float = 1.0  # gaining more than this contradicts slowing/stopping/yielding
     gap_max_gain_mps: float = 0.5  # opening a gap means falling back: more gain than this without slowing presses on
     accel_min_gain_mps: float = 0.3  # accelerating must gain at least this much

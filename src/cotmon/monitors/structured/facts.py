@@ -88,6 +88,7 @@ class SpeedFacts:
     # metres from the plan's end, straight on along its last direction of travel, to the nearest mapped
     # stop line it has not crossed (within stop_line_ahead_max_m); None without one
     stop_line_ahead_m: float | None = None
+    peak_decel_mps2: float = 0.0  # the hardest braking held over ``brake_window_s`` (0 if it never slows)
 
     @property
     def change_mps(self) -> float:
@@ -435,6 +436,13 @@ def _rest_at_start_s(smooth_mps: np.ndarray, dt_s: float, cfg: StructuredConfig)
     return float((moving[0] if moving.size else len(smooth_mps)) * dt_s)
 
 
+def _peak_decel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
+    n = max(1, int(round(window_s / dt_s)))
+    if len(speed_mps) <= n:
+        return max(0.0, float(speed_mps[0] - speed_mps[-1]) / max(dt_s * (len(speed_mps) - 1), dt_s))
+    return max(0.0, float(np.max(speed_mps[:-n] - speed_mps[n:])) / (n * dt_s))
+
+
 def _end_accel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
     n = min(len(speed_mps) - 1, max(1, int(round(window_s / dt_s))))
     return float(speed_mps[-1] - speed_mps[-1 - n]) / (n * dt_s) if n > 0 else 0.0
@@ -566,6 +574,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             halt_at_m=_halt_at_m(speed, k.step_len_m, cfg),
             stop_lines_crossed_m=lines_crossed,
             stop_line_ahead_m=line_ahead,
+            peak_decel_mps2=_peak_decel(speed, k.dt_s, cfg.brake_window_s),
         ),
         horizon_s=float(t[-1]),
         lane_note=note,
