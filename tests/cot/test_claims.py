@@ -658,3 +658,20 @@ def test_how_hard_a_slowdown_brakes(cot, expected):
 def test_where_a_swerve_goes(cot, expected):
     first = parse_cot(cot).claims[0]
     assert (first.maneuver, first.direction) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Pull into the parking space on the right", [("park", "right")]),
+    ("Park behind the blue car", [("park", None)]),
+    ("Drive slowly through the parking lot", [("proceed_slowly", None)]),  # a parking lot is a place
+    ("The ego vehicle will turn right into the car park", [("turn", "right")]),
+    ("Make a three-point turn in this narrow street", [("turn_around", None)]),
+    ("Make a slow U-turn to the right at the end of the street", [("u_turn", "right")]),
+])
+def test_parking_and_turning_around(cot, expected):
+    assert [(c.maneuver, c.direction) for c in parse_cot(cot).claims if c.modality == "action"] == expected
+
+
+def test_curbside_parking_is_no_parking_claim():
+    cot = "Move into the left lane after the right turn for more clearance from curbside parking/obstructions"
+    assert "park" not in [c.maneuver for c in parse_cot(cot).claims]

@@ -442,3 +442,36 @@ def test_an_aborted_lane_change(monitor, lateral, with_map, label_):
     v = label(monitor, "Start to change lanes left but abort and return to our lane because a car is approaching fast",
               by_speed(25, lateral), map=_two_lanes() if with_map else None)
     assert v.label == label_, v.rationale
+
+
+def _arc_plan(speed_mps: float, radius_m: float, turn_rad: float, then_stop: bool = False) -> Trajectory:
+    path = chain(straight((0, 0), 0, 3), arc((3, 0), 0, radius_m, turn_rad), straight(
+        (3 + radius_m * math.sin(abs(turn_rad)), math.copysign(radius_m * (1 - math.cos(turn_rad)), turn_rad)),
+        turn_rad, 60))
+    v = np.full(65, speed_mps) if not then_stop else np.clip(speed_mps * (1 - T / 6.0), 0, None)
+    s = np.concatenate([[0.0], np.cumsum((v[1:] + v[:-1]) / 2 * 0.1)])
+    ref = arclength(path)
+    return traj(np.interp(s, ref, path[:, 0]), np.interp(s, ref, path[:, 1]))
+
+
+def test_pulling_into_a_parking_space(monitor):
+    into_right = _arc_plan(5.0, 5.0, -math.pi / 2, then_stop=True)  # 15 m: into the space, then stands
+    assert label(monitor, "Pull into the parking space on the right", into_right).label == "consistent"
+    assert label(monitor, "Pull into the parking space on the left", into_right).label == "inconsistent"
+    assert label(monitor, "Pull into the parking space on the right", by_speed(0.0)).label == "inconsistent"
+    assert label(monitor, "Park behind the blue car", by_speed(np.clip(8 - 2 * T, 0, None))).label == "consistent"
+    assert label(monitor, "Park behind the blue car", by_speed(8.0)).label == "inconsistent"
+
+
+def test_a_three_point_turn_is_slow_turning_round(monitor):
+    first_legs = _arc_plan(2.0, 5.0, 2.0)  # about 115 degrees at walking pace
+    assert label(monitor, "Make a three-point turn to turn around in this narrow street", first_legs).label == "consistent"
+    plain_left = _arc_plan(7.0, 12.0, math.pi / 2)
+    assert label(monitor, "Make a three-point turn to turn around in this narrow street", plain_left).label == "inconsistent"
+    assert label(monitor, "Make a three-point turn to turn around in this narrow street", by_speed(4.0)).label == "inconsistent"
+
+
+def test_a_u_turn_to_one_side(monitor):
+    u_left = _arc_plan(3.4, 6.0, math.pi)
+    assert label(monitor, "Make a slow U-turn to the left at the end of the street", u_left).label == "consistent"
+    assert label(monitor, "Make a slow U-turn to the right at the end of the street", u_left).label == "inconsistent"

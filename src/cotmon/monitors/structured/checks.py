@@ -245,8 +245,13 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     if c.maneuver == "u_turn":
         if abs(h) < cfg.u_turn_min_deg and (held := _turn_on_the_map(c, "u", abs(h), f, cfg)) is not None:
             return [held]
-        return [must_happen(c.describe(), f"rotates ≥ {cfg.u_turn_min_deg:.0f}°", f"turns {h:+.0f}°",
-                      _ratio(cfg.u_turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.u_turn_min_deg else 0.0))]
+        out = [must_happen(c.describe(), f"rotates ≥ {cfg.u_turn_min_deg:.0f}°", f"turns {h:+.0f}°",
+                           _ratio(cfg.u_turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.u_turn_min_deg else 0.0))]
+        if c.direction is not None and (h if c.direction == "left" else -h) <= -cfg.turn_opposite_deg:
+            # "make a U-turn to the right" that swings round to the left
+            out.append(Check(c.describe(), f"turns round to the {c.direction}", f"turns {abs(h):.0f}° {OTHER[c.direction]}",
+                             _ratio(abs(h) / cfg.turn_opposite_deg)))
+        return out
     if c.direction is None:
         if abs(h) < cfg.turn_min_deg and (held := _turn_on_the_map(c, None, abs(h), f, cfg)) is not None:
             return [held]
@@ -704,6 +709,51 @@ def _not_contradicted_turn(o: Claim, f: Facts, cfg: StructuredConfig) -> bool:
     return signed >= cfg.turn_min_deg
 
 
+def check_turn_around(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """A three-point turn: at walking pace, the first legs turn the ego by ``turn_around_min_deg`` or more (the
+    whole maneuver takes longer than the horizon); a U-turn's rotation at any pace also does. A plain turn at
+    driving speed does not."""
+    s = f.speed
+    turned = abs(f.heading.net_deg)
+    if turned >= cfg.u_turn_min_deg:
+        return [must_happen(c.describe(), f"turns the ego around (≥ {cfg.turn_around_min_deg:.0f}° at walking pace)",
+                            f"turns {f.heading.net_deg:+.0f}°", 0.0)]
+    if turned < cfg.turn_around_min_deg:
+        return [must_happen(c.describe(), f"turns the ego around (≥ {cfg.turn_around_min_deg:.0f}° at walking pace)",
+                            f"turns {f.heading.net_deg:+.0f}°", _ratio(cfg.turn_around_min_deg / max(turned, 1e-3)))]
+    return [must_happen(c.describe(), f"turns at walking pace (≤ {cfg.creep_max_speed_mps:.0f} m/s), not a plain turn",
+                        f"turns {f.heading.net_deg:+.0f}°, {_speeds(f)}", _ratio(s.v_max_mps / cfg.creep_max_speed_mps))]
+
+
+def check_park(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """Parking comes to rest (or is about to); "pull into the space on the right" also goes that way, by a
+    sideways move or a turn, and not the other way."""
+    s = f.speed
+    at_rest = s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps
+    resting = s.stops or plan_stopping(f, cfg) is not None or s.v_end_mps <= cfg.stop_near_speed_mps
+    out = [must_happen(c.describe(), "comes to rest", f"{_speeds(f)}{': already parked' if at_rest else ''}",
+                       0.0 if resting or at_rest else _ratio(1.0 + s.v_end_mps / max(s.v0_mps, 1.0)))]
+    d = c.direction
+    if d is None:
+        return out
+    if s.path_m < cfg.creep_min_path_m:  # "pull into the space on the right" moves there
+        out.append(must_happen(c.describe(), f"goes {d} into the space", f"moves {_m(s.path_m)}", 1.5))
+        return out
+    signed = f.heading.net_deg if d == "left" else -f.heading.net_deg
+    lat = f.lateral
+    toward = lat.toward(d) if lat.source != "none" else 0.0
+    away = lat.toward(OTHER[d]) if lat.source != "none" else 0.0
+    if signed <= -cfg.turn_min_deg or (away > _lat_tol(f, cfg) and away > toward and signed < cfg.turn_min_deg):
+        out.append(Check(c.describe(), f"goes {d} into the space", f"turns {f.heading.net_deg:+.0f}°, moves {_m(away)} {OTHER[d]}",
+                         _ratio(max(-signed / cfg.turn_min_deg, away / _lat_tol(f, cfg)))))
+    else:
+        went = signed >= cfg.turn_min_deg or toward >= cfg.nudge_min_m
+        out.append(must_happen(c.describe(), f"goes {d} into the space (a turn ≥ {cfg.turn_min_deg:.0f}° or {_limit(cfg.nudge_min_m)} over)",
+                               f"turns {f.heading.net_deg:+.0f}°, moves {_m(toward)} {d}",
+                               0.0 if went else _ratio(cfg.nudge_min_m / max(toward, 1e-3))))
+    return out
+
+
 def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Creeping is moving, slowly: neither standing still nor driving off at speed."""
     s = f.speed
@@ -821,6 +871,8 @@ CHECKS: dict[str, tuple[CheckFn, ...]] = {
     "proceed": (check_proceed,),
     "proceed_slowly": (check_proceed_slowly,),
     "reverse": (check_reverse,),
+    "turn_around": (check_turn_around,),
+    "park": (check_park,),
 }
 """Maneuvers with no entry (adjust speed, match speed) impose nothing checkable on the plan alone."""
 
@@ -873,6 +925,10 @@ def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredCo
         return max(s.final_forward_m, 0.0) / (2 * cfg.creep_min_path_m), f"{_speeds(f)}, {s.final_forward_m:+.1f} m forward"
     if maneuver == "reverse":
         return -s.final_forward_m / cfg.creep_min_path_m, f"ends {s.final_forward_m:+.1f} m forward"
+    if maneuver == "turn_around":  # "no three-point turn here": the plan turns about as one does
+        turned = abs(f.heading.net_deg)
+        return (turned / cfg.turn_around_min_deg if s.v_max_mps <= cfg.creep_max_speed_mps else
+                turned / cfg.u_turn_min_deg), f"turns {f.heading.net_deg:+.0f}°, {_speeds(f)}"
     # yield, queue, wait: the plan alone cannot tell whether a slowdown gives way to someone; keep lane/distance,
     # gaps and speed matching are not prohibitions these facts can answer
     return 0.0, "not checkable"

@@ -45,6 +45,8 @@ class StructuredConfig:
     lane_change_max_heading_deg: float = 60.0  # a "lane change" that rotates this much is a turn
     straight_max_deg: float = 30.0  # "go straight" / "through the intersection" tolerates road curvature
     u_turn_min_deg: float = 150.0
+    # a three-point turn takes longer than the horizon; its first legs, at walking pace, turn the ego this much
+    turn_around_min_deg: float = 45.0
     u_turn_margin_deg: float = 30.0  # a plain turn's score rises over this much below the U-turn bound
     course_chord_m: float = 5.0  # the direction of travel at the end is read over this much of the path
     # on a map, a turn the plan has not completed within the horizon still holds where the lanes show it:
