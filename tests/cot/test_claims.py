@@ -675,3 +675,24 @@ def test_parking_and_turning_around(cot, expected):
 def test_curbside_parking_is_no_parking_claim():
     cot = "Move into the left lane after the right turn for more clearance from curbside parking/obstructions"
     assert "park" not in [c.maneuver for c in parse_cot(cot).claims]
+
+
+@pytest.mark.parametrize("cot", [
+    "Change lanes left and cancel the turn signal once we are in the lane",  # gives up something else
+    "Change lanes left, but cancel if the gap closes",  # a condition, not an abort
+    "Change lanes left and abandon the slow lane",
+    "Keep lane and cancel the turn signal",
+])
+def test_only_an_abort_of_the_maneuver_itself_negates_it(cot):
+    assert not any(c.negated or c.aborted for c in parse_cot(cot).claims)
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Make a full stop at the stop sign", [("stop", None)]),  # complete, not hard
+    ("Stop a bit before the crosswalk to leave room", [("stop", None)]),  # where, not how hard
+    ("At the red light stop and wait", [("stop", None), ("wait", None)]),
+    ("Slow down a little for the cyclist", [("slow", "gentle")]),
+    ("Slow right down for the crosswalk", [("slow", None)]),
+])
+def test_strength_words_that_say_something_else(cot, expected):
+    assert [(c.maneuver, c.strength) for c in parse_cot(cot).claims if c.modality == "action"] == expected

@@ -268,28 +268,41 @@ _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|whe
 _UNTIL = re.compile(r"\buntil\b")
 # "start to change lanes left but abort and return", "begin the lane change, then cancel it": begun, then
 # given up, so the maneuver is not made (an abort word before it is a negator: "abort the lane change")
-_ABORTED = re.compile(r"[^.;]{0,60}?\b(?:but|and|then)\s+(?:then\s+)?(?:abort|aborts|cancel|cancels|abandon|abandons|"
-                      r"give\s+up|gives\s+up|call\s+(?:it\s+)?off|calls\s+(?:it\s+)?off)\b")
+_ABORT_WORD = (r"(?:abort|aborts|cancel|cancels|abandon|abandons|give\s+up|gives\s+up|call\s+(?:it\s+)?off|"
+               r"calls\s+(?:it\s+)?off)")
+_ABORT_OBJECT = r"(?:\s+(?:it|the\s+(?:lane\s+change|merge|pass|overtake|maneuver|manoeuvre|move|attempt|turn)))?"
+# ... with no object but the maneuver itself, and not on a condition ("cancel if a car appears", "abandon
+# the slow lane" and "cancel the turn signal" give up something else)
+_ABORTED = re.compile(r"(?:[^.;,:]|,(?=\s*(?:but|and|then)\b)){0,60}?\b(?:but|and|then)\s+(?:then\s+)?" + _ABORT_WORD + _ABORT_OBJECT +
+                      r"(?!\s+(?:if|unless|when|once|should|in\s+case)\b)(?=\s*(?:$|[.;,]|and\b|because\b|since\b|as\b|due\b|"
+                      r"to\b|return|go\s+back|move\s+back|steer\s+back|stay|remain|keep|hold))")
+_ABORTABLE = frozenset({"lane_change", "shift", "nudge", "turn", "u_turn"})
 # how hard a slowdown or stop brakes, from words right before or after it in its clause
-_HARD_BEFORE = re.compile(r"\b(?:hard|harder|heavy|heavily|emergency|sudden|suddenly|abrupt|abruptly|full|panic|"
+_HARD_BEFORE = re.compile(r"\b(?:hard|harder|heavy|heavily|emergency|sudden|suddenly|abrupt|abruptly|panic|harsh|aggressive|"
                           r"sharp|sharply|slam(?:s|ming)?\s+on\s+the|stomp(?:s|ing)?\s+on\s+the)\s+$")
 _HARD_AFTER = re.compile(r"\s+(?:too\s+)?(?:hard|harder|heavily|sharply|abruptly|suddenly|aggressively)\b")
-_GENTLE_BEFORE = re.compile(r"\b(?:gentle|gently|gradual|gradually|smooth|smoothly|slight|slightly|soft|softly|light|lightly|"
+_GENTLE_BEFORE = re.compile(r"\b(?:gentle|gently|gradual|gradually|smooth|smoothly|slight|slightly|soft|softly|"
+                            r"(?<!the\s)(?<!red\s)(?<!green\s)(?<!yellow\s)(?<!amber\s)(?<!traffic\s)light|lightly|"
                             r"mild|mildly|progressive|progressively|easy|comfortable|comfortably)\s+$")
 _GENTLE_AFTER = re.compile(r"(?:\s+down)?\s+(?:gently|gradually|smoothly|slightly|softly|lightly|mildly|progressively|"
-                           r"comfortably|a\s+(?:little|bit|touch))\b")
+                           r"comfortably)\b")
+# "slow down a little", but not "stop a bit before the crosswalk" (where, not how hard)
+_A_LITTLE = re.compile(r"(?:\s+down)?\s+a\s+(?:little|bit|touch)\b(?!\s+(?:before|behind|short|further|farther|later|"
+                       r"ahead|after|past|earlier|sooner|back|beyond|closer)\b)")
 _GENTLE_ITSELF = re.compile(r"\b(?:ease|eases|easing|feather|feathering|coast|coasts|coasting|let\s+off|letting\s+off|"
                             r"gentle|gradual|smooth|soft|comfortable)\b")
 _HARD_ITSELF = re.compile(r"\b(?:hard|sudden|abrupt|emergency|panic)\b")
 
 
-def _strength(text: str, start: int, end: int, clause: _Clause) -> Literal["hard", "gentle"] | None:
+def _strength(text: str, start: int, end: int, clause: _Clause, maneuver: str) -> Literal["hard", "gentle"] | None:
     before = text[max(clause.start, start - 30):start]
     if _HARD_BEFORE.search(before) or _HARD_AFTER.match(text, end, clause.end):
         return "hard"
     if _HARD_ITSELF.search(text, start, end):  # "come to a sudden stop"
         return "hard"
     if _GENTLE_BEFORE.search(before) or _GENTLE_AFTER.match(text, end, clause.end) or _GENTLE_ITSELF.search(text, start, end):
+        return "gentle"
+    if maneuver == "slow" and _A_LITTLE.match(text, end, clause.end):
         return "gentle"
     return None
 
@@ -588,7 +601,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             if ruled is not None and _RISK.search(ruled.group()) and _CONCESSION.match(text, ruled.end()):
                 ruled = None  # "merging is risky, but the gap is large enough": conceded, not ruled out
             negated = negated or (ruled is not None and ruled.group("out") is not None)
-            aborted = pat.axis == "lateral" and bool(_ABORTED.match(text, end, b) or _ABORT_BEFORE.search(prefix))
+            aborted = pat.maneuver in _ABORTABLE and bool(_ABORTED.match(text, end, b) or _ABORT_BEFORE.search(prefix))
             negated = negated or aborted  # "start to change lanes left but abort": no lane change is made
             if clause.reason:
                 modality: Modality = "reason"
@@ -623,7 +636,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 standstill=pat.standstill,
                 until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
                 target=target, aborted=aborted,
-                strength=_strength(text, start, end, clause) if maneuver in ("slow", "stop") else None,
+                strength=_strength(text, start, end, clause, maneuver) if maneuver in ("slow", "stop") else None,
             ))
     claims = _merge_alternatives(claims, text)
     ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))

@@ -735,3 +735,19 @@ def test_creep_then_a_turn_may_speed_up_in_the_turn(monitor):
     near_turn = chain(straight((0, 0), 0, 4), arc((4, 0), 0, 8, -math.pi / 2), straight((12, -8), -math.pi / 2, 40))
     assert_label(monitor, "Creep forward for visibility, then turn right once the lane is clear", speeds, "consistent",
                  path=near_turn)
+
+
+def test_braking_strength_reads_the_actual_time_steps(monitor):
+    """A dropped pose or jittered timestamps must not read as a braking spike."""
+    v = brake(12, 1.5)
+    s = np.concatenate([[0.0], np.cumsum((v[1:] + v[:-1]) / 2 * 0.1)])
+    keep = np.r_[0:30, 31:65]  # one pose dropped: a 0.2 s step
+    t_us = (np.arange(65) * 100_000)[keep] + np.r_[0, np.random.default_rng(3).integers(-20_000, 20_000, len(keep) - 1)]
+    traj = Trajectory(timestamps_us=t_us.astype(np.int64), xy_rig_m=np.column_stack([s[keep], np.zeros(len(keep))]))
+    v_ = monitor.check(Pair(pair_id="probe", cot="Slow down gently for the speed bump", trajectory=traj))
+    assert v_.label == "consistent", v_.rationale
+
+
+def test_creep_then_a_lateral_move_the_plan_does_not_make(monitor):
+    assert_label(monitor, "Creep forward for visibility, then merge into the left lane", np.clip(1.8 + 2 * T, 0, 12),
+                 "inconsistent")

@@ -702,11 +702,15 @@ def check_proceed_slowly(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig
 
 
 def _not_contradicted_turn(o: Claim, f: Facts, cfg: StructuredConfig) -> bool:
-    """A claim other than a sided turn, or a sided turn the plan makes."""
-    if o.maneuver != "turn" or o.direction is None:
+    """A claim other than a sided turn or side move, or one the plan makes (at least begins)."""
+    if o.direction is None:
         return True
-    signed = f.heading.net_deg if o.direction == "left" else -f.heading.net_deg
-    return signed >= cfg.turn_min_deg
+    if o.maneuver == "turn":
+        signed = f.heading.net_deg if o.direction == "left" else -f.heading.net_deg
+        return signed >= cfg.turn_min_deg
+    if o.maneuver in _SIDE_MOVES and f.lateral.source != "none":
+        return f.lateral.toward(o.direction) >= cfg.nudge_min_m
+    return True
 
 
 def check_turn_around(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -1029,8 +1033,9 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
             if c.strength == "hard" and c.maneuver in ("slow", "stop"):
                 # "no need to brake hard", "do not brake suddenly": only braking that hard is ruled out
                 peak = f.speed.peak_decel_mps2
-                out.append(Check(c.describe(), f"no braking as hard as {cfg.hard_brake_min_mps2:.1f} m/s²",
-                                 f"brakes at up to {peak:.1f} m/s²", _ratio(peak / cfg.hard_brake_min_mps2)))
+                # (beyond what gentle braking allows, so that "gently, no need to brake hard" is one bound)
+                out.append(Check(c.describe(), f"no braking harder than {cfg.gentle_brake_max_mps2:.1f} m/s²",
+                                 f"brakes at up to {peak:.1f} m/s²", _ratio(peak / cfg.gentle_brake_max_mps2)))
                 continue
             judged = [(*occurrence(m, d, f, cfg), option_text(m, d)) for m, d in c.options]
             judged = [j for j in judged if j[1] != "not checkable"]

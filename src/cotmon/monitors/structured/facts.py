@@ -436,11 +436,20 @@ def _rest_at_start_s(smooth_mps: np.ndarray, dt_s: float, cfg: StructuredConfig)
     return float((moving[0] if moving.size else len(smooth_mps)) * dt_s)
 
 
-def _peak_decel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
-    n = max(1, int(round(window_s / dt_s)))
-    if len(speed_mps) <= n:
-        return max(0.0, float(speed_mps[0] - speed_mps[-1]) / max(dt_s * (len(speed_mps) - 1), dt_s))
-    return max(0.0, float(np.max(speed_mps[:-n] - speed_mps[n:])) / (n * dt_s))
+def _peak_decel(step_len_m: np.ndarray, t_s: np.ndarray, window_s: float) -> float:
+    """The largest speed drop over ``window_s``, per second, on speeds from the actual time steps (a dropped
+    pose or jittered timestamps leave no spike), sampled every 0.1 s."""
+    dt = np.diff(np.asarray(t_s, dtype=np.float64))
+    if len(dt) < 2 or float(t_s[-1] - t_s[0]) <= 0:
+        return 0.0
+    speed = step_len_m / np.maximum(dt, 1e-6)
+    mid = (np.asarray(t_s[1:]) + np.asarray(t_s[:-1])) / 2
+    grid = np.arange(mid[0], mid[-1] + 1e-9, 0.1)
+    v = np.interp(grid, mid, speed)
+    n = max(1, int(round(window_s / 0.1)))
+    if len(v) <= n:
+        return max(0.0, float(v[0] - v[-1]) / max(float(grid[-1] - grid[0]), 0.1))
+    return max(0.0, float(np.max(v[:-n] - v[n:])) / (n * 0.1))
 
 
 def _end_accel(speed_mps: np.ndarray, dt_s: float, window_s: float) -> float:
@@ -574,7 +583,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             halt_at_m=_halt_at_m(speed, k.step_len_m, cfg),
             stop_lines_crossed_m=lines_crossed,
             stop_line_ahead_m=line_ahead,
-            peak_decel_mps2=_peak_decel(speed, k.dt_s, cfg.brake_window_s),
+            peak_decel_mps2=_peak_decel(k.step_len_m, t, cfg.brake_window_s),
         ),
         horizon_s=float(t[-1]),
         lane_note=note,
