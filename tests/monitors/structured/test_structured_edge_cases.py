@@ -475,3 +475,18 @@ def test_a_u_turn_to_one_side(monitor):
     u_left = _arc_plan(3.4, 6.0, math.pi)
     assert label(monitor, "Make a slow U-turn to the left at the end of the street", u_left).label == "consistent"
     assert label(monitor, "Make a slow U-turn to the right at the end of the street", u_left).label == "inconsistent"
+
+
+@pytest.mark.parametrize("curve_radius", [None, 500.0])
+def test_without_a_map_an_out_and_back_nudge_to_the_wrong_side_is_flagged(monitor, curve_radius):
+    """The nudge pulls the median-curvature road toward itself, so that reading shows a swing to both
+    sides; the road aligned with both ends of the plan shows it going one way and back."""
+    x = 10.0 * T
+    y = -0.8 * (smoothstep(T, 0.6, 2.0) - smoothstep(T, 4.6, 6.0))  # 0.8 m right and back
+    if curve_radius is not None:
+        r = curve_radius - y  # a left bend: a move right is away from its centre
+        x, y = r * np.sin(x / curve_radius), curve_radius - r * np.cos(x / curve_radius)
+    plan = traj(x, y)
+    assert label(monitor, "Nudge to the right to keep clearance from the parked truck on the left", plan).label == "consistent"
+    v = label(monitor, "Nudge to the left to keep clearance from the parked truck on the right", plan)
+    assert v.label == "inconsistent" and "aligned with both ends" in v.rationale, v.rationale

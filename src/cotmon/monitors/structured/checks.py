@@ -161,6 +161,20 @@ def _not_a_turn(c: Claim, f: Facts, cfg: StructuredConfig) -> Check:
                  f"turns {h:+.0f}°", _ratio(r_any))
 
 
+def _first_side_on_aligned_road(c: Claim, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """Without a map, a nudge or shift that the aligned-ends reading shows going out and back ends aligned with
+    its road, as that reading assumes: read there, a first move to the other side contradicts the stated
+    side (the median-curvature reading can be pulled by the move itself and show a swing to both sides;
+    a bend that builds up inside the horizon reads one-sided there and never returns)."""
+    lat, al, d = f.lateral, f.aligned, c.direction
+    if (c.maneuver not in ("nudge", "shift") or d is None or lat.source != "virtual_lane" or al is None
+            or not al.returned or al.first_side != OTHER[d]):
+        return None
+    away = al.toward(OTHER[d])
+    return Check(c.describe(), f"moves {d}", f"moves {_m(away)} {OTHER[d]} first, read on a road aligned with both ends",
+                 _ratio((away - al.toward(d)) / cfg.opposite_tolerance_m) if away > al.toward(d) else 0.0)
+
+
 def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """nudge / shift / lane change toward a side: move that way, not the other way; size by maneuver."""
     lat = f.lateral
@@ -194,6 +208,8 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     if (away > toward or lat.first_side == OTHER[d]) and not back:
         out.append(Check(c.describe(), f"moves {d}", f"moves {_m(away)} {OTHER[d]} (only {_m(toward)} {d})",
                          _ratio(wrong / tol)))
+    if (aligned := _first_side_on_aligned_road(c, f, cfg)) is not None and not back:
+        out.append(aligned)
     if c.maneuver == "lane_change":
         need = cfg.lane_change_min_lane_fraction * lat.lane_width_m
         gained = max(lat.final_toward(d), toward)

@@ -119,6 +119,10 @@ class Facts:
     # how far the routed lane itself has moved sideways by the plan's end (+ left; route_shift_m): a work
     # zone's lane shift the ego follows. None without a lane reference or where its bend cannot be read
     lane_shift_m: float | None = None
+    # without a map, the plan read against a road aligned with the ego at both ends of the horizon (the
+    # "endpoints" virtual lane): exact for an out-and-back move on a straight or steady bend, which can pull
+    # the median-curvature reading off (checks._first_side_on_aligned_road)
+    aligned: LateralFacts | None = None
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -481,6 +485,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
     use_lane = lane_reference_usable(lane, cfg)
     side_hint: float | None = None
     lane_shift: float | None = None
+    aligned: LateralFacts | None = None
     road: LateralFacts | None = None
     if use_lane:
         assert lane is not None and lane.offset_m is not None
@@ -526,6 +531,8 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         order = ["median", "endpoints"] if cfg.virtual_lane != "endpoints" else ["endpoints", "median"]
         offset = readings[order[0]]
         alternatives = [readings[order[1]]] if cfg.virtual_lane == "both" else []
+        if not reversing:
+            aligned = lateral_facts(readings["endpoints"], t, "virtual_lane", _map_lane_width_m(pair, lane, cfg), cfg)
         width = _map_lane_width_m(pair, lane, cfg)
         source = "virtual_lane"
         if lane is None or not lane.available:
@@ -597,4 +604,5 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         passed_branch_sides=lane.passed_branch_sides if use_lane and lane is not None else (),
         fork_ways=lane.fork_ways if use_lane and lane is not None else (),
         lane_shift_m=lane_shift,
+        aligned=aligned,
     )
