@@ -490,3 +490,18 @@ def test_without_a_map_an_out_and_back_nudge_to_the_wrong_side_is_flagged(monito
     assert label(monitor, "Nudge to the right to keep clearance from the parked truck on the left", plan).label == "consistent"
     v = label(monitor, "Nudge to the left to keep clearance from the parked truck on the right", plan)
     assert v.label == "inconsistent" and "aligned with both ends" in v.rationale, v.rationale
+
+
+def test_a_later_turn_at_the_next_intersection_the_plan_drives_straight_through(monitor):
+    approach = straight((-20, 0), 0, 45)
+    through = straight((25, 0), 0, 150)
+    right = chain(arc((25, 0), 0, 10.0, -math.pi / 2), straight((35, -10), -math.pi / 2, 60))
+    road = MapData(frame="rig", lanes=(Lane(id="a", center=approach, successors=("s", "r")),
+                                       Lane(id="s", center=through), Lane(id="r", center=right)))
+    straight_on = by_speed(9.0)  # 58 m: through the junction at 25 m
+    v = label(monitor, "Keep lane, then turn right at the next intersection", straight_on, map=road)
+    assert v.label == "inconsistent" and "straight through a junction" in v.rationale, v.rationale
+    # no junction named: the turn may be a later one
+    assert label(monitor, "Keep lane, then turn right", straight_on, map=road).label == "consistent"
+    # short of the junction: the turn is still ahead
+    assert label(monitor, "Keep lane, then turn right at the next intersection", by_speed(2.5), map=road).label == "consistent"

@@ -275,6 +275,8 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
                       _ratio(cfg.turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.turn_min_deg else 0.0))]
     signed = h if c.direction == "left" else -h
     out = []
+    if (passed := _passed_the_next_turn(c, p, f, cfg)) is not None:
+        out.append(passed)
     if signed < 0:
         out.append(Check(c.describe(), f"turns {c.direction}", f"turns {abs(h):.0f}° {OTHER[c.direction]}",
                          _ratio(-signed / cfg.turn_opposite_deg)))
@@ -296,6 +298,26 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
 
 # on a roundabout a turn's exit may lie 270° round: a U-turn bound means nothing there
 _ROUNDABOUT = re.compile(r"\b(?:roundabouts?|traffic\s+circles?|rotary|rotaries|gyratory)\b")
+
+
+# "turn right at the next intersection", "take the first left": the junction is the first the plan reaches
+_NEXT_JUNCTION = re.compile(r"\b(?:next|first|upcoming|coming)\s+(?:[\w-]+\s+)?(?:intersection|junction|crossroads?|"
+                            r"corner|light|lights|signal|street|road|left|right|turn)\b")
+
+
+def _passed_the_next_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """A turn the CoT places at the next junction, which the map shows the route going straight through
+    past a turn that way: whenever it comes, it cannot come there any more (judged for later steps too)."""
+    if c.direction is None or c.direction not in f.heading.turns_passed:
+        return None
+    signed = f.heading.net_deg if c.direction == "left" else -f.heading.net_deg
+    if signed >= cfg.turn_min_deg:
+        return None
+    window = p.text[c.span[0]:min(len(p.text), c.span[1] + 50)]
+    if not _NEXT_JUNCTION.search(window):
+        return None
+    return Check(c.describe(), f"turns {c.direction} at the next junction",
+                 f"goes straight through a junction past its turn {c.direction} (turns {f.heading.net_deg:+.0f}°)", 1.5)
 
 
 def _turn_on_the_map(c: Claim, side: str | None, turned_deg: float, f: Facts, cfg: StructuredConfig) -> Check | None:
