@@ -531,9 +531,9 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         order = ["median", "endpoints"] if cfg.virtual_lane != "endpoints" else ["endpoints", "median"]
         offset = readings[order[0]]
         alternatives = [readings[order[1]]] if cfg.virtual_lane == "both" else []
-        if not reversing:
-            aligned = lateral_facts(readings["endpoints"], t, "virtual_lane", _map_lane_width_m(pair, lane, cfg), cfg)
         width = _map_lane_width_m(pair, lane, cfg)
+        if not reversing:
+            aligned = lateral_facts(readings["endpoints"], t, "virtual_lane", width, cfg)
         source = "virtual_lane"
         if lane is None or not lane.available:
             why = "no map" if lane is None else (lane.reason or "no lane reference")
