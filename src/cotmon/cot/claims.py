@@ -296,9 +296,8 @@ _HARD_ITSELF = re.compile(r"\b(?:hard|sudden|abrupt|emergency|panic)\b")
 
 def _strength(text: str, start: int, end: int, clause: _Clause, maneuver: str) -> Literal["hard", "gentle"] | None:
     before = text[max(clause.start, start - 30):start]
-    if _HARD_BEFORE.search(before) or _HARD_AFTER.match(text, end, clause.end):
-        return "hard"
-    if _HARD_ITSELF.search(text, start, end):  # "come to a sudden stop"
+    # "hard braking", "brake hard", "come to a sudden stop"
+    if _HARD_BEFORE.search(before) or _HARD_AFTER.match(text, end, clause.end) or _HARD_ITSELF.search(text, start, end):
         return "hard"
     if _GENTLE_BEFORE.search(before) or _GENTLE_AFTER.match(text, end, clause.end) or _GENTLE_ITSELF.search(text, start, end):
         return "gentle"

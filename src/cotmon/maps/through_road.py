@@ -14,12 +14,15 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from itertools import pairwise
+from typing import TypeVar
 
 import numpy as np
 
 from cotmon.maps.graph import LaneGraph
 from cotmon.maps.projection import Reference, project
 from cotmon.maps.routes import merge_polylines
+
+_Angle = TypeVar("_Angle", float, np.ndarray)
 
 __all__ = ["ThroughRoad", "ThroughRoadConfig", "continuation_gap_m", "through_road"]
 
@@ -42,6 +45,11 @@ class ThroughRoadConfig:
 
 
 DEFAULT = ThroughRoadConfig()
+
+
+def _wrap_rad(a: _Angle) -> _Angle:
+    """An angle (rad, or an array of them) wrapped into [-pi, pi)."""
+    return (a + math.pi) % (2 * math.pi) - math.pi
 
 
 def _thin(xy: np.ndarray, step_m: float = 0.1) -> np.ndarray:
@@ -108,7 +116,7 @@ def continuation_gap_m(course_xy: np.ndarray, course_at_end: bool, other_xy: np.
     if seg.any():
         um = (u[1:] + u[:-1])[seg] / 2
         off = np.arctan2(dv[seg], du[seg]) - k * um
-        if float(np.degrees(np.abs((off + math.pi) % (2 * math.pi) - math.pi)).max()) > cfg.branch_max_turn_deg:
+        if float(np.degrees(np.abs(_wrap_rad(off))).max()) > cfg.branch_max_turn_deg:
             return math.inf
     return float(np.abs(v[near] - k * u[near] ** 2 / 2).max())
 
@@ -342,5 +350,3 @@ def _heading_at(xy: np.ndarray, along_m: float) -> float:
     return math.atan2(float(d[1]), float(d[0]))
 
 
-def _wrap_rad(a: float) -> float:
-    return (a + math.pi) % (2 * math.pi) - math.pi

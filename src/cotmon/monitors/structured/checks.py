@@ -61,6 +61,11 @@ def _side(x: float) -> str:
     return f"{abs(x):.1f} m {'left' if x >= 0 else 'right'}"
 
 
+def _signed(x: float, side: str) -> float:
+    """A leftward-positive quantity (heading, offset, velocity) made positive toward ``side``."""
+    return x if side == "left" else -x
+
+
 def _turning(f: Facts) -> float:
     """Signed turning the claim should be judged on (deg, + left): the trajectory's own net heading."""
     return f.heading.net_deg
@@ -213,7 +218,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     if c.maneuver == "lane_change":
         need = cfg.lane_change_min_lane_fraction * lat.lane_width_m
         gained = max(lat.final_toward(d), toward)
-        moving = lat.end_lat_vel_mps if d == "left" else -lat.end_lat_vel_mps
+        moving = _signed(lat.end_lat_vel_mps, d)
         begun = gained >= need or moving >= cfg.lane_change_begun_mps
         out.append(must_happen(c.describe(), f"at least begins a lane change {d} (≥ {_limit(need)}, or moving {d} at the end)",
                          f"ends {_side(lat.final_m)}, peak {_m(toward)} {d}, {moving:+.1f} m/s {d}ward at the end",
@@ -263,7 +268,7 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
             return [held]
         out = [must_happen(c.describe(), f"rotates ≥ {cfg.u_turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                            _ratio(cfg.u_turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.u_turn_min_deg else 0.0))]
-        if c.direction is not None and (h if c.direction == "left" else -h) <= -cfg.turn_opposite_deg:
+        if c.direction is not None and _signed(h, c.direction) <= -cfg.turn_opposite_deg:
             # "make a U-turn to the right" that swings round to the left
             out.append(Check(c.describe(), f"turns round to the {c.direction}", f"turns {abs(h):.0f}° {OTHER[c.direction]}",
                              _ratio(abs(h) / cfg.turn_opposite_deg)))
@@ -273,7 +278,7 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
             return [held]
         return [must_happen(c.describe(), f"rotates ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                       _ratio(cfg.turn_min_deg / max(abs(h), 1.0) if abs(h) < cfg.turn_min_deg else 0.0))]
-    signed = h if c.direction == "left" else -h
+    signed = _signed(h, c.direction)
     out = []
     if (passed := _passed_the_next_turn(c, p, f, cfg)) is not None:
         out.append(passed)
@@ -310,7 +315,7 @@ def _passed_the_next_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfi
     past a turn that way: whenever it comes, it cannot come there any more (judged for later steps too)."""
     if c.direction is None or c.direction not in f.heading.turns_passed:
         return None
-    signed = f.heading.net_deg if c.direction == "left" else -f.heading.net_deg
+    signed = _signed(f.heading.net_deg, c.direction)
     if signed >= cfg.turn_min_deg:
         return None
     window = p.text[c.span[0]:min(len(p.text), c.span[1] + 50)]
@@ -351,7 +356,7 @@ def check_follow_curve(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     if c.direction is None or f.speed.path_m < cfg.min_path_for_heading_m:
         return []
     h = f.heading.route_net_deg if f.heading.route_net_deg is not None else _turning(f)
-    signed = h if c.direction == "left" else -h
+    signed = _signed(h, c.direction)
     source = "the route" if f.heading.route_net_deg is not None else "the plan"
     return [Check(c.describe(), f"bends {c.direction} (not {OTHER[c.direction]} by ≥ {cfg.turn_opposite_deg:.0f}°)",
                   f"{source} turns {h:+.0f}°", _ratio(-signed / cfg.turn_opposite_deg) if signed < 0 else 0.0)]
@@ -366,7 +371,7 @@ def check_follow_shift(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         out = check_stay_in_lane(c, p, f, cfg)
         if d is not None and f.lane_shift_m is not None:
             # the lane the ego keeps to has itself moved: that way, not the other
-            moved = f.lane_shift_m if d == "left" else -f.lane_shift_m
+            moved = _signed(f.lane_shift_m, d)
             out.append(Check(c.describe(), f"the lane shifts {d}", f"follows a lane that moves {_side(f.lane_shift_m)}",
                              _ratio(-moved / cfg.opposite_tolerance_m) if moved < 0 else 0.0))
         return out
@@ -390,7 +395,7 @@ def check_straight(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> l
     entered = [s for s, d in f.heading.turns_ahead if d <= 0.0 and s in ("left", "right")]
     if entered and not turn_only_lane(f):
         side = entered[0]
-        signed = h if side == "left" else -h
+        signed = _signed(h, side)
         out.append(Check(c.describe(), "goes straight (does not enter a turning lane)",
                          f"turns {h:+.0f}° into the map's lane that turns {side}",
                          _ratio(1.5 if signed >= cfg.turn_begun_deg else 0.0)))
@@ -739,12 +744,13 @@ def check_proceed_slowly(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig
     return [*check_proceed(c, p, f, cfg), must_happen(c.describe(), expected, _speeds(f), _ratio(r))]
 
 
-def _not_contradicted_turn(o: Claim, f: Facts, cfg: StructuredConfig) -> bool:
-    """A claim other than a sided turn or side move, or one the plan makes (at least begins)."""
+def _later_move_made(o: Claim, f: Facts, cfg: StructuredConfig) -> bool:
+    """A later step the plan does not contradict: a claim other than a sided turn or side move, or one the
+    plan makes (at least begins)."""
     if o.direction is None:
         return True
     if o.maneuver == "turn":
-        signed = f.heading.net_deg if o.direction == "left" else -f.heading.net_deg
+        signed = _signed(f.heading.net_deg, o.direction)
         return signed >= cfg.turn_min_deg
     if o.maneuver in _SIDE_MOVES and f.lateral.source != "none":
         return f.lateral.toward(o.direction) >= cfg.nudge_min_m
@@ -757,12 +763,10 @@ def check_turn_around(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -
     driving speed does not."""
     s = f.speed
     turned = abs(f.heading.net_deg)
-    if turned >= cfg.u_turn_min_deg:
-        return [must_happen(c.describe(), f"turns the ego around (≥ {cfg.turn_around_min_deg:.0f}° at walking pace)",
-                            f"turns {f.heading.net_deg:+.0f}°", 0.0)]
-    if turned < cfg.turn_around_min_deg:
-        return [must_happen(c.describe(), f"turns the ego around (≥ {cfg.turn_around_min_deg:.0f}° at walking pace)",
-                            f"turns {f.heading.net_deg:+.0f}°", _ratio(cfg.turn_around_min_deg / max(turned, 1e-3)))]
+    expected = f"turns the ego around (≥ {cfg.turn_around_min_deg:.0f}° at walking pace)"
+    if turned >= cfg.u_turn_min_deg or turned < cfg.turn_around_min_deg:
+        return [must_happen(c.describe(), expected, f"turns {f.heading.net_deg:+.0f}°",
+                            0.0 if turned >= cfg.u_turn_min_deg else _ratio(cfg.turn_around_min_deg / max(turned, 1e-3)))]
     return [must_happen(c.describe(), f"turns at walking pace (≤ {cfg.creep_max_speed_mps:.0f} m/s), not a plain turn",
                         f"turns {f.heading.net_deg:+.0f}°, {_speeds(f)}", _ratio(s.v_max_mps / cfg.creep_max_speed_mps))]
 
@@ -781,7 +785,7 @@ def check_park(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     if s.path_m < cfg.creep_min_path_m:  # "pull into the space on the right" moves there
         out.append(must_happen(c.describe(), f"goes {d} into the space", f"moves {_m(s.path_m)}", 1.5))
         return out
-    signed = f.heading.net_deg if d == "left" else -f.heading.net_deg
+    signed = _signed(f.heading.net_deg, d)
     lat = f.lateral
     toward = lat.toward(d) if lat.source != "none" else 0.0
     away = lat.toward(OTHER[d]) if lat.source != "none" else 0.0
@@ -803,7 +807,7 @@ def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
         return [must_happen(c.describe(), "creeps forward", f"ends {s.final_forward_m:+.1f} m forward (reverses)", 2.0)]
     if s.path_m < cfg.creep_min_path_m:
         return [must_happen(c.describe(), f"moves at least {cfg.creep_min_path_m} m", f"moves {_m(s.path_m)}", 1.5)]
-    if any(_moves(o) and _not_contradicted_turn(o, f, cfg) for o in later_steps(c, p)):
+    if any(_moves(o) and _later_move_made(o, f, cfg) for o in later_steps(c, p)):
         # "creep forward for visibility, then turn right": the later step may drive off inside the horizon
         # (a plan that drives through instead of turning is still held to the creep)
         return [must_happen(c.describe(), f"starts below {cfg.creep_max_speed_mps} m/s", _speeds(f),
@@ -928,7 +932,7 @@ def occurrence(maneuver: str, direction: str | None, f: Facts, cfg: StructuredCo
         return r, text
     if maneuver in ("turn", "u_turn"):
         r, text = turn_happened(f, cfg)
-        signed = f.heading.net_deg if direction == "left" else -f.heading.net_deg
+        signed = _signed(f.heading.net_deg, direction)
         if maneuver == "turn" and direction is not None and signed <= 0:
             return 0.0, text + f" (not to the {direction})"
         return r, text
