@@ -696,3 +696,65 @@ def test_only_an_abort_of_the_maneuver_itself_negates_it(cot):
 ])
 def test_strength_words_that_say_something_else(cot, expected):
     assert [(c.maneuver, c.strength) for c in parse_cot(cot).claims if c.modality == "action"] == expected
+
+
+# other registers than the terse one-sentence CoT: verbose reasoning, first person, structured fields
+@pytest.mark.parametrize(("cot", "expected"), [
+    # other road users' progressive verbs, with an adverb or "in my lane", describe them
+    ("Traffic in my lane is slowing because a bus has stopped. I will change lanes to the left.", ["lane_change left"]),
+    ("A large truck in the right lane is slowly overtaking a tractor. Keep speed and continue in the current lane.",
+     ["keep_speed", "keep_lane"]),
+    # a decision stated with "decided to" or "chose to" is the action, not its purpose
+    ("I have decided to keep going straight through the intersection at the current speed.", ["proceed", "keep_speed"]),
+    # ", so I will ..." after a reason resumes the action
+    ("Changing lanes left is not possible because a truck occupies the left lane, so I will stay in my lane.",
+     ["lane_change left", "keep_lane"]),
+    # a concurrent state held throughout is committed to; what goes on meanwhile is not
+    ("I will speed up while keeping my lane.", ["accelerate", "keep_lane"]),
+    ("Maintain space to the lead car while waiting for a gap.", ["keep_distance"]),
+    ("When the bus pulls away, accelerate and follow the bus.", ["accelerate", "keep_distance"]),
+    ("Keep driving straight ahead in the same lane at the same speed.", ["keep_lane", "keep_speed"]),
+    ("Overtake the tractor using the left lane.", ["shift left"]),
+    ("Edge over to the left to clear the parked car.", ["nudge left"]),
+    ("I will proceed and accelerate back up to 40 km/h.", ["proceed", "accelerate"]),  # no reversing
+    ("Back up to the parking space.", ["reverse"]),
+    ("Back up to 2 m behind the car.", ["reverse"]),
+    # other road users' intentions stay theirs
+    ("Slow down; the car ahead may turn right.", ["slow"]),
+    ("The car ahead wants to change lanes left; slow down to let it in.", ["slow"]),
+    ("The driver behind chose to overtake us on the left; keep lane.", ["keep_lane"]),
+    # "follow it" may be the road; a "while" opening a clause concedes; "considered" weighs only what it governs
+    ("The road turns sharply right here; follow it.", []),
+    ("While staying in our lane is an option, the better move is to change lanes left.", ["lane_change left"]),
+    ("I considered the traffic and decided to change lanes left.", ["lane_change left"]),
+])
+def test_other_registers(cot, expected):
+    assert named(cot) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ('{"lateral": "keep lane", "longitudinal": "accelerate", "reason": "merging onto highway traffic flow"}',
+     ["keep_lane", "accelerate"]),
+    ("Lateral: nudge right | Longitudinal: keep speed | Reason: scooter riding close to the lane line",
+     ["nudge right", "keep_speed"]),  # "lateral" is no "later"
+    ("lateral_action: lane_change_right; longitudinal_action: keep_speed", ["lane_change right", "keep_speed"]),
+    # the options weighed, and a question asked, commit to nothing; the answer does
+    ("Options: (a) change lanes left, (b) keep lane. Option (a) is blocked. Final answer: keep lane, maintain speed.",
+     ["keep_lane", "keep_speed"]),
+    ("Q: Should the ego change lanes? A: No. Final answer: keep current lane and speed.", ["keep_lane"]),
+    # a comma before the next key ends the field, so the reason field does not swallow the action after it
+    ("reason: slow lead car, action: change lanes to the left", ["lane_change left"]),
+    ("Slow down, keep lane and stop at the line: the light is red", ["slow", "keep_lane", "stop"]),
+])
+def test_structured_outputs(cot, expected):
+    assert named(cot) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("I considered overtaking the cyclist on the left, but there is oncoming traffic, so I will stay behind it.",
+     [("keep_distance", False)]),
+    ("I decided against moving to the left lane. I will keep my lane.", [("lane_change left", True), ("keep_lane", False)]),
+    ("Slowing down is not the right choice here; gently accelerate.", [("slow", True), ("accelerate", False)]),
+])
+def test_options_considered_and_rejected(cot, expected):
+    assert named_negated(cot) == expected

@@ -27,6 +27,8 @@ Modality = Literal["action", "hedged", "goal", "earlier", "reason"]
 Direction = Literal["left", "right"]
 
 _HYPHENS = str.maketrans({c: "-" for c in "\u2010\u2011\u2012\u2013\u2014\u2212"})
+# structured outputs name maneuvers as identifiers ("lateral_action: lane_change_right"): read them as words
+_UNDERSCORES = str.maketrans({"_": " "})
 
 
 # maneuvers whose wording may state a speed to reach or hold ("accelerate to 60 km/h", "maintain 50 mph")
@@ -150,6 +152,25 @@ class Lexicon:
         return re.compile(r"\b(?:" + "|".join(re.escape(n) for n in self.negators) + r")\b")
 
 
+    @cached_property
+    def hedge_regexes(self) -> dict[bool, tuple[re.Pattern[str] | None, re.Pattern[str] | None]]:
+        """(hedges judged over the window before a maneuver, hedges judged over its own phrase), as whole
+        words, for a first step (False) and a later one (True), where a time ("once ") is no doubt."""
+        def pick(later: bool, phrase: bool) -> re.Pattern[str] | None:
+            return _words_regex(tuple(h for h in self.hedges if (h in self.phrase_hedges) == phrase
+                                      and not (later and h in _TIME_HEDGES)))
+        return {later: (pick(later, False), pick(later, True)) for later in (False, True)}
+
+
+def _words_regex(words: Sequence[str]) -> re.Pattern[str] | None:
+    """Any of ``words`` as whole words ("later", not the start of "lateral"; "if ", not the end of "cliff ")."""
+    alts = [re.escape(w.strip()) + (r"\s" if w.endswith(" ") else r"(?![a-z])") for w in words]
+    return re.compile(r"(?<![a-z])(?:" + "|".join(alts) + ")") if alts else None
+
+
+_TIME_HEDGES = frozenset({"once ", "when safe", "when clear"})  # in a later step, when it happens: no doubt
+
+
 @cache
 def default_lexicon() -> Lexicon:
     raw = json.loads(resources.files("cotmon.cot").joinpath("lexicon.json").read_text(encoding="utf-8"))
@@ -182,7 +203,7 @@ _APOSTROPHES = str.maketrans({c: "'" for c in "\u2018\u2019\u02bc\u2032"})
 
 
 def normalise(text: str) -> str:
-    text = text.translate(_HYPHENS).translate(_APOSTROPHES).lower()
+    text = text.translate(_HYPHENS).translate(_APOSTROPHES).translate(_UNDERSCORES).lower()
     text = re.sub(r"[\"'`\[\]]", " ", text)
     return " ".join(text.split())
 
@@ -190,13 +211,20 @@ def normalise(text: str) -> str:
 # "continue to slow down", "continue following": an auxiliary before another maneuver verb
 _AUXILIARY = re.compile(r"continu(?:e|es|ing)")
 _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
-_SENTENCE = re.compile(r"(?<!\d)[.!?;]+(?!\d)")
+# sentence ends, and in structured outputs the field separators: "Lateral: nudge right | Longitudinal: keep
+# speed", and a comma before the next key ("lateral : keep lane , reason : merging traffic")
+_SENTENCE = re.compile(r"(?<!\d)[.!?;|]+(?!\d)|,(?=\s*[a-z]+(?:\s+[a-z]+){0,2}\s*:(?!\d))")
+# a sentence that asks or lists the options weighs its maneuvers and commits to none ("Should we change
+# lanes?", "Options: (a) change lanes left, (b) keep lane")
+_OPTIONS_OPENER = re.compile(r"\s*(?:the\s+)?(?:options?|alternatives?|candidates?|choices|possible\s+(?:actions|maneuvers|"
+                             r"manoeuvres|options|moves))\s*:")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
 # "continue to follow", "start to slow", "our plan is to keep our lane", "the safest action is to nudge left",
 # "it makes sense to keep distance": the infinitive is the action itself, not its purpose
 _CATENATIVE = re.compile(
     r"\b(?:continue|continues|continuing|start|starts|starting|begin|begins|beginning|need|needs|have|has|had|going|about|"
-    r"(?:(?:our|my|the|ego\s+s)\s+(?:plan|aim|intention|decision)|(?:the\s+)?(?:best|safest|safer|right|correct|"
+    r"decide|decides|decided|choose|chooses|chose|chosen|opt|opts|opted|elect|elects|elected|"
+    r"(?:(?:our|my|the|ego\s+s)\s+(?:plan|aim|intention|decision)|(?:the\s+)?(?:best|better|safest|safer|right|correct|"
     r"preferred|final|chosen|sensible|wisest|prudent|appropriate|only\s+safe)\s+(?:action|option|call|choice|move|"
     r"thing\s+to\s+do|course\s+of\s+action|step|approach|strategy|response|plan|decision))"
     r"(?:\s+(?:here|now|for\s+now|at\s+this\s+point))?\s+(?:is|will\s+be)|makes\s+sense|"
@@ -218,13 +246,21 @@ _CONTRAST_NOT = re.compile(r"(?:,|\band|\bbut)\s+not\s+$")
 _GOAL_PREFIX = re.compile(r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!it\sis\stime\s)(?<!it\ss\stime\s)"
                           r"(?<!\bno\sneed\s)(?<!\bno\sreason\s)\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
+# "maintain space while waiting for a gap": what goes on meanwhile is not itself committed to, except a
+# state held throughout ("speed up while keeping our lane")
 _WHILE = re.compile(r"\bwhile\s+$")
+_HELD_MEANWHILE = frozenset({"keep_lane", "keep_speed", "keep_distance"})
+# ... after the ego's own action: "while" opening a clause may concede ("while staying in our lane is an option")
+_WHILE_OPENS = re.compile(r"(?:^|[,;:]|\b(?:and|but|so))\s*while\s+$")
+# "I considered overtaking the cyclist, but ...": weighed, not done ("I considered the traffic and decided to
+# change lanes" decides)
+_CONSIDERED = re.compile(r"\b(?:considered|weighed|contemplated)\s+(?:(?:briefly|also|first)\s+)?$")
 # "the truck merging from the right": a maneuver word right after another road user describes that user
 # (or the road: "the road splits left", "our lane merges right"), unless it is the ego ("the ego vehicle slows")
 _US = r"(?:us|ego|the\s+ego(?:\s+vehicle|\s+car)?)"  # the ego as an object: "ahead of us", "behind ego"
 _WHERE = (r"(?:ahead(?:\s+of\s+" + _US + r")?|behind(?:\s+" + _US + r")?|in\s+front(?:\s+of\s+" + _US + r")?|"
           r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
-          r"(?:to|on)\s+(?:our|the)\s+(?:left|right)|in\s+(?:the|our)\s+(?:left|right|adjacent|next|other)\s+lane)")
+          r"(?:to|on)\s+(?:our|my|the)\s+(?:left|right)|in\s+(?:the|our|my)\s+(?:(?:left|right|adjacent|next|other|same)\s+)?lane)")
 _OTHER_AGENT = re.compile(
     r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
     r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|road|"
@@ -233,7 +269,32 @@ _OTHER_AGENT = re.compile(
     # lanes to the right", "adjust speed to the vehicle ahead, which is slowing"
     r"(?:(?:\s+" + _WHERE + r")?,\s*(?:which|who)\s+(?:is|are)\s+|\s+"
     # where it is: "the car ahead is slowing", "the car to our left is stopping"
-    r"(?:" + _WHERE + r"\s+)?(?:that\s+|which\s+)?(?:is\s+|are\s+)?)$")
+    # ... and an adverb after its auxiliary: "a truck in the right lane is slowly overtaking a tractor"
+    r"(?:" + _WHERE + r"\s+)?(?:that\s+|which\s+)?(?:(?:is|are)\s+(?:(?:[a-z]+ly|still|also|now|already|just)\s+)?)?)$")
+# "the car ahead may turn right", "the bus that might pull out", "a cyclist who wants to merge left", "the
+# driver behind chose to overtake us": another road user's intention, said with a modal or an intent verb
+# (tested before purpose clauses, whose "to" it shares)
+_OTHER_AGENT_INTENT = re.compile(
+    r"(?<!ego\s)(?<!our\s)(?<!my\s)(?<!autonomous\s)(?<!self-driving\s)(?<!automated\s)(?<!driverless\s)(?<!host\s)"
+    r"\b(?P<who>vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
+    r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?)"
+    r"(?:\s+" + _WHERE + r")?(?:\s*,?\s*(?:that|which|who))?\s+(?:(?:is|are)\s+)?(?:(?:[a-z]+ly|also|still|soon)\s+)?"
+    r"(?:(?:may|might|could|can|will|would|should|must)|(?:wants?|plans?|intends?|tries|trying|means?|seems?|appears?|"
+    r"likely|about|going|decides?|decided|chooses|chose|opts|opted|signals?|signall?ing|preparing|prepares?)\s+to)\s+$")
+def _others_intent(text: str, start: int) -> bool:
+    """The maneuver at ``start`` is another road user's intention (_OTHER_AGENT_INTENT); a CoT that opens on
+    "The vehicle will ..." or "The car should ..." may mean itself (as subjects.py reads a bare subject)."""
+    m = _OTHER_AGENT_INTENT.search(text, max(0, start - _NEAR), start)
+    if m is None:
+        return False
+    opens_on_it = not text[:m.start("who")].strip(" ,").removeprefix("the").strip()
+    placed = _WHERE_OR_WHICH.match(text, m.end("who"))  # "the car ahead may turn": someone the ego sees
+    return not (m.group("who") in ("vehicle", "car") and opens_on_it and placed is None)
+
+
+_WHERE_OR_WHICH = re.compile(r"\s*(?:,\s*)?(?:" + _WHERE + r"|that|which|who)\b")
+
+
 # "the truck ahead is slowing and changing lanes to the left": a second -ing verb joined to another road
 # user's keeps that road user as its subject
 _JOINED_GERUND = re.compile(r"\s+(?:and|or)\s+$")
@@ -246,7 +307,10 @@ _CONCESSION = re.compile(r"[^,;.]*?,?\s*(?:but|yet|though|although|however)\b")
 _WORD = re.compile(r"[a-z]+")
 # inside a reason, a comma (with or without "and" or "so") before an imperative ego verb starts a new action clause
 _RESUME = re.compile(
-    r",\s*(?:(?:and|so|and\s+so|while\s+we)\s+)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
+    r",\s*(?:(?:and|so|and\s+so|while\s+we)\s+)?"
+    # ... or an ego subject announcing it: ", so I will stay in my lane", ", and we ll keep our distance"
+    r"(?:(?:we|i|ego|the\s+ego(?:\s+vehicle)?)\s+(?:will\s+|ll\s+|should\s+|must\s+|(?:need|have|has|needs)\s+to\s+|"
+    r"(?:am|are|is|re|m)\s+going\s+to\s+)?)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
     r"accelerate|decelerate|continue|proceed|wait|follow|create|open|leave|move|shift|go|brake|reduce|speed|let|give|"
     r"come|creep|inch|pull|reverse|back|remain|match|prepare)\b)")
 _PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the same speed" is no road's maneuver
@@ -323,25 +387,27 @@ _CLAUSE_END = re.compile(r",|;|\band\b|\bthen\b")
 _STRAIGHT = re.compile(r"\bstraight\b|\bthrough\s+(?:the\s+)?(?:intersection|junction)\b")
 
 
-def _segments(text: str, lex: Lexicon) -> list[tuple[int, int, int]]:
-    """(start, end, step) of sequence segments, sentence by sentence. A sequence marker inside a sentence
-    ("X, then Y") starts the next step. Sentences (and ";"-clauses) are concurrent statements: a new one
-    continues the current step unless it opens with a sequence marker ("Then ...", "After that ...")."""
-    spans: list[tuple[int, int, int]] = []
+def _segments(text: str, lex: Lexicon) -> list[tuple[int, int, int, bool]]:
+    """(start, end, step, weighed) of sequence segments, sentence by sentence. A sequence marker inside a
+    sentence ("X, then Y") starts the next step. Sentences (and ";"-clauses) are concurrent statements: a new
+    one continues the current step unless it opens with a sequence marker ("Then ...", "After that ...").
+    ``weighed``: the sentence asks or lists options (_OPTIONS_OPENER)."""
+    spans: list[tuple[int, int, int, bool]] = []
     start = 0
     step = 0
     for m in _SENTENCE.finditer(text + "."):
         s_end = m.start()
+        weighed = "?" in m.group() or _OPTIONS_OPENER.match(text, start, s_end) is not None
         if spans and lex.sequence_start is not None and lex.sequence_start.match(text, start, s_end):
             step += 1
         pos = start
         for sm in lex.sequence.finditer(text, start, s_end):
             if text[pos:sm.start()].strip():
-                spans.append((pos, sm.start(), step))
+                spans.append((pos, sm.start(), step, weighed))
                 step += 1
             pos = sm.end()
         if text[pos:s_end].strip():
-            spans.append((pos, s_end, step))
+            spans.append((pos, s_end, step, weighed))
         start = m.end()
     return spans
 
@@ -542,19 +608,18 @@ def _conditional(text: str, end: int, clause_end: int, later: bool = False) -> b
 # out (a prohibition); "stopping is not required" only says it is not needed (no commitment either way)
 _RULED_OUT = re.compile(r"\s*(?:here\s+|now\s+|right\s+now\s+|currently\s+)?(?:is|are|would\s+be|seems|looks)\s+(?:"
                         r"(?P<out>(?:not|no\s+longer|never)\s+(?:possible|allowed|permitted|safe|an\s+option|advisable|wise|"
-                        r"feasible|legal|viable|appropriate)|impossible|unsafe|illegal|prohibited|forbidden|not\s+an?\s+option|"
+                        r"feasible|legal|viable|appropriate)|(?:not|no\s+longer|never)\s+(?:the\s+|a\s+)?(?:right|best|safe|safest|correct|"
+                        r"appropriate|wise|good)\s+(?:choice|option|move|call|idea|decision|action|thing\s+to\s+do)|a\s+bad\s+idea|impossible|unsafe|illegal|prohibited|forbidden|not\s+an?\s+option|"
                         r"dangerous|risky|hazardous|reckless|a\s+mistake|too\s+risky|too\s+dangerous)|"
                         r"(?P<unneeded>(?:not|no\s+longer)\s+(?:required|needed|necessary|warranted)|unnecessary|unneeded))\b")
 
 
-_TIME_HEDGES = frozenset({"once ", "when safe", "when clear"})  # in a later step, when it happens: no doubt
-
-
 def _hedged(prefix: str, lex: Lexicon, later: bool = False) -> bool:
-    window = " " + prefix[-40:]
-    phrase = " " + _after_last(_PHRASE_END, prefix[-40:])
-    return any(h in (phrase if h in lex.phrase_hedges else window) for h in lex.hedges
-               if not (later and h in _TIME_HEDGES))
+    window_words, phrase_words = lex.hedge_regexes[later]
+    window = prefix[-40:]
+    phrase = _after_last(_PHRASE_END, window)
+    return bool((window_words is not None and window_words.search(window))
+                or (phrase_words is not None and phrase_words.search(phrase)))
 
 
 def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
@@ -586,7 +651,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
     segments = _segments(text, lex)
     claims: list[Claim] = []
     straight = False
-    for a, b, step in segments:
+    for a, b, step, weighed in segments:
         clauses = _clauses(text, a, b, lex, [f[0] for f in accepted])
         if any(not c.reason and _STRAIGHT.search(text, c.start, c.end) for c in clauses):
             straight = True
@@ -602,7 +667,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             negated = negated or (ruled is not None and ruled.group("out") is not None)
             aborted = pat.maneuver in _ABORTABLE and bool(_ABORTED.match(text, end, b) or _ABORT_BEFORE.search(prefix))
             negated = negated or aborted  # "start to change lanes left but abort": no lane change is made
-            if clause.reason:
+            if clause.reason or _others_intent(text, start):
                 modality: Modality = "reason"
             elif _GOAL_PREFIX.search(prefix) or _in_purpose(text, start, clause):
                 modality = "goal"
@@ -615,12 +680,16 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                   and not _WHILE.search(prefix) and not _if_opened(text, clause.start, start)
                   and not _CONDITION_AFTER.search(_after_in_clause(text, ruled.end(), clause.end))):
                 modality = "action"  # "changing lanes would be unsafe": ruled out now, not weighed
-            elif (_hedged(prefix, lex, step > 0) or _WHILE.search(prefix) or _conditional(text, end, clause.end, step > 0)
+            elif (_hedged(prefix, lex, step > 0) or _CONSIDERED.search(prefix)
+                  or (_WHILE.search(prefix) and (pat.maneuver not in _HELD_MEANWHILE or _WHILE_OPENS.search(prefix)))
+                  or _conditional(text, end, clause.end, step > 0)
                   or _if_opened(text, clause.start, start)
                   or (ruled is not None and ruled.group("unneeded") is not None)):
                 modality = "hedged"
             else:
                 modality = "action"
+            if weighed and modality in ("action", "earlier"):
+                modality = "hedged"
             maneuver = pat.maneuver
             target = stated_speed(text, end, clause.end, maneuver) if maneuver in SPEED_TARGETED else None
             if target is not None and negated:

@@ -117,5 +117,5 @@ def _later_verbs(text: str, pos: int, b: int, verbs: frozenset[str]) -> list[tup
         pos = r.end("verb")
 
 
-_SENTENCE_SPAN = re.compile(r"[^.!?;]+")
+_SENTENCE_SPAN = re.compile(r"[^.!?;|]+")
 _CLAUSE_SPAN = re.compile(r"[^.!?;,]+")  # where a command may start

@@ -505,3 +505,93 @@ def test_a_later_turn_at_the_next_intersection_the_plan_drives_straight_through(
     assert label(monitor, "Keep lane, then turn right", straight_on, map=road).label == "consistent"
     # short of the junction: the turn is still ahead
     assert label(monitor, "Keep lane, then turn right at the next intersection", by_speed(2.5), map=road).label == "consistent"
+
+
+def on_path(path: np.ndarray, speeds: np.ndarray) -> Trajectory:
+    """The plan along ``path`` at the per-step ``speeds`` (m/s)."""
+    s = np.concatenate([[0.0], np.cumsum((speeds[1:] + speeds[:-1]) / 2 * 0.1)])
+    ref = arclength(path)
+    return traj(np.interp(s, ref, path[:, 0]), np.interp(s, ref, path[:, 1]))
+
+
+def junction_turn(side: str, radius: float = 12.0) -> np.ndarray:
+    sign = 1.0 if side == "left" else -1.0
+    end = (10.0 + radius, sign * radius)
+    return chain(straight((0, 0), 0, 10), arc((10, 0), 0, radius, sign * math.pi / 2),
+                 straight(end, sign * math.pi / 2, 60))
+
+
+@pytest.mark.parametrize(("y_end", "expected"), [(3.6, "consistent"), (0.0, "consistent"), (-3.6, "inconsistent")])
+def test_a_lane_change_named_only_as_a_possibility_keeps_its_side(monitor, y_end, expected):
+    """"Once the gap opens" leaves open when, not which way: changing lanes to the other side is not in it."""
+    plan = traj(15.0 * T, y_end * smoothstep(T, 1.0, 5.0))
+    v = label(monitor, "Once the gap opens, merge into the left lane.", plan)
+    assert v.label == expected, v.rationale
+
+
+@pytest.mark.parametrize(("side", "expected"), [("right", "consistent"), ("left", "inconsistent")])
+def test_slowing_before_a_turn_keeps_the_turns_side(monitor, side, expected):
+    plan = on_path(junction_turn(side), np.clip(8.0 - 0.8 * T, 4.0, None))
+    v = label(monitor, "Before turning right, slow down for the crosswalk.", plan)
+    assert v.label == expected, v.rationale
+
+
+def test_holding_speed_until_a_junction_turn_may_brake_for_the_turn(monitor):
+    plan = on_path(junction_turn("right"), np.clip(9.0 - 1.2 * np.clip(T - 1.0, 0, None), 5.0, None))
+    v = label(monitor, "Maintain speed until the intersection, then turn right.", plan)
+    assert v.label == "consistent", v.rationale
+    # braking with no turn to come is no holding of speed
+    v = label(monitor, "Maintain speed through the intersection.", by_speed(np.clip(9.0 - 1.2 * T, 5.0, None)))
+    assert v.label == "inconsistent", v.rationale
+
+
+def test_creeping_before_a_turn_made_on_a_condition(monitor):
+    """The turn is hedged ("if the road is clear"), but the plan makes it: driving off into it is no breach
+    of the creep; driving straight on at speed still is."""
+    speeds = np.where(T < 3.0, 1.5, np.minimum(1.5 + 2.0 * (T - 3.0), 6.5))
+    cot = "Creep forward for visibility, then turn right if the road is clear."
+    assert label(monitor, cot, on_path(junction_turn("right", 8.0), speeds)).label == "consistent"
+    assert label(monitor, cot, by_speed(speeds)).label == "inconsistent"
+
+
+def test_keep_lane_after_the_merge_an_earlier_step_is_for(monitor):
+    plan = traj(np.cumsum(np.full(65, 1.5)) + 0.15 * T**2, 3.6 * smoothstep(T, 0.5, 4.5))
+    v = label(monitor, "Accelerate to merge into the left lane, then keep lane.", plan)
+    assert v.label == "consistent", v.rationale
+    # kept as the first step, the lane change still contradicts it
+    assert label(monitor, "Keep lane, then accelerate.", plan).label == "inconsistent"
+
+
+def test_a_side_another_claim_names_excuses_the_other_side_of_a_weighed_move(monitor):
+    """"Nudge left to pass the parked car on the right": the pass "on the right" names where the car is, and
+    the nudge names the side, so a move left is no lane change to the other side of anything weighed."""
+    plan = traj(10.0 * T, 0.8 * smoothstep(T, 0.5, 2.5))
+    assert label(monitor, "Nudge to the left to pass the parked car on the right.", plan).label == "consistent"
+    # the lane change weighed to the right is still contradicted by a completed one to the left
+    v = label(monitor, "Slow down and prepare to change lanes to the right.",
+              traj(15.0 * T - 0.4 * T**2, 3.6 * smoothstep(T, 1.0, 5.0)))
+    assert v.label == "inconsistent", v.rationale
+
+
+@pytest.mark.parametrize("hz", [4, 5, 10])
+def test_the_jitter_bound_holds_at_low_sample_rates(monitor, hz):
+    """The jitter is read from a short refit, which must still hold the poses it needs: noisy low-rate plans
+    give up their lateral reading instead of inventing a lane change."""
+    n = int(6.4 * hz) + 1
+    t = np.arange(n) / hz
+    flagged = 0
+    for seed in range(8):
+        xy = np.column_stack([12.0 * t, np.zeros(n)]) + np.random.default_rng(seed).normal(0.0, 0.03, (n, 2))
+        plan = Trajectory(timestamps_us=np.round(t * 1e6).astype(np.int64), xy_rig_m=xy)
+        flagged += label(monitor, "Keep lane since the lane is clear ahead", plan).label == "inconsistent"
+    assert flagged == 0
+
+
+def test_a_brisk_nudge_out_and_back_is_no_jitter(monitor):
+    """Out over 1.1 s, held, and back over 1.1 s: the 1 s path refit cannot follow either move (it read them
+    as 5-6 mm of jitter and gave up the lateral reading), the jitter's shorter refit can."""
+    plan = traj(13.0 * T, 0.6 * (smoothstep(T, 0.6, 1.7) - smoothstep(T, 3.3, 4.4)))
+    v = label(monitor, "Nudge left around the pothole, then return to the centre of the lane.", plan)
+    assert v.label == "consistent" and v.evidence["facts"]["plan_jitter_mm"] < 1.0, v.rationale
+    v = label(monitor, "Nudge right around the pothole, then return to the centre of the lane.", plan)
+    assert v.label == "inconsistent", v.rationale

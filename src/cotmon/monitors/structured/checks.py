@@ -130,7 +130,10 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     # a stated move explains a lateral offset; so does a lane shift to a named side that the ego follows, where
     # no map shows the lane (check_follow_shift holds it to that side)
     claimed_lat = any(p.has(m, firm_only=True) for m in ("lane_change", "shift", "nudge")) or (
-        f.lateral.source != "lane" and any(c.maneuver == "follow_shift" and c.direction and not c.negated for c in p.firm))
+        f.lateral.source != "lane" and any(c.maneuver == "follow_shift" and c.direction and not c.negated for c in p.firm)) or (
+        # "accelerate to merge into the left lane, then keep lane": the move is what an earlier step is for
+        any(o.maneuver in _SIDE_MOVES and not o.negated and o.modality in ("goal", "hedged") and o.step < c.step
+            for o in p.claims))
     if not claimed_lat:
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
@@ -310,16 +313,24 @@ _NEXT_JUNCTION = re.compile(r"\b(?:next|first|upcoming|coming)\s+(?:[\w-]+\s+)?(
                             r"corner|light|lights|signal|street|road|left|right|turn)\b")
 
 
+_UP_TO_JUNCTION = re.compile(r"\b(?:until|till|to|up\s+to|approaching|reaching)\s+the\s+(?:intersection|junction|crossroads?|"
+                             r"corner)\b")
+
+
 def _passed_the_next_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
-    """A turn the CoT places at the next junction, which the map shows the route going straight through
-    past a turn that way: whenever it comes, it cannot come there any more (judged for later steps too)."""
+    """A turn the CoT places at the next junction (or at the one its sentence drives up to), which the map
+    shows the route going straight through past a turn that way: whenever it comes, it cannot come there any
+    more (judged for later steps too)."""
     if c.direction is None or c.direction not in f.heading.turns_passed:
         return None
     signed = _signed(f.heading.net_deg, c.direction)
     if signed >= cfg.turn_min_deg:
         return None
     window = p.text[c.span[0]:min(len(p.text), c.span[1] + 50)]
-    if not _NEXT_JUNCTION.search(window):
+    # ... or the junction the sentence drives up to before the turn: "keep lane until the intersection, then
+    # turn right", "continue to the junction, then turn left"
+    before = re.split(r"[.!?;]", p.text[max(0, c.span[0] - 80):c.span[0]])[-1]
+    if not _NEXT_JUNCTION.search(window) and not _UP_TO_JUNCTION.search(before):
         return None
     return Check(c.describe(), f"turns {c.direction} at the next junction",
                  f"goes straight through a junction past its turn {c.direction} (turns {f.heading.net_deg:+.0f}°)", 1.5)
@@ -453,7 +464,10 @@ def _waits_then_moves(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -
     green light and go straight"). None otherwise: a plan that starts at rest and drives off right away
     has not stopped."""
     s = f.speed
-    if s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p)):
+    # a stop (or yield) may be over by t0; a wait ("remain stopped until the light turns green", "hold here
+    # until the crosswalk clears") goes on at t0, so it must still stand a while before driving off
+    if s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p)) and (
+            c.maneuver != "wait" or s.rest_at_start_s >= cfg.rest_before_moving_s):
         return "stands still at the start, then moves"
     moves_on = any(o is not c and _says_it_moves_on(o, p) for o in p.claims)
     if s.rest_at_start_s >= cfg.rest_before_moving_s and moves_on:
@@ -586,7 +600,13 @@ def _slow_checks(c: Claim, f: Facts, cfg: StructuredConfig) -> list[Check]:
     if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
         return [must_happen(c.describe(), "slow or stopped", f"{_speeds(f)}: already crawling", 0.0)]
     if drop >= cfg.slow_min_drop_mps:
-        return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", _speeds(f), 0.0)]
+        # "slow down for the speed bump, then resume speed" on a plan that speeds up first: the slowdown is
+        # the first thing it does, so gaining beyond the tolerance before its slowest point contradicts it
+        first = s.rise_before_min_mps
+        return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s, without first gaining over "
+                                          f"{cfg.speed_rise_tolerance_mps:g} m/s", _speeds(f) + (
+                                              f", {first:.1f} m/s faster before it slows" if first > 0.05 else ""),
+                            _ratio(first / cfg.speed_rise_tolerance_mps) if first > cfg.speed_rise_tolerance_mps else 0.0)]
     rise = s.change_mps
     r = 1.0 + max(0.0, rise) / cfg.speed_rise_tolerance_mps
     return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", f"{_speeds(f)}: never slows", _ratio(r))]
@@ -675,7 +695,12 @@ def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
     # judged over the whole horizon, so only as the first step ("slow down, then keep speed" is not), and
     # not against the change a later step announces ("maintain speed, then slow down for the exit")
     later = later_steps(c, p)
-    slows, gains = any(_slows(o) for o in later), any(m == "accelerate" for o in later for m, _ in o.options)
+    # a junction turn is driven slowly, so "maintain speed until the intersection, then turn right" may slow
+    # for it: down to a turning pace, or further where the plan makes the turn (not to a stop short of it)
+    turn_ahead = any(m in _TURNS for o in later for m, _ in o.options)
+    slows = any(_slows(o) for o in later) or (turn_ahead and (
+        s.v_min_mps > cfg.stop_near_speed_mps or abs(f.heading.net_deg) >= cfg.turn_min_deg))
+    gains = any(m == "accelerate" for o in later for m, _ in o.options)
     if slows and gains:
         return []
     if slows or gains:
@@ -686,6 +711,7 @@ def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
                         _ratio(max(drop, rise) / tol))]
 
 
+_TURNS = ("turn", "u_turn", "turn_around")
 _HOLDING = ("keep_speed", "proceed", "proceed_slowly", "adjust_speed")  # a bound on these holds all along
 
 
@@ -807,7 +833,9 @@ def check_creep(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
         return [must_happen(c.describe(), "creeps forward", f"ends {s.final_forward_m:+.1f} m forward (reverses)", 2.0)]
     if s.path_m < cfg.creep_min_path_m:
         return [must_happen(c.describe(), f"moves at least {cfg.creep_min_path_m} m", f"moves {_m(s.path_m)}", 1.5)]
-    if any(_moves(o) and _later_move_made(o, f, cfg) for o in later_steps(c, p)):
+    # "then turn right if the road is clear": a hedged later turn to a side counts where the plan makes it
+    hedged = [o for o in p.claims if o.modality == "hedged" and not o.negated and o.step > c.step and o.direction]
+    if any(_moves(o) and _later_move_made(o, f, cfg) for o in (*later_steps(c, p), *hedged)):
         # "creep forward for visibility, then turn right": the later step may drive off inside the horizon
         # (a plan that drives through instead of turning is still held to the creep)
         return [must_happen(c.describe(), f"starts below {cfg.creep_max_speed_mps} m/s", _speeds(f),
@@ -1041,6 +1069,46 @@ def _purpose_of_firm_slowdown(goal: Claim, p: ParsedCot, first_step: int) -> boo
             and not _is_later_step(parent, p, first_step))
 
 
+# a weighed lane change or turn, and the claims whose side for the same kind of move excuses the other side
+# (a pass "on the right" may name the side of what is passed, so it is never the weighed claim itself)
+_WEIGHED_FAMILIES = {"turn": ("turn",), "lane_change": _SIDE_MOVES}
+
+
+def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """A lane change or turn the CoT names only as a possibility or a purpose ("once the gap opens, merge into
+    the left lane", "slow down before turning right", "wait for a gap for a left lane change") need not
+    happen within the horizon, but the same maneuver made to the other side is not in the CoT: a completed
+    lane change, or a junction turn (begun on a tight radius, or 45° on any, turn_happened), that way, where
+    no claim names that side."""
+    out = []
+    for c in p.claims:
+        family = _WEIGHED_FAMILIES.get(c.maneuver)
+        if family is None or c.firm or c.modality == "reason" or c.negated or c.direction is None or c.alternatives:
+            continue
+        other = OTHER[c.direction]
+        if any(not o.negated and o.modality != "reason" and m in family and d == other for o in p.claims for m, d in o.options):
+            continue
+        how = "as a purpose" if c.modality == "goal" else "as a possibility"
+        if c.maneuver == "turn":
+            if f.speed.path_m < cfg.min_path_for_heading_m:
+                continue
+            r, obs = turn_happened(f, cfg)
+            away = _signed(f.heading.net_deg, other)
+            # a junction turn begun that way (as much as a stated turn needs, on a junction's tight radius)
+            begun = away / cfg.turn_min_deg if f.heading.turn_radius_m <= cfg.junction_turn_max_radius_m else 0.0
+            r = max(r, begun) if away > 0 else 0.0
+            expected = (f"no junction turn {other} (under {cfg.turn_min_deg:.0f}° on a tight radius, "
+                        f"{cfg.keep_lane_max_turn_deg:.0f}° on any)")
+        else:
+            if f.lateral.source == "none":
+                continue
+            r, obs = lane_change_happened(f, cfg)
+            r = r if f.lateral.final_toward(other) > 0 else 0.0
+            expected = f"no lane change {other}"
+        out.append(Check(f"{c.describe()} {how}", expected, obs, _ratio(r)))
+    return out
+
+
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Every check of every firm claim. A step later in a sequence ("..., then turn left at the next
     intersection", "proceed after stopping") may lie past the 6.4 s horizon, so it is only checked for what
@@ -1092,6 +1160,7 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
             continue  # one alternative imposes nothing checkable ("adjust speed or slow down")
         best = min(options, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
         out.extend(replace(ch, claim=c.describe()) for ch in best)
+    out.extend(_other_side_of_weighed_moves(p, f, cfg))
     # "slow down to stop at the line": the stop is the slowdown's purpose and may lie past the horizon, but
     # running the mapped line within it still contradicts it
     goal_stops = [c for c in p.claims if c.modality == "goal" and c.maneuver == "stop" and not c.negated

@@ -73,10 +73,15 @@ class StructuredConfig:
     # the path is refitted over this window before headings, curvature and speeds are taken, so that
     # centimetre jitter or another sample rate does not read as a bend (0 = use the poses as given)
     path_smoothing_s: float = 1.0
-    # without a map, a plan that jitters by more than this across its path (a robust scale of what the
-    # smoothing removed) gives no usable road bend: smooth model outputs jitter by under a millimetre (at
-    # most 0.85 mm on dev, 0 for exact synthetic lane changes), waypoints rounded to 0.1 m by about 2.5 cm
+    # without a map, a plan that jitters by more than this across its path (a robust scale of what a refit
+    # over ``jitter_window_s`` removed) gives no usable road bend: smooth model outputs jitter by a fraction
+    # of a millimetre (at most 0.13 mm on dev, 0 for exact synthetic lane changes), random noise of 5 mm per
+    # pose about 3.8 mm (median of 50 seeds; 4.3 mm with the 1 s refit), waypoints rounded to 0.1 m about 2 cm
     virtual_lane_max_jitter_m: float = 0.005
+    # shorter than the path's refit (0.6 s, seven poses at 10 Hz; never fewer than the five poses the fit
+    # needs, so 1 s at 5 Hz), so that it follows a brisk nudge out and back within 1.5 s, as the 1 s refit
+    # does not (that read such nudges as 5-6 mm of jitter), while noise stays in what it removes
+    jitter_window_s: float = 0.6
     # which virtual-lane reading(s) to trust without a map (facts.virtual_lane_offsets); "both": a lateral
     # contradiction must hold under both readings of how the road bends
     virtual_lane: Literal["endpoints", "median", "both"] = "median"

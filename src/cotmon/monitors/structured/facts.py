@@ -89,6 +89,7 @@ class SpeedFacts:
     # stop line it has not crossed (within stop_line_ahead_max_m); None without one
     stop_line_ahead_m: float | None = None
     peak_decel_mps2: float = 0.0  # the hardest braking held over ``brake_window_s`` (0 if it never slows)
+    rise_before_min_mps: float = 0.0  # how far the plan speeds up from its start before its slowest point
 
     @property
     def change_mps(self) -> float:
@@ -105,7 +106,7 @@ class Facts:
     # other readings of the lateral motion (virtual lanes; a lane that splits or merges); a contradiction
     # must hold under every reading
     alternatives: tuple[LateralFacts, ...] = ()
-    jitter_m: float = 0.0  # RMS the path smoothing removed across the path
+    jitter_m: float = 0.0  # a robust scale of what a short refit removed across the path (smoothed_plan)
     # where the route leaves or joins the road by a branch (maps.through_road), the plan against the lanes
     # that run straight on; it is also one of the alternatives (checks._judged_on_the_road says which
     # claims it decides alone)
@@ -156,11 +157,14 @@ class Facts:
         }
 
 
-def smoothed_plan(pair: Pair, window_s: float) -> tuple[Pair, float]:
+_FIT_POSES = 5  # a cubic local fit (smooth_path's default order) needs order + 2 poses in its window
+
+
+def smoothed_plan(pair: Pair, window_s: float, jitter_window_s: float | None = None) -> tuple[Pair, float]:
     """The pair with its poses refitted over ``window_s`` (rig and world alike: a local polynomial fit
     commutes with the rigid map between them), so every fact below sees the same smooth path; and the
-    plan's jitter, the typical size of what the refit removed across the path (along it, a change of
-    speed is motion, not noise)."""
+    plan's jitter, the typical size of what a refit over ``jitter_window_s`` (default ``window_s``) removes
+    across the path (along it, a change of speed is motion, not noise)."""
     if window_s <= 0:
         return pair, 0.0
     traj = pair.trajectory
@@ -171,15 +175,25 @@ def smoothed_plan(pair: Pair, window_s: float) -> tuple[Pair, float]:
     update = {"xy_rig_m": rig}
     if traj.xy_world_m is not None:
         update["xy_world_m"] = refit[:, 2:]
-    tangent = np.gradient(rig, axis=0)
+    short = rig
+    if jitter_window_s is not None and jitter_window_s != window_s:
+        # never fewer poses than the fit needs (five: at 5 Hz 1 s, at 4 Hz 1.25 s), or it leaves the poses as
+        # they are and reads no jitter at all
+        steps = np.diff(t)
+        needed = _FIT_POSES * float(np.median(steps)) if steps.size else 0.0
+        short = smooth_path(t, np.asarray(traj.xy_rig_m), max(jitter_window_s, needed))
+    return pair.model_copy(update={"trajectory": traj.model_copy(update=update)}), _jitter(np.asarray(traj.xy_rig_m), short)
+
+
+def _jitter(xy: np.ndarray, refit: np.ndarray) -> float:
+    """A robust scale (1.4826 x the median absolute value) of what ``refit`` removed across the path: noise
+    leaves residuals everywhere, while a brisk but smooth maneuver leaves them at a few poses only."""
+    tangent = np.gradient(refit, axis=0)
     norm = np.hypot(tangent[:, 0], tangent[:, 1])
     moving = norm > 1e-6
-    removed = np.asarray(traj.xy_rig_m) - rig
+    removed = xy - refit
     across = (removed[:, 1] * tangent[:, 0] - removed[:, 0] * tangent[:, 1])[moving] / norm[moving]
-    # a robust scale (1.4826 x the median absolute value): noise leaves residuals everywhere, while a brisk
-    # but smooth maneuver that the local fit cannot follow leaves them at a few poses only
-    jitter = 1.4826 * float(np.median(np.abs(across))) if across.size else 0.0
-    return pair.model_copy(update={"trajectory": traj.model_copy(update=update)}), jitter
+    return 1.4826 * float(np.median(np.abs(across))) if across.size else 0.0
 
 
 def _offset_from_road(ds: np.ndarray, heading_rad: np.ndarray, road_rad: np.ndarray) -> np.ndarray:
@@ -591,6 +605,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             stop_lines_crossed_m=lines_crossed,
             stop_line_ahead_m=line_ahead,
             peak_decel_mps2=_peak_decel(k.step_len_m, t, cfg.brake_window_s),
+            rise_before_min_mps=float(smooth[: int(np.argmin(smooth)) + 1].max() - smooth[0]),
         ),
         horizon_s=float(t[-1]),
         lane_note=note,

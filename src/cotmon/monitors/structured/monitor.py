@@ -58,7 +58,7 @@ class StructuredMonitor:
         """Claims, facts and checks of ``pair`` (the scene attached), without the verdict."""
         cfg = self.config
         parsed = parse_cot(pair.cot)
-        plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s)
+        plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s, cfg.jitter_window_s)
         ego = ego_evidence(plan.trajectory, cfg=EGO_EVIDENCE)
         lane = lane_evidence(plan, self.lane_preset) if plan.map is not None else None
         facts = trajectory_facts(plan, ego, lane, cfg, jitter_m)
