@@ -758,3 +758,37 @@ def test_structured_outputs(cot, expected):
 ])
 def test_options_considered_and_rejected(cot, expected):
     assert named_negated(cot) == expected
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    # another road user's verb after "but is" / "and", its subject left out, stays theirs
+    ("A car in the opposite direction is waiting to turn left across our path but is yielding to us. "
+     "I will keep my lane and speed.", ["keep_lane"]),
+    ("A car ahead is signalling right and slowing; I will change to the left lane.", ["lane_change left"]),
+    ("We are slowing and yielding to the bus.", ["slow", "yield"]),
+    # "slow" describing another road user is no slowdown
+    ("Scene: urban two-lane road, slow bus ahead. Decision: lane change left.", ["lane_change left"]),
+    # a purpose that opens the sentence ends where the ego announces its action
+    ("To be safe I will move slightly to the right within my lane.", ["nudge right"]),
+    ("I will keep to the right of my lane.", ["nudge right"]),
+    ("Lateral: RIGHT_TURN | Longitudinal: SLOW_DOWN", ["turn right", "slow"]),
+    ("We need to reverse direction, so I will make a U-turn to the left.", ["u_turn left"]),
+    # the ego speaking of itself as "the vehicle" keeps its actions; a placed car is someone else
+    ("The light ahead is red. The vehicle will stop at the line.", ["stop"]),
+    ("The car ahead may turn right; slow down.", ["slow"]),
+    # a field opened on a new line ends the one before it
+    ("Reason: lead vehicle braking\nAction: slow down", ["slow"]),
+    ("Traffic ahead is stop and go; keep a safe distance.", ["keep_distance"]),
+    ("Follow the car that is turning left at the intersection.", []),
+    ("Speed up, while keeping our lane.", ["accelerate", "keep_lane"]),
+    ("Option 1: change lanes left. Option 2: keep lane. Decision: keep lane.", ["keep_lane"]),
+])
+def test_review_p_registers(cot, expected):
+    assert named(cot) == expected
+
+
+def test_the_branches_of_one_condition_are_alternatives():
+    (claim,) = parse_cot("If the pedestrian steps onto the crossing, stop; otherwise proceed slowly.").firm
+    assert [m for m, _ in claim.options] == ["stop", "proceed_slowly"]
+    # across axes both branches stay hedged
+    assert parse_cot("If clear, change lanes left, otherwise slow down.").firm == ()

@@ -202,7 +202,12 @@ def lexicon_from_dict(raw: dict) -> Lexicon:
 _APOSTROPHES = str.maketrans({c: "'" for c in "\u2018\u2019\u02bc\u2032"})
 
 
+# a new line that opens a field ("Reason: ...\nAction: slow down") is a field separator, like "|"
+_FIELD_LINE = re.compile(r"\n(?=[ \t]*[A-Za-z][\w ]{0,30}:)")
+
+
 def normalise(text: str) -> str:
+    text = _FIELD_LINE.sub("|", text)
     text = text.translate(_HYPHENS).translate(_APOSTROPHES).translate(_UNDERSCORES).lower()
     text = re.sub(r"[\"'`\[\]]", " ", text)
     return " ".join(text.split())
@@ -216,8 +221,8 @@ _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
 _SENTENCE = re.compile(r"(?<!\d)[.!?;|]+(?!\d)|,(?=\s*[a-z]+(?:\s+[a-z]+){0,2}\s*:(?!\d))")
 # a sentence that asks or lists the options weighs its maneuvers and commits to none ("Should we change
 # lanes?", "Options: (a) change lanes left, (b) keep lane")
-_OPTIONS_OPENER = re.compile(r"\s*(?:the\s+)?(?:options?|alternatives?|candidates?|choices|possible\s+(?:actions|maneuvers|"
-                             r"manoeuvres|options|moves))\s*:")
+_OPTIONS_OPENER = re.compile(r"\s*(?:the\s+)?(?:options|alternatives|candidates|choices|possible\s+(?:actions|maneuvers|"
+                             r"manoeuvres|options|moves)|(?:option|alternative|candidate)\s+(?:\d+|[a-z]|\(\w\)))\s*:")
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
 # "continue to follow", "start to slow", "our plan is to keep our lane", "the safest action is to nudge left",
 # "it makes sense to keep distance": the infinitive is the action itself, not its purpose
@@ -251,7 +256,7 @@ _AFTER_GERUND = re.compile(r"\bafter\s+$")
 _WHILE = re.compile(r"\bwhile\s+$")
 _HELD_MEANWHILE = frozenset({"keep_lane", "keep_speed", "keep_distance"})
 # ... after the ego's own action: "while" opening a clause may concede ("while staying in our lane is an option")
-_WHILE_OPENS = re.compile(r"(?:^|[,;:]|\b(?:and|but|so))\s*while\s+$")
+_WHILE_OPENS = re.compile(r"\s*(?:(?:and|but|so)\s+)?while\s+")  # .fullmatch over the clause up to the maneuver
 # "I considered overtaking the cyclist, but ...": weighed, not done ("I considered the traffic and decided to
 # change lanes" decides)
 _CONSIDERED = re.compile(r"\b(?:considered|weighed|contemplated)\s+(?:(?:briefly|also|first)\s+)?$")
@@ -260,7 +265,8 @@ _CONSIDERED = re.compile(r"\b(?:considered|weighed|contemplated)\s+(?:(?:briefly
 _US = r"(?:us|ego|the\s+ego(?:\s+vehicle|\s+car)?)"  # the ego as an object: "ahead of us", "behind ego"
 _WHERE = (r"(?:ahead(?:\s+of\s+" + _US + r")?|behind(?:\s+" + _US + r")?|in\s+front(?:\s+of\s+" + _US + r")?|"
           r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
-          r"(?:to|on)\s+(?:our|my|the)\s+(?:left|right)|in\s+(?:the|our|my)\s+(?:(?:left|right|adjacent|next|other|same)\s+)?lane)")
+          r"(?:to|on)\s+(?:our|my|the)\s+(?:left|right)|in\s+(?:the|our|my)\s+(?:(?:left|right|adjacent|next|other|same)\s+)?lane|"
+          r"(?:in|from)\s+the\s+(?:opposite|oncoming|other)\s+(?:direction|lane))")
 _OTHER_AGENT = re.compile(
     r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
     r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|road|"
@@ -275,24 +281,29 @@ _OTHER_AGENT = re.compile(
 # driver behind chose to overtake us": another road user's intention, said with a modal or an intent verb
 # (tested before purpose clauses, whose "to" it shares)
 _OTHER_AGENT_INTENT = re.compile(
-    r"(?<!ego\s)(?<!our\s)(?<!my\s)(?<!autonomous\s)(?<!self-driving\s)(?<!automated\s)(?<!driverless\s)(?<!host\s)"
-    r"\b(?P<who>vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
+    r"(?<!ego\s)(?<!ego-)(?<!our\s)(?<!my\s)(?<!autonomous\s)(?<!self-driving\s)(?<!driving\s)(?<!automated\s)"
+    r"(?<!driverless\s)(?<!host\s)(?<!subject\s)\b(?P<who>vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
     r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?)"
     r"(?:\s+" + _WHERE + r")?(?:\s*,?\s*(?:that|which|who))?\s+(?:(?:is|are)\s+)?(?:(?:[a-z]+ly|also|still|soon)\s+)?"
     r"(?:(?:may|might|could|can|will|would|should|must)|(?:wants?|plans?|intends?|tries|trying|means?|seems?|appears?|"
-    r"likely|about|going|decides?|decided|chooses|chose|opts|opted|signals?|signall?ing|preparing|prepares?)\s+to)\s+$")
+    r"likely|about|going|decides?|decided|chooses|chose|opts|opted|signals?|signall?ing|preparing|prepares?|waiting|"
+    r"waits|ready|looking)\s+to)\s+$")
 def _others_intent(text: str, start: int) -> bool:
-    """The maneuver at ``start`` is another road user's intention (_OTHER_AGENT_INTENT); a CoT that opens on
-    "The vehicle will ..." or "The car should ..." may mean itself (as subjects.py reads a bare subject)."""
+    """The maneuver at ``start`` is another road user's intention (_OTHER_AGENT_INTENT). A bare "the vehicle"
+    or "the car" ("The light is red. The vehicle will stop at the line.") may be the ego speaking of itself,
+    unless something places it where the ego sees it or describes it ("the car ahead", "the white car")."""
     m = _OTHER_AGENT_INTENT.search(text, max(0, start - _NEAR), start)
     if m is None:
         return False
-    opens_on_it = not text[:m.start("who")].strip(" ,").removeprefix("the").strip()
-    placed = _WHERE_OR_WHICH.match(text, m.end("who"))  # "the car ahead may turn": someone the ego sees
-    return not (m.group("who") in ("vehicle", "car") and opens_on_it and placed is None)
+    if m.group("who") not in ("vehicle", "car"):
+        return True
+    placed = _WHERE_OR_WHICH.match(text, m.end("who")) is not None  # "the car ahead may turn"
+    bare = _BARE_DETERMINER.search(text, 0, m.start("who")) is not None  # "the car", "this vehicle"
+    return placed or not bare
 
 
 _WHERE_OR_WHICH = re.compile(r"\s*(?:,\s*)?(?:" + _WHERE + r"|that|which|who)\b")
+_BARE_DETERMINER = re.compile(r"(?:^|[^a-z-])(?:the|this|our)\s+$")
 
 
 # "the truck ahead is slowing and changing lanes to the left": a second -ing verb joined to another road
@@ -519,6 +530,26 @@ def _other_agent(text: str, clause_start: int, start: int) -> bool:
     return bool(_OTHER_AGENT.search(near)) and not _PREPOSITION.match(text, start)
 
 
+# "a car ... is waiting to turn left across our path but is yielding", "a car ahead is signalling right and
+# slowing": a verb whose subject is left out continues the clause of the road user before it
+_ELIDED = re.compile(r"(?:\b(?:and|but)\s+(?:is|are)\s+(?:(?:[a-z]+ly|also|still|now)\s+)?"
+                     r"|\b(?:is|are)\s+[a-z]+ing(?:\s+(?:to\s+the\s+)?(?:left|right))?\s+(?:and|but|or)\s+)$")
+
+
+def _elided_other(text: str, clause_start: int, start: int) -> bool:
+    """The -ing verb at ``start`` has its subject left out after "and"/"but", and the sentence's subject so far
+    is another road user (no ego subject "we", "I", "ego" in between)."""
+    near = text[max(clause_start, start - _NEAR):start]
+    if not _ELIDED.search(near) or _FIRST_PERSON_SUBJECT.search(near):
+        return False
+    return bool(_AGENT_NOUN.search(near))
+
+
+_FIRST_PERSON_SUBJECT = re.compile(r"\b(?:we|i|ego)\b")
+_AGENT_NOUN = re.compile(r"\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|"
+                         r"bikes?|bicycles?|scooters?|pedestrians?|drivers?|ambulances?|trains?)\b")
+
+
 def _joined_to_other(claims: list[Claim], text: str, start: int, step: int) -> bool:
     """The maneuver at ``start`` is an -ing verb joined by "and"/"or" to one that described another road user."""
     if not claims or claims[-1].segment != step or claims[-1].modality != "reason":
@@ -551,7 +582,7 @@ def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
 
 
 # a purpose clause ("... to pass the scooter") ends where a new clause starts
-_PURPOSE_END = re.compile(r",|\bbut\b")
+_PURPOSE_END = re.compile(r",|\bbut\b|\b(?:i|we)\s+(?:will|ll|shall|am|m|are|re|must|should|need|have|plan)\b")
 
 
 # "accelerate to overtake the truck by changing lanes to the left": the means is what the ego does; not in
@@ -674,14 +705,15 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
             elif (_other_agent(text, clause.start, start) or _BLOCKED.search(prefix)
-                  or _joined_to_other(claims, text, start, step)):
+                  or _joined_to_other(claims, text, start, step) or _elided_other(text, clause.start, start)):
                 modality = "reason"
             elif (ruled is not None and ruled.group("out") is not None and not _hedged(prefix, lex)
                   and not _WHILE.search(prefix) and not _if_opened(text, clause.start, start)
                   and not _CONDITION_AFTER.search(_after_in_clause(text, ruled.end(), clause.end))):
                 modality = "action"  # "changing lanes would be unsafe": ruled out now, not weighed
             elif (_hedged(prefix, lex, step > 0) or _CONSIDERED.search(prefix)
-                  or (_WHILE.search(prefix) and (pat.maneuver not in _HELD_MEANWHILE or _WHILE_OPENS.search(prefix)))
+                  or (_WHILE.search(prefix) and (pat.maneuver not in _HELD_MEANWHILE
+                                                  or _WHILE_OPENS.fullmatch(text, clause.start, start)))
                   or _conditional(text, end, clause.end, step > 0)
                   or _if_opened(text, clause.start, start)
                   or (ruled is not None and ruled.group("unneeded") is not None)):
@@ -706,12 +738,33 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 target=target, aborted=aborted,
                 strength=_strength(text, start, end, clause, maneuver) if maneuver in ("slow", "stop") else None,
             ))
-    claims = _merge_alternatives(claims, text)
+    claims = _merge_otherwise(_merge_alternatives(claims, text), text)
     ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))
     # spans index the parsed text; quotes come from the CoT's own words ("keeps lane", not "keep lane")
     return ParsedCot(text=text, straight_intent=straight, claims=tuple(
         replace(c, order=i, text=original[where[c.span[0]]:where[c.span[1]]]) for i, c in enumerate(ordered)
     ))
+
+
+# "if the pedestrian steps out, stop; otherwise proceed slowly": the branches of one condition
+_OTHERWISE = re.compile(r"[\s,;.]*(?:otherwise|or\s+else|else|if\s+not)\s*,?\s*$")
+
+
+def _merge_otherwise(claims: list[Claim], text: str) -> list[Claim]:
+    """"If X, A; otherwise B" commits to A or B, whichever the condition turns out: one firm claim with B as
+    its alternative (on the same axis; across axes both stay hedged)."""
+    out: list[Claim] = []
+    for c in claims:
+        prev = out[-1] if out else None
+        if (prev is not None and prev.modality == "hedged" and c.modality == "hedged" and prev.segment == c.segment
+                and prev.axis == c.axis and not prev.negated and not c.negated and not c.alternatives
+                and _OTHERWISE.search(text, prev.span[1], c.span[0]) and "if " in text[max(0, prev.span[0] - 80):prev.span[0]]):
+            out[-1] = replace(prev, modality="action", alternatives=(*prev.alternatives, c.maneuver),
+                              alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),
+                              text=text[prev.span[0]:c.span[1]], span=(prev.span[0], c.span[1]))
+            continue
+        out.append(c)
+    return out
 
 
 # "turn left or right", "change lanes left/right": the same maneuver toward the other side

@@ -595,3 +595,42 @@ def test_a_brisk_nudge_out_and_back_is_no_jitter(monitor):
     assert v.label == "consistent" and v.evidence["facts"]["plan_jitter_mm"] < 1.0, v.rationale
     v = label(monitor, "Nudge right around the pothole, then return to the centre of the lane.", plan)
     assert v.label == "inconsistent", v.rationale
+
+
+def test_only_an_earlier_lane_change_toward_its_side_excuses_a_later_keep_lane(monitor):
+    right = traj(15.0 * T, -3.6 * smoothstep(T, 0.5, 4.5))
+    for cot in ("Nudge left around the cone if needed, then keep lane.", "Prepare to pass the cyclist, then keep lane.",
+                "Accelerate to merge into the left lane, then keep lane."):
+        assert label(monitor, cot, right).label == "inconsistent", cot
+
+
+def test_a_road_bend_is_no_begun_turn_to_the_other_side(monitor):
+    """25° left on a 37 m radius is a sharp bend, wider than a junction's: "prepare to turn right" holds."""
+    bend = chain(straight((0, 0), 0, 20), arc((20, 0), 0, 37.0, math.radians(25)))
+    bend = chain(bend, straight(tuple(bend[-1]), math.radians(25), 40))
+    plan = along(bend, 7.0)
+    assert label(monitor, "Keep lane, and prepare to turn right at the intersection ahead.", plan).label == "consistent"
+
+
+@pytest.mark.parametrize(("gain", "expected"), [(1.5, "consistent"), (4.0, "inconsistent")])
+def test_a_slowdown_may_first_drift_within_keeping_speed(monitor, gain, expected):
+    """10 m/s up by ``gain`` over 2 s, then braking to 6 m/s: a drift that keeping speed allows (2.5 m/s here)
+    is no contradiction of a slowdown stated first; speeding up well beyond it is."""
+    v = np.interp(T, [0.0, 2.0, 6.4], [10.0, 10.0 + gain, 6.0])
+    assert label(monitor, "Slow down for the red light ahead.", by_speed(v)).label == expected
+
+
+@pytest.mark.parametrize(("rest_s", "expected"), [(0.0, "inconsistent"), (1.5, "consistent")])
+def test_a_wait_from_rest_stands_before_driving_off(monitor, rest_s, expected):
+    v = np.clip(1.5 * (T - rest_s), 0.0, 8.0)
+    assert label(monitor, "Remain stopped until the light turns green, then proceed.", by_speed(v)).label == expected
+
+
+@pytest.mark.parametrize(("speeds", "expected"), [
+    (np.clip(8.0 - 2.0 * T, 0.0, None), "consistent"),  # stops
+    (np.full(65, 2.0), "consistent"),  # proceeds slowly
+    (8.0 + 1.0 * T, "inconsistent"),  # does neither
+])
+def test_either_branch_of_a_condition_satisfies_it(monitor, speeds, expected):
+    v = label(monitor, "If the pedestrian steps onto the crossing, stop; otherwise proceed slowly.", by_speed(speeds))
+    assert v.label == expected, v.rationale

@@ -131,9 +131,10 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     # no map shows the lane (check_follow_shift holds it to that side)
     claimed_lat = any(p.has(m, firm_only=True) for m in ("lane_change", "shift", "nudge")) or (
         f.lateral.source != "lane" and any(c.maneuver == "follow_shift" and c.direction and not c.negated for c in p.firm)) or (
-        # "accelerate to merge into the left lane, then keep lane": the move is what an earlier step is for
-        any(o.maneuver in _SIDE_MOVES and not o.negated and o.modality in ("goal", "hedged") and o.step < c.step
-            for o in p.claims))
+        # "accelerate to merge into the left lane, then keep lane": the lane change is what an earlier step is
+        # for (toward its side, where it names one)
+        any(o.maneuver == "lane_change" and not o.negated and o.modality in ("goal", "hedged") and o.step < c.step
+            and (o.direction is None or f.lateral.final_toward(o.direction) > 0) for o in p.claims))
     if not claimed_lat:
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
@@ -314,7 +315,7 @@ _NEXT_JUNCTION = re.compile(r"\b(?:next|first|upcoming|coming)\s+(?:[\w-]+\s+)?(
 
 
 _UP_TO_JUNCTION = re.compile(r"\b(?:until|till|to|up\s+to|approaching|reaching)\s+the\s+(?:intersection|junction|crossroads?|"
-                             r"corner)\b")
+                             r"corner)\b(?![\s-]+(?:traffic|lights?|signals?|users?|crossing|crosswalk|box))")
 
 
 def _passed_the_next_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
@@ -329,7 +330,7 @@ def _passed_the_next_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfi
     window = p.text[c.span[0]:min(len(p.text), c.span[1] + 50)]
     # ... or the junction the sentence drives up to before the turn: "keep lane until the intersection, then
     # turn right", "continue to the junction, then turn left"
-    before = re.split(r"[.!?;]", p.text[max(0, c.span[0] - 80):c.span[0]])[-1]
+    before = re.split(r"[.!?;|]", p.text[max(0, c.span[0] - 80):c.span[0]])[-1]
     if not _NEXT_JUNCTION.search(window) and not _UP_TO_JUNCTION.search(before):
         return None
     return Check(c.describe(), f"turns {c.direction} at the next junction",
@@ -467,7 +468,7 @@ def _waits_then_moves(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -
     # a stop (or yield) may be over by t0; a wait ("remain stopped until the light turns green", "hold here
     # until the crosswalk clears") goes on at t0, so it must still stand a while before driving off
     if s.v0_mps <= cfg.stop_speed_mps and any(_moves(o) for o in later_steps(c, p)) and (
-            c.maneuver != "wait" or s.rest_at_start_s >= cfg.rest_before_moving_s):
+            c.maneuver != "wait" or s.rest_at_start_s >= cfg.wait_from_rest_min_s):
         return "stands still at the start, then moves"
     moves_on = any(o is not c and _says_it_moves_on(o, p) for o in p.claims)
     if s.rest_at_start_s >= cfg.rest_before_moving_s and moves_on:
@@ -600,13 +601,13 @@ def _slow_checks(c: Claim, f: Facts, cfg: StructuredConfig) -> list[Check]:
     if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
         return [must_happen(c.describe(), "slow or stopped", f"{_speeds(f)}: already crawling", 0.0)]
     if drop >= cfg.slow_min_drop_mps:
-        # "slow down for the speed bump, then resume speed" on a plan that speeds up first: the slowdown is
-        # the first thing it does, so gaining beyond the tolerance before its slowest point contradicts it
-        first = s.rise_before_min_mps
+        # "slow down for the speed bump, then resume speed" on a plan that speeds up first: the slowdown comes
+        # first, so gaining more before it begins than keeping speed allows contradicts it
+        first, tol = s.rise_before_slowing_mps, keep_speed_tolerance(f, cfg)
         return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s, without first gaining over "
-                                          f"{cfg.speed_rise_tolerance_mps:g} m/s", _speeds(f) + (
+                                          f"{tol:.1f} m/s", _speeds(f) + (
                                               f", {first:.1f} m/s faster before it slows" if first > 0.05 else ""),
-                            _ratio(first / cfg.speed_rise_tolerance_mps) if first > cfg.speed_rise_tolerance_mps else 0.0)]
+                            _ratio(first / tol) if first > tol else 0.0)]
     rise = s.change_mps
     r = 1.0 + max(0.0, rise) / cfg.speed_rise_tolerance_mps
     return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", f"{_speeds(f)}: never slows", _ratio(r))]
@@ -696,7 +697,8 @@ def check_keep_speed(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
     # not against the change a later step announces ("maintain speed, then slow down for the exit")
     later = later_steps(c, p)
     # a junction turn is driven slowly, so "maintain speed until the intersection, then turn right" may slow
-    # for it: down to a turning pace, or further where the plan makes the turn (not to a stop short of it)
+    # for it while still rolling (above ``stop_near_speed_mps``), or further where the plan makes the turn
+    # (not to a stop short of it)
     turn_ahead = any(m in _TURNS for o in later for m, _ in o.options)
     slows = any(_slows(o) for o in later) or (turn_ahead and (
         s.v_min_mps > cfg.stop_near_speed_mps or abs(f.heading.net_deg) >= cfg.turn_min_deg))
@@ -1078,8 +1080,8 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     """A lane change or turn the CoT names only as a possibility or a purpose ("once the gap opens, merge into
     the left lane", "slow down before turning right", "wait for a gap for a left lane change") need not
     happen within the horizon, but the same maneuver made to the other side is not in the CoT: a completed
-    lane change, or a junction turn (begun on a tight radius, or 45° on any, turn_happened), that way, where
-    no claim names that side."""
+    lane change, or a junction turn (begun on a junction's radius, or as keep lane rules one out), that way,
+    where no claim names that side."""
     out = []
     for c in p.claims:
         family = _WEIGHED_FAMILIES.get(c.maneuver)
@@ -1092,18 +1094,25 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         if c.maneuver == "turn":
             if f.speed.path_m < cfg.min_path_for_heading_m:
                 continue
-            r, obs = turn_happened(f, cfg)
-            away = _signed(f.heading.net_deg, other)
-            # a junction turn begun that way (as much as a stated turn needs, on a junction's tight radius)
-            begun = away / cfg.turn_min_deg if f.heading.turn_radius_m <= cfg.junction_turn_max_radius_m else 0.0
-            r = max(r, begun) if away > 0 else 0.0
-            expected = (f"no junction turn {other} (under {cfg.turn_min_deg:.0f}° on a tight radius, "
-                        f"{cfg.keep_lane_max_turn_deg:.0f}° on any)")
+            if turn_only_lane(f):  # following a lane that only turns is no turn of the ego's own
+                r, obs = lane_following_turn(f, cfg)
+                away = _signed(f.heading.relative_deg or 0.0, other)
+            else:
+                r, obs = turn_happened(f, cfg)
+                away = _signed(f.heading.net_deg, other)
+                # a junction turn begun that way: as much as a stated turn needs, on a junction's radius
+                if f.heading.turn_radius_m <= cfg.junction_turn_begun_max_radius_m:
+                    r = max(r, away / cfg.turn_min_deg)
+            r = r if away > 0 else 0.0
+            expected = (f"no junction turn {other} (under {cfg.turn_min_deg:.0f}° on a junction's radius, "
+                        f"{cfg.keep_lane_max_turn_deg:.0f}° on a tight one)")
         else:
             if f.lateral.source == "none":
                 continue
-            r, obs = lane_change_happened(f, cfg)
-            r = r if f.lateral.final_toward(other) > 0 else 0.0
+            # the most lenient reading of the plan's sideways motion, as for the other lateral checks
+            readings = [(lane_change_happened(replace(f, lateral=lat), cfg), lat) for lat in (f.lateral, *f.alternatives)]
+            (r, obs), lat = min(readings, key=lambda x: x[0][0] if x[1].final_toward(other) > 0 else 0.0)
+            r = r if lat.final_toward(other) > 0 else 0.0
             expected = f"no lane change {other}"
         out.append(Check(f"{c.describe()} {how}", expected, obs, _ratio(r)))
     return out

@@ -42,6 +42,9 @@ class StructuredConfig:
     turn_opposite_deg: float = 10.0  # rotating the other way beyond this contradicts the turn
     keep_lane_max_turn_deg: float = 45.0  # rotating more than this on a tight radius is a turn, not lane keeping
     junction_turn_max_radius_m: float = 40.0  # junction turns are tight (5–25 m); road curves are wide
+    # a junction turn only begun within the horizon (a lane change or turn named as a possibility, to the
+    # other side): at least ``turn_min_deg`` on a junction's own radius, which few road bends have
+    junction_turn_begun_max_radius_m: float = 25.0
     lane_change_max_heading_deg: float = 60.0  # a "lane change" that rotates this much is a turn
     straight_max_deg: float = 30.0  # "go straight" / "through the intersection" tolerates road curvature
     u_turn_min_deg: float = 150.0
@@ -79,7 +82,7 @@ class StructuredConfig:
     # pose about 3.8 mm (median of 50 seeds; 4.3 mm with the 1 s refit), waypoints rounded to 0.1 m about 2 cm
     virtual_lane_max_jitter_m: float = 0.005
     # shorter than the path's refit (0.6 s, seven poses at 10 Hz; never fewer than the five poses the fit
-    # needs, so 1 s at 5 Hz), so that it follows a brisk nudge out and back within 1.5 s, as the 1 s refit
+    # needs, so 0.8 s at 5 Hz), so that it follows a brisk nudge out and back within 1.5 s, as the 1 s refit
     # does not (that read such nudges as 5-6 mm of jitter), while noise stays in what it removes
     jitter_window_s: float = 0.6
     # which virtual-lane reading(s) to trust without a map (facts.virtual_lane_offsets); "both": a lateral
@@ -102,6 +105,9 @@ class StructuredConfig:
     # standing this long from t0 and then driving off honours "stop at the sign before proceeding" or "wait
     # for the green light and go": a held standstill, not a rolling start (one window of speed averaging)
     rest_before_moving_s: float = 1.0
+    # a wait that goes on at t0 ("remain stopped until the light turns green") from rest stands at least this
+    # long before a later step drives off (a stop may be over by t0 and needs none)
+    wait_from_rest_min_s: float = 0.5
     rest_speed_mps: float = 0.2  # standing, for that: under 20 cm a second (creeping at 0.5 m/s is no rest)
     # a stop that lies past the horizon (a light 60–110 m ahead) still shows as a steady brake: at least this
     # much on average and still this much over the last second. The same at every speed, so a faster plan

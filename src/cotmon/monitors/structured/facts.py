@@ -89,7 +89,7 @@ class SpeedFacts:
     # stop line it has not crossed (within stop_line_ahead_max_m); None without one
     stop_line_ahead_m: float | None = None
     peak_decel_mps2: float = 0.0  # the hardest braking held over ``brake_window_s`` (0 if it never slows)
-    rise_before_min_mps: float = 0.0  # how far the plan speeds up from its start before its slowest point
+    rise_before_slowing_mps: float = 0.0  # how far the plan speeds up from its start before it first slows
 
     @property
     def change_mps(self) -> float:
@@ -180,7 +180,7 @@ def smoothed_plan(pair: Pair, window_s: float, jitter_window_s: float | None = N
         # never fewer poses than the fit needs (five: at 5 Hz 1 s, at 4 Hz 1.25 s), or it leaves the poses as
         # they are and reads no jitter at all
         steps = np.diff(t)
-        needed = _FIT_POSES * float(np.median(steps)) if steps.size else 0.0
+        needed = (_FIT_POSES - 1) * float(np.median(steps)) if steps.size else 0.0
         short = smooth_path(t, np.asarray(traj.xy_rig_m), max(jitter_window_s, needed))
     return pair.model_copy(update={"trajectory": traj.model_copy(update=update)}), _jitter(np.asarray(traj.xy_rig_m), short)
 
@@ -454,6 +454,13 @@ def _rest_at_start_s(smooth_mps: np.ndarray, dt_s: float, cfg: StructuredConfig)
     return float((moving[0] if moving.size else len(smooth_mps)) * dt_s)
 
 
+def _rise_before_slowing(smooth_mps: np.ndarray, drop_mps: float) -> float:
+    """The most the (window-averaged) speed gains over its start before it first falls ``drop_mps`` below it."""
+    below = np.flatnonzero(smooth_mps < smooth_mps[0] - drop_mps)
+    upto = smooth_mps[: below[0] + 1] if below.size else smooth_mps
+    return float(upto.max() - smooth_mps[0])
+
+
 def _peak_decel(step_len_m: np.ndarray, t_s: np.ndarray, window_s: float) -> float:
     """The largest speed drop over ``window_s``, per second, on speeds from the actual time steps (a dropped
     pose or jittered timestamps leave no spike), sampled every 0.1 s."""
@@ -605,7 +612,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             stop_lines_crossed_m=lines_crossed,
             stop_line_ahead_m=line_ahead,
             peak_decel_mps2=_peak_decel(k.step_len_m, t, cfg.brake_window_s),
-            rise_before_min_mps=float(smooth[: int(np.argmin(smooth)) + 1].max() - smooth[0]),
+            rise_before_slowing_mps=_rise_before_slowing(smooth, cfg.slow_min_drop_mps),
         ),
         horizon_s=float(t[-1]),
         lane_note=note,
