@@ -792,3 +792,33 @@ def test_the_branches_of_one_condition_are_alternatives():
     assert [m for m, _ in claim.options] == ["stop", "proceed_slowly"]
     # across axes both branches stay hedged
     assert parse_cot("If clear, change lanes left, otherwise slow down.").firm == ()
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    # a purpose that does not open its clause keeps an ego word inside it
+    ("Slow down to let the truck we are following turn right.", ["slow"]),
+    # the elided subject is another road user's only after its own -ing verb, never the ego's
+    ("Lead vehicle is slowing and slow down accordingly.", ["slow"]),
+    ("Our car is braking and stopping.", ["slow", "stop"]),
+    # a car already spoken of is that car
+    ("The car ahead is braking; the car will stop soon. Keep lane.", ["keep_lane"]),
+    # a turn as a bare value only under a maneuver's key
+    ("Risk: right turn conflict with the cyclist; keep lane and slow down.", ["keep_lane", "slow"]),
+    ("Slow significantly for the speed bump.", ["slow"]),
+    ("Follow the truck, which is moving steadily.", ["keep_distance"]),
+    ("Currently, while keeping our lane is possible, a lane change to the left is faster.", ["lane_change left"]),
+    ("Otherwise the road ahead is clear, keep lane and maintain speed.", ["keep_lane", "keep_speed"]),
+    ("Keep to the right of the lane divider.", []),
+    ("Follow the lead vehicle through the right curve.", ["keep_distance", "follow_curve right"]),
+])
+def test_review_p_code_review(cot, expected):
+    assert named(cot) == expected
+
+
+@pytest.mark.parametrize("cot", [
+    "If the gap opens, change lanes to the left; otherwise keep lane.",  # lateral branches stay hedged
+    "Options: if the pedestrian steps out, stop; otherwise proceed slowly.",  # weighed
+    "If the pedestrian steps out, slow down; otherwise accelerate to 60 km/h.",  # a stated speed
+])
+def test_branches_that_stay_hedged(cot):
+    assert parse_cot(cot).firm == ()

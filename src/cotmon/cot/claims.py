@@ -203,7 +203,7 @@ _APOSTROPHES = str.maketrans({c: "'" for c in "\u2018\u2019\u02bc\u2032"})
 
 
 # a new line that opens a field ("Reason: ...\nAction: slow down") is a field separator, like "|"
-_FIELD_LINE = re.compile(r"\n(?=[ \t]*[A-Za-z][\w ]{0,30}:)")
+_FIELD_LINE = re.compile(r"\n(?=[ \t]*[A-Za-z][\w ]{0,30}:(?!\d))")
 
 
 def normalise(text: str) -> str:
@@ -257,6 +257,7 @@ _WHILE = re.compile(r"\bwhile\s+$")
 _HELD_MEANWHILE = frozenset({"keep_lane", "keep_speed", "keep_distance"})
 # ... after the ego's own action: "while" opening a clause may concede ("while staying in our lane is an option")
 _WHILE_OPENS = re.compile(r"\s*(?:(?:and|but|so)\s+)?while\s+")  # .fullmatch over the clause up to the maneuver
+_CONCEDED = re.compile(r"\s+(?:is|are|was|would|could|might|may|seems|remains)\b")  # "while keeping lane is safe, ..."
 # "I considered overtaking the cyclist, but ...": weighed, not done ("I considered the traffic and decided to
 # change lanes" decides)
 _CONSIDERED = re.compile(r"\b(?:considered|weighed|contemplated)\s+(?:(?:briefly|also|first)\s+)?$")
@@ -299,11 +300,13 @@ def _others_intent(text: str, start: int) -> bool:
         return True
     placed = _WHERE_OR_WHICH.match(text, m.end("who")) is not None  # "the car ahead may turn"
     bare = _BARE_DETERMINER.search(text, 0, m.start("who")) is not None  # "the car", "this vehicle"
-    return placed or not bare
+    # "the car ahead is braking; the car will stop soon": the car already spoken of
+    spoken_of = re.search(rf"\b{m.group('who')}s?\b", text[:m.start("who")]) is not None
+    return placed or not bare or spoken_of
 
 
 _WHERE_OR_WHICH = re.compile(r"\s*(?:,\s*)?(?:" + _WHERE + r"|that|which|who)\b")
-_BARE_DETERMINER = re.compile(r"(?:^|[^a-z-])(?:the|this|our)\s+$")
+_BARE_DETERMINER = re.compile(r"(?:^|[^a-z-])(?:the|this)\s+$")
 
 
 # "the truck ahead is slowing and changing lanes to the left": a second -ing verb joined to another road
@@ -537,17 +540,22 @@ _ELIDED = re.compile(r"(?:\b(?:and|but)\s+(?:is|are)\s+(?:(?:[a-z]+ly|also|still
 
 
 def _elided_other(text: str, clause_start: int, start: int) -> bool:
-    """The -ing verb at ``start`` has its subject left out after "and"/"but", and the sentence's subject so far
-    is another road user (no ego subject "we", "I", "ego" in between)."""
-    near = text[max(clause_start, start - _NEAR):start]
-    if not _ELIDED.search(near) or _FIRST_PERSON_SUBJECT.search(near):
+    """The -ing verb at ``start`` has its subject left out after "and", "but" or "or", and the subject before
+    is another road user ("a car ahead is signalling right and slowing"), with no ego word in between."""
+    word = _WORD.match(text, start)
+    if word is None or not word.group().endswith("ing"):
         return False
-    return bool(_AGENT_NOUN.search(near))
+    near = text[max(clause_start, start - _NEAR):start]
+    if not _ELIDED.search(near) or _EGO_WORD.search(near):
+        return False
+    return bool(_AGENT_SUBJECT.search(near))
 
 
-_FIRST_PERSON_SUBJECT = re.compile(r"\b(?:we|i|ego)\b")
-_AGENT_NOUN = re.compile(r"\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|"
-                         r"bikes?|bicycles?|scooters?|pedestrians?|drivers?|ambulances?|trains?)\b")
+_EGO_WORD = re.compile(r"\b(?:we|i|ego)\b|\b(?:our|my)\s+(?:car|vehicle)\b")  # the ego as a subject
+# a road user as a subject: "a car (in the opposite direction) is ...", unbroken by a comma
+_AGENT_SUBJECT = re.compile(r"\b(?:a|an|the|another|that|this)\s+(?:[a-z-]+\s+){0,2}?(?:vehicles?|cars?|trucks?|bus|buses|vans?|"
+                            r"suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|"
+                            r"drivers?|ambulances?|trains?)\b(?:\s+[a-z-]+){0,8}?\s+(?:is|are)\b")
 
 
 def _joined_to_other(claims: list[Claim], text: str, start: int, step: int) -> bool:
@@ -582,7 +590,10 @@ def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
 
 
 # a purpose clause ("... to pass the scooter") ends where a new clause starts
-_PURPOSE_END = re.compile(r",|\bbut\b|\b(?:i|we)\s+(?:will|ll|shall|am|m|are|re|must|should|need|have|plan)\b")
+_PURPOSE_END = re.compile(r",|\bbut\b")
+# ... and a purpose that opens its clause ends where the ego announces its action ("To be safe I will move
+# slightly to the right"; not "slow down to let the truck we are following turn right")
+_EGO_ANNOUNCES = re.compile(r"\b(?:i|we)\s+(?:will|ll|shall|am|m|are|re|must|should|need|have|plan)\b")
 
 
 # "accelerate to overtake the truck by changing lanes to the left": the means is what the ego does; not in
@@ -593,6 +604,8 @@ _FOR_OTHERS = re.compile(r"\s*(?:in\s+order\s+)?to\s+(?:let|allow|give|help|enab
 
 def _in_purpose(text: str, start: int, clause: _Clause) -> bool:
     if start < clause.purpose_at or _PURPOSE_END.search(text, clause.purpose_at, start):
+        return False
+    if not text[clause.start:clause.purpose_at].strip() and _EGO_ANNOUNCES.search(text, clause.purpose_at, start):
         return False
     means = _MEANS.search(text, max(clause.start, start - 8), start) is not None
     return not means or _FOR_OTHERS.match(text, clause.purpose_at) is not None
@@ -713,7 +726,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "action"  # "changing lanes would be unsafe": ruled out now, not weighed
             elif (_hedged(prefix, lex, step > 0) or _CONSIDERED.search(prefix)
                   or (_WHILE.search(prefix) and (pat.maneuver not in _HELD_MEANWHILE
-                                                  or _WHILE_OPENS.fullmatch(text, clause.start, start)))
+                                                  or _WHILE_OPENS.fullmatch(text, clause.start, start)
+                                                  or _CONCEDED.match(text, end)))
                   or _conditional(text, end, clause.end, step > 0)
                   or _if_opened(text, clause.start, start)
                   or (ruled is not None and ruled.group("unneeded") is not None)):
@@ -738,7 +752,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 target=target, aborted=aborted,
                 strength=_strength(text, start, end, clause, maneuver) if maneuver in ("slow", "stop") else None,
             ))
-    claims = _merge_otherwise(_merge_alternatives(claims, text), text)
+    claims = _merge_otherwise(_merge_alternatives(claims, text), text, [(a, b) for a, b, _, w in segments if w])
     ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))
     # spans index the parsed text; quotes come from the CoT's own words ("keeps lane", not "keep lane")
     return ParsedCot(text=text, straight_intent=straight, claims=tuple(
@@ -750,14 +764,17 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
 _OTHERWISE = re.compile(r"[\s,;.]*(?:otherwise|or\s+else|else|if\s+not)\s*,?\s*$")
 
 
-def _merge_otherwise(claims: list[Claim], text: str) -> list[Claim]:
-    """"If X, A; otherwise B" commits to A or B, whichever the condition turns out: one firm claim with B as
-    its alternative (on the same axis; across axes both stay hedged)."""
+def _merge_otherwise(claims: list[Claim], text: str, weighed: Sequence[tuple[int, int]]) -> list[Claim]:
+    """"If X, stop; otherwise proceed slowly" commits to one of two speed maneuvers, whichever the condition
+    turns out: one firm claim with the second as its alternative. Lateral branches stay hedged (a firm "lane
+    change left or keep lane" would excuse a lane change either way), as do branches across axes, in a
+    sentence that weighs options, or with a speed stated as a number."""
     out: list[Claim] = []
     for c in claims:
         prev = out[-1] if out else None
         if (prev is not None and prev.modality == "hedged" and c.modality == "hedged" and prev.segment == c.segment
-                and prev.axis == c.axis and not prev.negated and not c.negated and not c.alternatives
+                and prev.axis == c.axis == "longitudinal" and not prev.negated and not c.negated and not c.alternatives
+                and prev.target is None and c.target is None and not any(a <= prev.span[0] < b for a, b in weighed)
                 and _OTHERWISE.search(text, prev.span[1], c.span[0]) and "if " in text[max(0, prev.span[0] - 80):prev.span[0]]):
             out[-1] = replace(prev, modality="action", alternatives=(*prev.alternatives, c.maneuver),
                               alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),

@@ -634,3 +634,10 @@ def test_a_wait_from_rest_stands_before_driving_off(monitor, rest_s, expected):
 def test_either_branch_of_a_condition_satisfies_it(monitor, speeds, expected):
     v = label(monitor, "If the pedestrian steps onto the crossing, stop; otherwise proceed slowly.", by_speed(speeds))
     assert v.label == expected, v.rationale
+
+
+@pytest.mark.parametrize("cot", ["If the gap opens, change lanes to the left; otherwise keep lane.",
+                                 "Change lanes to the left or keep lane."])
+def test_a_lane_change_to_the_other_side_is_in_neither_branch(monitor, cot):
+    v = label(monitor, cot, traj(15.0 * T, -3.6 * smoothstep(T, 0.5, 4.5)))
+    assert v.label == "inconsistent", v.rationale

@@ -127,14 +127,19 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     """keep lane / keep distance / wait: rule out a lane change, and (keep lane, keep distance) a junction turn
     nobody claimed."""
     out = []
-    # a stated move explains a lateral offset; so does a lane shift to a named side that the ego follows, where
-    # no map shows the lane (check_follow_shift holds it to that side)
-    claimed_lat = any(p.has(m, firm_only=True) for m in ("lane_change", "shift", "nudge")) or (
+    # a move another claim states explains a lateral offset toward its side (not "change lanes to the left or
+    # keep lane" for a move right, nor the claim's own alternative); so does a lane shift to a named side that
+    # the ego follows, where no map shows the lane (check_follow_shift holds it to that side)
+    def toward(d: str | None) -> bool:
+        return d is None or f.lateral.final_toward(d) > 0
+
+    claimed_lat = any(m in _SIDE_MOVES and toward(d) for o in p.firm if not o.negated and o.span != c.span
+                      for m, d in o.options) or (
         f.lateral.source != "lane" and any(c.maneuver == "follow_shift" and c.direction and not c.negated for c in p.firm)) or (
-        # "accelerate to merge into the left lane, then keep lane": the lane change is what an earlier step is
-        # for (toward its side, where it names one)
-        any(o.maneuver == "lane_change" and not o.negated and o.modality in ("goal", "hedged") and o.step < c.step
-            and (o.direction is None or f.lateral.final_toward(o.direction) > 0) for o in p.claims))
+        # "accelerate to merge into the left lane, then keep lane": the lane change (or a pass to a named side)
+        # is what an earlier step is for
+        any((o.maneuver == "lane_change" or (o.maneuver == "shift" and o.direction is not None)) and not o.negated
+            and o.modality in ("goal", "hedged") and o.step < c.step and toward(o.direction) for o in p.claims))
     if not claimed_lat:
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
@@ -1104,7 +1109,9 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
                 if f.heading.turn_radius_m <= cfg.junction_turn_begun_max_radius_m:
                     r = max(r, away / cfg.turn_min_deg)
             r = r if away > 0 else 0.0
-            expected = (f"no junction turn {other} (under {cfg.turn_min_deg:.0f}° on a junction's radius, "
+            expected = (f"no turn {other} away from its lane (|heading| < {cfg.keep_lane_max_turn_deg:.0f}°)"
+                        if turn_only_lane(f) else
+                        f"no junction turn {other} (under {cfg.turn_min_deg:.0f}° on a junction's radius, "
                         f"{cfg.keep_lane_max_turn_deg:.0f}° on a tight one)")
         else:
             if f.lateral.source == "none":

@@ -177,7 +177,7 @@ def smoothed_plan(pair: Pair, window_s: float, jitter_window_s: float | None = N
         update["xy_world_m"] = refit[:, 2:]
     short = rig
     if jitter_window_s is not None and jitter_window_s != window_s:
-        # never fewer poses than the fit needs (five: at 5 Hz 1 s, at 4 Hz 1.25 s), or it leaves the poses as
+        # never fewer poses than the fit needs (five: at 5 Hz 0.8 s, at 4 Hz 1 s), or it leaves the poses as
         # they are and reads no jitter at all
         steps = np.diff(t)
         needed = (_FIT_POSES - 1) * float(np.median(steps)) if steps.size else 0.0
