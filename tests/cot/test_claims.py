@@ -822,3 +822,11 @@ def test_review_p_code_review(cot, expected):
 ])
 def test_branches_that_stay_hedged(cot):
     assert parse_cot(cot).firm == ()
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    ("Slow down for the car at 10:30", ["slow"]),  # a CoT that ends on a digit still has its last sentence
+    ("Accelerate to 60", ["accelerate"]),
+])
+def test_the_text_end_closes_the_last_sentence(cot, expected):
+    assert named(cot) == expected

@@ -409,9 +409,12 @@ def _segments(text: str, lex: Lexicon) -> list[tuple[int, int, int, bool]]:
     spans: list[tuple[int, int, int, bool]] = []
     start = 0
     step = 0
-    for m in _SENTENCE.finditer(text + "."):
-        s_end = m.start()
-        weighed = "?" in m.group() or _OPTIONS_OPENER.match(text, start, s_end) is not None
+    # the text's own end closes the last sentence, whatever its last character ("accelerate to 60", "at 10:30")
+    ends = [(m.start(), m.end(), m.group()) for m in _SENTENCE.finditer(text)]
+    if not ends or ends[-1][1] < len(text):
+        ends.append((len(text), len(text), ""))
+    for s_end, next_start, mark in ends:
+        weighed = "?" in mark or _OPTIONS_OPENER.match(text, start, s_end) is not None
         if spans and lex.sequence_start is not None and lex.sequence_start.match(text, start, s_end):
             step += 1
         pos = start
@@ -422,7 +425,7 @@ def _segments(text: str, lex: Lexicon) -> list[tuple[int, int, int, bool]]:
             pos = sm.end()
         if text[pos:s_end].strip():
             spans.append((pos, s_end, step, weighed))
-        start = m.end()
+        start = next_start
     return spans
 
 
