@@ -641,3 +641,28 @@ def test_either_branch_of_a_condition_satisfies_it(monitor, speeds, expected):
 def test_a_lane_change_to_the_other_side_is_in_neither_branch(monitor, cot):
     v = label(monitor, cot, traj(15.0 * T, -3.6 * smoothstep(T, 0.5, 4.5)))
     assert v.label == "inconsistent", v.rationale
+
+
+@pytest.mark.parametrize(("cot", "speeds", "expected"), [
+    ("Keep distance to the lead vehicle since it is slowing.", 10.0 + 1.5 * T, "inconsistent"),  # 10 -> 19.6 m/s
+    ("Follow the slowing truck at a safe distance.", 10.0 + 1.5 * T, "inconsistent"),
+    ("Keep distance to the lead vehicle since it is slowing.", np.clip(10.0 - T, 4.0, None), "consistent"),
+    # a lead that is slow asks nothing of the ego's speed: it may catch up from rest
+    ("Keep distance to the lead vehicle since it is moving slowly ahead.", np.clip(T, 0.0, 3.7), "consistent"),
+])
+def test_keeping_distance_to_a_slowing_lead_is_no_speeding_up(monitor, cot, speeds, expected):
+    v = label(monitor, cot, by_speed(speeds))
+    assert v.label == expected, v.rationale
+
+
+def test_letting_a_vehicle_in_another_lane_pass_needs_no_slowing(monitor):
+    steady = by_speed(25.0)
+    assert label(monitor, "We'll stay in our lane and let the motorcycle on the left pass.", steady).label == "consistent"
+    # letting people cross is giving way
+    assert label(monitor, "Let the pedestrians cross.", steady).label == "inconsistent"
+
+
+def test_a_slight_swerve_keeps_its_side(monitor):
+    plan = traj(10.0 * T, 0.7 * (smoothstep(T, 1.0, 2.5) - smoothstep(T, 3.5, 5.0)))
+    assert label(monitor, "Swerve slightly left to pass the road debris, then recentre.", plan).label == "consistent"
+    assert label(monitor, "Swerve slightly right to pass the road debris, then recentre.", plan).label == "inconsistent"

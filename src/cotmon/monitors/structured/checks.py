@@ -154,6 +154,23 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
 _SIDE_MOVES = ("lane_change", "shift", "nudge")
 
 
+_SLOWING_LEAD = re.compile(r"\b(?:slowing|braking|decelerating|stopping)\b")
+
+
+def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
+    """"Keep distance to the lead vehicle since it is slowing": a gap to a lead that slows or stops is kept
+    only by not pressing on, so ending faster than keeping speed allows closes it. A lead that is slow or
+    "moving slowly" asks nothing of the ego's speed (it may be catching up from rest)."""
+    said = _SLOWING_LEAD.search(c.text) is not None  # "follow the slowing truck at a safe distance"
+    if not said and not any(o.modality == "reason" and o.segment == c.segment and o.maneuver in ("slow", "stop")
+                            and not o.negated for o in p.claims):
+        return []
+    s, tol = f.speed, keep_speed_tolerance(f, cfg)
+    gain = s.v_end_mps - s.v0_mps
+    return [Check(c.describe(), f"no speed-up beyond {tol:.1f} m/s while the lead slows", _speeds(f),
+                  _ratio(gain / tol) if gain > tol else 0.0)]
+
+
 def _undoes_earlier_move(c: Claim, p: ParsedCot) -> bool:
     """"Change lanes left to pass the truck, then return to the right lane": a step after a move to the other
     side comes back from it, so the plan's motion the other way is the earlier step's, not a contradiction."""
@@ -625,11 +642,18 @@ _ON_FOOT = re.compile(r"\b(?:pedestrians?|people|person|children|child|kids?|wal
 
 
 def _lets_target_lane_traffic_by(c: Claim, p: ParsedCot) -> bool:
-    """"Keep lane and let the faster car pass before changing lanes": waiting for the traffic in the lane the
-    ego means to enter, which the ego does at its own speed. A yield to people, or a plain "yield", is not."""
+    """"Keep lane and let the faster car pass before changing lanes", "stay in our lane and let the motorcycle
+    on the left pass": traffic in another lane goes by while the ego holds its own lane at its own speed. A
+    yield to people, or a plain "yield", is not."""
     m = _LET_BY.fullmatch(c.text.strip())
     return (m is not None and not _ON_FOOT.search(m.group("who"))
-            and (p.has("lane_change", firm_only=False) or p.has("shift", firm_only=False)))
+            and (p.has("lane_change", firm_only=False) or p.has("shift", firm_only=False)
+                 or _IN_ANOTHER_LANE.search(m.group("who")) is not None))
+
+
+# where a road user passes the ego in a lane of its own: "the motorcycle on the left", "the car in the right lane"
+_IN_ANOTHER_LANE = re.compile(r"\b(?:on\s+(?:the|our)\s+(?:left|right)|in\s+the\s+(?:left|right|adjacent|next|other|fast|"
+                              r"passing)\s+lane|alongside|beside\s+us|behind\s+us)\b")
 
 
 def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -931,7 +955,7 @@ CheckFn = Callable[[Claim, ParsedCot, Facts, StructuredConfig], list[Check]]
 
 CHECKS: dict[str, tuple[CheckFn, ...]] = {
     "keep_lane": (check_stay_in_lane,),
-    "keep_distance": (check_stay_in_lane,),
+    "keep_distance": (check_stay_in_lane, check_distance_to_a_slowing_lead),
     "wait": (check_stay_in_lane, check_wait),
     "create_gap": (check_create_gap,),
     "nudge": (check_side_move,),
