@@ -649,6 +649,7 @@ def test_a_lane_change_to_the_other_side_is_in_neither_branch(monitor, cot):
     ("Keep distance to the lead vehicle since it is slowing.", np.clip(10.0 - T, 4.0, None), "consistent"),
     # a lead that is slow asks nothing of the ego's speed: it may catch up from rest
     ("Keep distance to the lead vehicle since it is moving slowly ahead.", np.clip(T, 0.0, 3.7), "consistent"),
+    ("Because the lead vehicle is slow ahead, I will keep distance to it.", np.clip(T, 0.0, 3.7), "consistent"),
 ])
 def test_keeping_distance_to_a_slowing_lead_is_no_speeding_up(monitor, cot, speeds, expected):
     v = label(monitor, cot, by_speed(speeds))

@@ -154,7 +154,7 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
 _SIDE_MOVES = ("lane_change", "shift", "nudge")
 
 
-_SLOWING_LEAD = re.compile(r"\b(?:slowing|braking|decelerating|stopping)\b")
+_SLOWING_LEAD = re.compile(r"\b(?:slowing|braking|decelerating|stopping|slows|brakes|decelerates|stops)\b")
 
 
 def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -163,8 +163,8 @@ def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: Stru
     "moving slowly" asks nothing of the ego's speed (it may be catching up from rest)."""
     said = _SLOWING_LEAD.search(c.text) is not None  # "follow the slowing truck at a safe distance"
     if not said and not any(o.modality == "reason" and o.segment == c.segment and o.maneuver in ("slow", "stop")
-                            and not o.negated for o in p.claims):
-        return []
+                            and not o.negated and _SLOWING_LEAD.search(o.text) for o in p.claims):
+        return []  # "since it is slow ahead", "since it is stopped": a state, not a slowdown under way
     s, tol = f.speed, keep_speed_tolerance(f, cfg)
     gain = s.v_end_mps - s.v0_mps
     return [Check(c.describe(), f"no speed-up beyond {tol:.1f} m/s while the lead slows", _speeds(f),
