@@ -830,3 +830,9 @@ def test_branches_that_stay_hedged(cot):
 ])
 def test_the_text_end_closes_the_last_sentence(cot, expected):
     assert named(cot) == expected
+
+
+def test_a_question_or_a_sentence_may_end_on_a_number():
+    assert [c.modality for c in parse_cot("Should I accelerate to 60?").claims] == ["hedged"]
+    assert [c.segment for c in parse_cot("Accelerate to 60. Then keep lane.").claims] == [0, 1]
+    assert named("Keep 3.5 m from the cyclist") == ["keep_distance"]  # a decimal point ends nothing

@@ -218,7 +218,7 @@ _AUXILIARY = re.compile(r"continu(?:e|es|ing)")
 _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
 # sentence ends, and in structured outputs the field separators: "Lateral: nudge right | Longitudinal: keep
 # speed", and a comma before the next key ("lateral : keep lane , reason : merging traffic")
-_SENTENCE = re.compile(r"(?<!\d)[.!?;|]+(?!\d)|,(?=\s*[a-z]+(?:\s+[a-z]+){0,2}\s*:(?!\d))")
+_SENTENCE = re.compile(r"(?:\.(?!\d)|[!?;|])+|,(?=\s*[a-z]+(?:\s+[a-z]+){0,2}\s*:(?!\d))")  # not a decimal point
 # a sentence that asks or lists the options weighs its maneuvers and commits to none ("Should we change
 # lanes?", "Options: (a) change lanes left, (b) keep lane")
 _OPTIONS_OPENER = re.compile(r"\s*(?:the\s+)?(?:options|alternatives|candidates|choices|possible\s+(?:actions|maneuvers|"

@@ -667,3 +667,23 @@ def test_a_slight_swerve_keeps_its_side(monitor):
     plan = traj(10.0 * T, 0.7 * (smoothstep(T, 1.0, 2.5) - smoothstep(T, 3.5, 5.0)))
     assert label(monitor, "Swerve slightly left to pass the road debris, then recentre.", plan).label == "consistent"
     assert label(monitor, "Swerve slightly right to pass the road debris, then recentre.", plan).label == "inconsistent"
+
+
+@pytest.mark.parametrize(("cot", "plan"), [
+    ("Keep distance to the lead vehicle since it is slowing down, then accelerate.", by_speed(10.0 + 9.0 * smoothstep(T, 3.0, 6.4))),
+    ("Keep distance to the lead car and accelerate to merge, since the car on the right is slowing to let us in.",
+     by_speed(10.0 + 1.5 * T)),
+    ("Follow the lead vehicle through the intersection since cross traffic is stopping for the red light.",
+     by_speed(10.0 + 1.5 * T)),
+    ("Keep distance to the lead vehicle since it is slowing down for the queue.", by_speed(np.clip(0.8 * T, 0.0, 4.0))),
+])
+def test_speeding_up_the_cot_explains_is_no_pressing_on_a_slowing_lead(monitor, cot, plan):
+    v = label(monitor, cot, plan)
+    assert v.label == "consistent", v.rationale
+
+
+@pytest.mark.parametrize("cot", ["Let the oncoming car on the left pass, then turn left.",
+                                 "Let the car on the right go by before entering the roundabout.",
+                                 "Let the vehicle on our right pass ahead of us."])
+def test_letting_by_at_a_junction_or_a_cut_in_is_giving_way(monitor, cot):
+    assert label(monitor, cot, by_speed(12.0)).label == "inconsistent"

@@ -155,6 +155,9 @@ _SIDE_MOVES = ("lane_change", "shift", "nudge")
 
 
 _SLOWING_LEAD = re.compile(r"\b(?:slowing|braking|decelerating|stopping|slows|brakes|decelerates|stops)\b")
+# ... said of the lead: "since it is slowing", "the lead vehicle is braking hard", "the car ahead, which is braking"
+_LEAD_SUBJECT = re.compile(r"(?:\bit|\bthey|\blead(?:ing)?(?:\s+[a-z]+)?|\b(?:vehicle|car|truck|bus|van|suv|tractor)\s+"
+                           r"(?:ahead|in\s+front)(?:\s+of\s+us)?,?|\bwhich|\bthat)\s+(?:is|are)\s+(?:[a-z]+ly\s+)?$")
 
 
 def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -163,9 +166,16 @@ def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: Stru
     "moving slowly" asks nothing of the ego's speed (it may be catching up from rest)."""
     said = _SLOWING_LEAD.search(c.text) is not None  # "follow the slowing truck at a safe distance"
     if not said and not any(o.modality == "reason" and o.segment == c.segment and o.maneuver in ("slow", "stop")
-                            and not o.negated and _SLOWING_LEAD.search(o.text) for o in p.claims):
-        return []  # "since it is slow ahead", "since it is stopped": a state, not a slowdown under way
+                            and not o.negated and _SLOWING_LEAD.search(o.text)
+                            and _LEAD_SUBJECT.search(p.text, max(0, o.span[0] - 60), o.span[0]) for o in p.claims):
+        return []  # "since it is slow ahead", "since it is stopped", "cross traffic is stopping": no lead slowing
     s, tol = f.speed, keep_speed_tolerance(f, cfg)
+    # speeding up that the CoT itself announces, or leaving the lane (the gap behind the lead no longer
+    # counts), or moving off from rest in a queue, is not pressing on the lead
+    moves_on = any(m in ("accelerate", "lane_change", "shift", "turn") for o in p.firm if not o.negated
+                   and (o.segment == c.segment or o.step > c.step) for m, _ in o.options)
+    if moves_on or s.v0_mps <= cfg.stop_near_speed_mps:
+        return []
     gain = s.v_end_mps - s.v0_mps
     return [Check(c.describe(), f"no speed-up beyond {tol:.1f} m/s while the lead slows", _speeds(f),
                   _ratio(gain / tol) if gain > tol else 0.0)]
@@ -641,19 +651,27 @@ _ON_FOOT = re.compile(r"\b(?:pedestrians?|people|person|children|child|kids?|wal
                       r"bikes?|bicycles?|riders?|animals?|dogs?|deer)\b", re.IGNORECASE)
 
 
-def _lets_target_lane_traffic_by(c: Claim, p: ParsedCot) -> bool:
-    """"Keep lane and let the faster car pass before changing lanes", "stay in our lane and let the motorcycle
-    on the left pass": traffic in another lane goes by while the ego holds its own lane at its own speed. A
-    yield to people, or a plain "yield", is not."""
-    m = _LET_BY.fullmatch(c.text.strip())
-    return (m is not None and not _ON_FOOT.search(m.group("who"))
-            and (p.has("lane_change", firm_only=False) or p.has("shift", firm_only=False)
-                 or _IN_ANOTHER_LANE.search(m.group("who")) is not None))
-
-
 # where a road user passes the ego in a lane of its own: "the motorcycle on the left", "the car in the right lane"
 _IN_ANOTHER_LANE = re.compile(r"\b(?:on\s+(?:the|our)\s+(?:left|right)|in\s+the\s+(?:left|right|adjacent|next|other|fast|"
                               r"passing)\s+lane|alongside|beside\s+us|behind\s+us)\b")
+_GOES_PAST = re.compile(r"\b(?:pass|overtake|go\s+by|go\s+past)\b")
+# where "on the left" may be oncoming or crossing traffic, or a car cutting in: a real yield
+_CROSSING_CONTEXT = re.compile(r"\b(?:intersection|junction|roundabout|crossing|crosswalk|oncoming|cross\s+traffic|merg\w*|"
+                               r"turn\w*|driveway|ahead\s+of\s+us|in\s+front\s+of\s+us|cut\w*\s+in)\b")
+
+
+def _lets_target_lane_traffic_by(c: Claim, p: ParsedCot) -> bool:
+    """"Keep lane and let the faster car pass before changing lanes", "stay in our lane and let the motorcycle
+    on the left pass": traffic in another lane goes by while the ego holds its own lane at its own speed. A
+    yield to people, a plain "yield", and letting by traffic at a junction, a merge or oncoming are not."""
+    m = _LET_BY.fullmatch(c.text.strip())
+    if m is None or _ON_FOOT.search(m.group("who")):
+        return False
+    if p.has("lane_change", firm_only=False) or p.has("shift", firm_only=False):
+        return True
+    # placed in a lane of its own and going past, on a road with no junction, merge or oncoming traffic to it
+    return (_IN_ANOTHER_LANE.search(m.group("who")) is not None and _GOES_PAST.search(c.text) is not None
+            and _CROSSING_CONTEXT.search(p.text) is None)
 
 
 def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
