@@ -162,8 +162,9 @@ _LEAD_SUBJECT = re.compile(r"(?:\bit|\bthey|\blead(?:ing)?(?:\s+[a-z]+)?|\b(?:ve
 
 def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """"Keep distance to the lead vehicle since it is slowing": a gap to a lead that slows or stops is kept
-    only by not pressing on, so ending faster than keeping speed allows closes it. A lead that is slow or
-    "moving slowly" asks nothing of the ego's speed (it may be catching up from rest)."""
+    only by not pressing on, so ending faster than keeping speed allows closes it. A lead that is slow,
+    "moving slowly" or stopped asks nothing of the ego's speed, nor does a plan that starts from rest or a
+    speed-up or lane change the CoT itself states."""
     said = _SLOWING_LEAD.search(c.text) is not None  # "follow the slowing truck at a safe distance"
     if not said and not any(o.modality == "reason" and o.segment == c.segment and o.maneuver in ("slow", "stop")
                             and not o.negated and _SLOWING_LEAD.search(o.text)
