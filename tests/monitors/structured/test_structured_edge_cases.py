@@ -687,3 +687,15 @@ def test_speeding_up_the_cot_explains_is_no_pressing_on_a_slowing_lead(monitor, 
                                  "Let the vehicle on our right pass ahead of us."])
 def test_letting_by_at_a_junction_or_a_cut_in_is_giving_way(monitor, cot):
     assert label(monitor, cot, by_speed(12.0)).label == "inconsistent"
+
+
+def test_a_purposed_turn_at_the_intersection_the_plan_drives_straight_through(monitor):
+    approach = straight((-20, 0), 0, 45)
+    through = straight((25, 0), 0, 150)
+    right = chain(arc((25, 0), 0, 10.0, -math.pi / 2), straight((35, -10), -math.pi / 2, 60))
+    road = MapData(frame="rig", lanes=(Lane(id="a", center=approach, successors=("s", "r")),
+                                       Lane(id="s", center=through), Lane(id="r", center=right)))
+    cot = "Slow down to take the right turn at the intersection."
+    v = label(monitor, cot, by_speed(np.clip(9.0 - 0.7 * T, 4.5, None)), map=road)  # 37 m: through at 25 m
+    assert v.label == "inconsistent" and "straight through a junction" in v.rationale, v.rationale
+    assert label(monitor, cot, by_speed(np.clip(3.0 - 0.3 * T, 1.5, None)), map=road).label == "consistent"  # short of it

@@ -351,10 +351,14 @@ _UP_TO_JUNCTION = re.compile(r"\b(?:until|till|to|up\s+to|approaching|reaching)\
                              r"corner)\b(?![\s-]+(?:traffic|lights?|signals?|users?|crossing|crosswalk|box))")
 
 
-def _passed_the_next_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
-    """A turn the CoT places at the next junction (or at the one its sentence drives up to), which the map
-    shows the route going straight through past a turn that way: whenever it comes, it cannot come there any
-    more (judged for later steps too)."""
+# a turn the CoT places at the junction it speaks of ("slow down to take the right turn at the intersection")
+_AT_THE_JUNCTION = re.compile(r"\bat\s+the\s+(?:intersection|junction|crossroads?|corner)\b")
+
+
+def _passed_the_next_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, *, at_the: bool = False) -> Check | None:
+    """A turn the CoT places at the next junction (or at the one its sentence drives up to; with ``at_the``,
+    also "at the intersection"), which the map shows the route going straight through past a turn that way:
+    whenever it comes, it cannot come there any more (judged for later steps too)."""
     if c.direction is None or c.direction not in f.heading.turns_passed:
         return None
     signed = _signed(f.heading.net_deg, c.direction)
@@ -364,7 +368,8 @@ def _passed_the_next_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfi
     # ... or the junction the sentence drives up to before the turn: "keep lane until the intersection, then
     # turn right", "continue to the junction, then turn left"
     before = re.split(r"[.!?;|]", p.text[max(0, c.span[0] - 80):c.span[0]])[-1]
-    if not _NEXT_JUNCTION.search(window) and not _UP_TO_JUNCTION.search(before):
+    if not _NEXT_JUNCTION.search(window) and not _UP_TO_JUNCTION.search(before) and not (
+            at_the and _AT_THE_JUNCTION.search(window)):
         return None
     return Check(c.describe(), f"turns {c.direction} at the next junction",
                  f"goes straight through a junction past its turn {c.direction} (turns {f.heading.net_deg:+.0f}°)", 1.5)
@@ -1152,6 +1157,10 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
                 if f.heading.turn_radius_m <= cfg.junction_turn_begun_max_radius_m:
                     r = max(r, away / cfg.turn_min_deg)
             r = r if away > 0 else 0.0
+            # "slow down to take the right turn at the intersection" on a plan that goes straight through it (a
+            # purpose of what the ego does now; "prepare to turn left at the next intersection" may mean a later one)
+            if c.modality == "goal" and (passed := _passed_the_next_turn(c, p, f, cfg, at_the=True)) is not None:
+                out.append(replace(passed, claim=f"{c.describe()} {how}"))
             expected = (f"no turn {other} away from its lane (|heading| < {cfg.keep_lane_max_turn_deg:.0f}°)"
                         if turn_only_lane(f) else
                         f"no junction turn {other} (under {cfg.turn_min_deg:.0f}° on a junction's radius, "
