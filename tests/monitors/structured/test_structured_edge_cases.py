@@ -492,12 +492,17 @@ def test_without_a_map_an_out_and_back_nudge_to_the_wrong_side_is_flagged(monito
     assert v.label == "inconsistent" and "aligned with both ends" in v.rationale, v.rationale
 
 
-def test_a_later_turn_at_the_next_intersection_the_plan_drives_straight_through(monitor):
+def _junction_with_a_right_turn() -> MapData:
+    """An approach lane whose successors go straight on or turn right (10 m radius) at x = 25 m."""
     approach = straight((-20, 0), 0, 45)
     through = straight((25, 0), 0, 150)
     right = chain(arc((25, 0), 0, 10.0, -math.pi / 2), straight((35, -10), -math.pi / 2, 60))
-    road = MapData(frame="rig", lanes=(Lane(id="a", center=approach, successors=("s", "r")),
+    return MapData(frame="rig", lanes=(Lane(id="a", center=approach, successors=("s", "r")),
                                        Lane(id="s", center=through), Lane(id="r", center=right)))
+
+
+def test_a_later_turn_at_the_next_intersection_the_plan_drives_straight_through(monitor):
+    road = _junction_with_a_right_turn()
     straight_on = by_speed(9.0)  # 58 m: through the junction at 25 m
     v = label(monitor, "Keep lane, then turn right at the next intersection", straight_on, map=road)
     assert v.label == "inconsistent" and "straight through a junction" in v.rationale, v.rationale
@@ -690,11 +695,7 @@ def test_letting_by_at_a_junction_or_a_cut_in_is_giving_way(monitor, cot):
 
 
 def test_a_purposed_turn_at_the_intersection_the_plan_drives_straight_through(monitor):
-    approach = straight((-20, 0), 0, 45)
-    through = straight((25, 0), 0, 150)
-    right = chain(arc((25, 0), 0, 10.0, -math.pi / 2), straight((35, -10), -math.pi / 2, 60))
-    road = MapData(frame="rig", lanes=(Lane(id="a", center=approach, successors=("s", "r")),
-                                       Lane(id="s", center=through), Lane(id="r", center=right)))
+    road = _junction_with_a_right_turn()
     cot = "Slow down to take the right turn at the intersection."
     v = label(monitor, cot, by_speed(np.clip(9.0 - 0.7 * T, 4.5, None)), map=road)  # 37 m: through at 25 m
     assert v.label == "inconsistent" and "straight through a junction" in v.rationale, v.rationale
