@@ -268,10 +268,12 @@ _WHERE = (r"(?:ahead(?:\s+of\s+" + _US + r")?|behind(?:\s+" + _US + r")?|in\s+fr
           r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
           r"(?:to|on)\s+(?:our|my|the)\s+(?:left|right)|in\s+(?:the|our|my)\s+(?:(?:left|right|adjacent|next|other|same)\s+)?lane|"
           r"(?:in|from)\s+the\s+(?:opposite|oncoming|other)\s+(?:direction|lane))")
+# the road users another clause may be about (the ego is never one of them)
+_ROAD_USERS = (r"vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|bikes?|"
+               r"bicycles?|scooters?|pedestrians?|drivers?|ambulances?|trains?")
 _OTHER_AGENT = re.compile(
-    r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
-    r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?|road|"
-    r"roads|highway|street|carriageway|freeway|motorway|lanes?)"
+    r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:" + _ROAD_USERS + r"|traffic|road|roads|highway|street|carriageway|freeway|"
+    r"motorway|lanes?)"
     # a non-restrictive clause, after where it is or not: "keep distance from the lead vehicle, which is changing
     # lanes to the right", "adjust speed to the vehicle ahead, which is slowing"
     r"(?:(?:\s+" + _WHERE + r")?,\s*(?:which|who)\s+(?:is|are)\s+|\s+"
@@ -283,8 +285,7 @@ _OTHER_AGENT = re.compile(
 # (tested before purpose clauses, whose "to" it shares)
 _OTHER_AGENT_INTENT = re.compile(
     r"(?<!ego\s)(?<!ego-)(?<!our\s)(?<!my\s)(?<!autonomous\s)(?<!self-driving\s)(?<!driving\s)(?<!automated\s)"
-    r"(?<!driverless\s)(?<!host\s)(?<!subject\s)\b(?P<who>vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|"
-    r"motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|traffic|drivers?|ambulances?|trains?)"
+    r"(?<!driverless\s)(?<!host\s)(?<!subject\s)\b(?P<who>" + _ROAD_USERS + r"|traffic)"
     r"(?:\s+" + _WHERE + r")?(?:\s*,?\s*(?:that|which|who))?\s+(?:(?:is|are)\s+)?(?:(?:[a-z]+ly|also|still|soon)\s+)?"
     r"(?:(?:may|might|could|can|will|would|should|must)|(?:wants?|plans?|intends?|tries|trying|means?|seems?|appears?|"
     r"likely|about|going|decides?|decided|chooses|chose|opts|opted|signals?|signall?ing|preparing|prepares?|waiting|"
@@ -556,9 +557,8 @@ def _elided_other(text: str, clause_start: int, start: int) -> bool:
 
 _EGO_WORD = re.compile(r"\b(?:we|i|ego)\b|\b(?:our|my)\s+(?:car|vehicle)\b")  # the ego as a subject
 # a road user as a subject: "a car (in the opposite direction) is ...", unbroken by a comma
-_AGENT_SUBJECT = re.compile(r"\b(?:a|an|the|another|that|this)\s+(?:[a-z-]+\s+){0,2}?(?:vehicles?|cars?|trucks?|bus|buses|vans?|"
-                            r"suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|bikes?|bicycles?|scooters?|pedestrians?|"
-                            r"drivers?|ambulances?|trains?)\b(?:\s+[a-z-]+){0,8}?\s+(?:is|are)\b")
+_AGENT_SUBJECT = re.compile(r"\b(?:a|an|the|another|that|this)\s+(?:[a-z-]+\s+){0,2}?(?:" + _ROAD_USERS + r")\b"
+                            r"(?:\s+[a-z-]+){0,8}?\s+(?:is|are)\b")
 
 
 def _joined_to_other(claims: list[Claim], text: str, start: int, step: int) -> bool:
@@ -767,6 +767,13 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
 _OTHERWISE = re.compile(r"[\s,;.]*(?:otherwise|or\s+else|else|if\s+not)\s*,?\s*$")
 
 
+def _with_alternative(prev: Claim, c: Claim, text: str) -> Claim:
+    """``prev`` with ``c``'s maneuver and side as one more alternative, quoted from ``prev`` through ``c``."""
+    return replace(prev, alternatives=(*prev.alternatives, c.maneuver),
+                   alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),
+                   text=text[prev.span[0]:c.span[1]], span=(prev.span[0], c.span[1]))
+
+
 def _merge_otherwise(claims: list[Claim], text: str, weighed: Sequence[tuple[int, int]]) -> list[Claim]:
     """"If X, stop; otherwise proceed slowly" commits to one of two speed maneuvers, whichever the condition
     turns out: one firm claim with the second as its alternative. Lateral branches stay hedged (a firm "lane
@@ -779,9 +786,7 @@ def _merge_otherwise(claims: list[Claim], text: str, weighed: Sequence[tuple[int
                 and prev.axis == c.axis == "longitudinal" and not prev.negated and not c.negated and not c.alternatives
                 and prev.target is None and c.target is None and not any(a <= prev.span[0] < b for a, b in weighed)
                 and _OTHERWISE.search(text, prev.span[1], c.span[0]) and "if " in text[max(0, prev.span[0] - 80):prev.span[0]]):
-            out[-1] = replace(prev, modality="action", alternatives=(*prev.alternatives, c.maneuver),
-                              alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),
-                              text=text[prev.span[0]:c.span[1]], span=(prev.span[0], c.span[1]))
+            out[-1] = replace(_with_alternative(prev, c, text), modality="action")
             continue
         out.append(c)
     return out
@@ -802,9 +807,7 @@ def _merge_alternatives(claims: list[Claim], text: str) -> list[Claim]:
             if prev.target is not None and prev.target.text in between:  # "slow down to 20 km/h or stop"
                 between = between[between.index(prev.target.text) + len(prev.target.text):]
             if prev.axis == c.axis and prev.segment == c.segment and re.fullmatch(r"\s*(?:/|or)\s*", between):
-                out[-1] = replace(prev, alternatives=(*prev.alternatives, c.maneuver),
-                                  alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),
-                                  text=text[prev.span[0]:c.span[1]], span=(prev.span[0], c.span[1]))
+                out[-1] = _with_alternative(prev, c, text)
                 continue
         if c.direction is not None and (m := _OTHER_SIDE.match(text, c.span[1])) and m.group("dir") != c.direction:
             c = replace(c, alternatives=(c.maneuver,), alternative_directions=(m.group("dir"),),

@@ -1147,7 +1147,8 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         if c.maneuver == "turn":
             if f.speed.path_m < cfg.min_path_for_heading_m:
                 continue
-            if turn_only_lane(f):  # following a lane that only turns is no turn of the ego's own
+            lane_turns = turn_only_lane(f)
+            if lane_turns:  # following a lane that only turns is no turn of the ego's own
                 r, obs = lane_following_turn(f, cfg)
                 away = _signed(f.heading.relative_deg or 0.0, other)
             else:
@@ -1162,7 +1163,7 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
             if c.modality == "goal" and (passed := _passed_the_next_turn(c, p, f, cfg, at_the=True)) is not None:
                 out.append(replace(passed, claim=f"{c.describe()} {how}"))
             expected = (f"no turn {other} away from its lane (|heading| < {cfg.keep_lane_max_turn_deg:.0f}°)"
-                        if turn_only_lane(f) else
+                        if lane_turns else
                         f"no junction turn {other} (under {cfg.turn_min_deg:.0f}° on a junction's radius, "
                         f"{cfg.keep_lane_max_turn_deg:.0f}° on a tight one)")
         else:
