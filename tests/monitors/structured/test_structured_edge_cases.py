@@ -357,13 +357,18 @@ def test_yielding_to_people_at_speed_is_no_yield(monitor):
     assert label(monitor, "Yield to the merging truck", by_speed(8.0)).label == "consistent"  # a slow pace for traffic
 
 
-def test_keeping_left_at_a_y_fork_is_taking_its_left_branch(monitor):
+def _y_fork() -> tuple[MapData, np.ndarray, np.ndarray]:
+    """A lane that splits 40 m ahead into two branches bending apart on 400 m radii: (map, left, right)."""
     stem = straight((-20.0, 0.0), 0.0, 60.0)
     left = chain(straight((40.0, 0.0), 0.0, 1.0), arc((41.0, 0.0), 0.0, 400.0, 0.2))
     right = chain(straight((40.0, 0.0), 0.0, 1.0), arc((41.0, 0.0), 0.0, 400.0, -0.2))
     lanes = (Lane(id="stem", center=stem, successors=("L", "R")), Lane(id="L", center=left, predecessors=("stem",)),
              Lane(id="R", center=right, predecessors=("stem",)))
-    road = MapData(frame="rig", lanes=lanes)
+    return MapData(frame="rig", lanes=lanes), left, right
+
+
+def test_keeping_left_at_a_y_fork_is_taking_its_left_branch(monitor):
+    road, left, _ = _y_fork()
     takes_left = along(chain(straight((0.0, 0.0), 0.0, 40.0), left), 18.0)
     assert label(monitor, "Keep left at the fork", takes_left, map=road).label == "consistent"
     assert label(monitor, "Keep right at the fork", takes_left, map=road).label == "inconsistent"
@@ -700,3 +705,94 @@ def test_a_purposed_turn_at_the_intersection_the_plan_drives_straight_through(mo
     v = label(monitor, cot, by_speed(np.clip(9.0 - 0.7 * T, 4.5, None)), map=road)  # 37 m: through at 25 m
     assert v.label == "inconsistent" and "straight through a junction" in v.rationale, v.rationale
     assert label(monitor, cot, by_speed(np.clip(3.0 - 0.3 * T, 1.5, None)), map=road).label == "consistent"  # short of it
+
+
+# ---------------------------------------------------------------- held-out reviews S and T, kept as regressions
+
+
+@pytest.mark.parametrize(("cot", "speeds", "expected"), [
+    # behind a lead the CoT calls slow, stopped, congested or cutting in, twice the keep-speed band is too much
+    ("Keep distance to the lead bus since it is moving slowly ahead.", 8.0 + 1.6 * T, "inconsistent"),  # 8 -> 18
+    ("Keep distance to the lead vehicle since traffic ahead is congested.", 4.0 + 1.6 * T, "inconsistent"),
+    ("Keep distance to the cut-in vehicle since it just moved into our lane ahead.", 13.0 + 1.5 * T, "inconsistent"),
+    ("Adjust speed to keep a safe distance to the lead vehicle since it is slowing.", 15.0 + 1.4 * T, "inconsistent"),
+    ("Adjust speed to keep a safe distance to the lead vehicle since it is slowing.", 15.0 - 0.9 * T, "consistent"),
+    # closing up to a following gap behind a slow lead is no pressing on
+    ("Keep distance to the lead bus since it is moving slowly ahead.", 6.0 + 0.5 * T, "consistent"),  # 6 -> 9.2
+    ("Keep distance to the lead vehicle since it is slowly pulling away.", 8.0 + 1.6 * T, "consistent"),
+])
+def test_pressing_on_a_lead_the_cot_calls_slow(monitor, cot, speeds, expected):
+    v = label(monitor, cot, by_speed(speeds))
+    assert v.label == expected, v.rationale
+
+
+def test_noise_of_a_few_millimetres_per_pose_is_refitted_away_not_a_reason_to_give_up(monitor):
+    rng = np.random.default_rng(5)
+    change = traj(16.0 * T, -3.5 * smoothstep(T, 1.0, 5.0))
+    noise = rng.normal(0, 0.007, change.xy_rig_m.shape)
+    noise[0] = 0
+    noisy = traj(change.xy_rig_m[:, 0] + noise[:, 0], change.xy_rig_m[:, 1] + noise[:, 1])
+    v = label(monitor, "Change lanes to the right to pass the truck", noisy)
+    facts = v.evidence["facts"]
+    assert v.label == "consistent" and facts["path_refit_s"] == 2.0 and 5 < facts["plan_jitter_mm"] < 15, v.rationale
+    assert facts["lateral_source"] == "virtual_lane" and abs(facts["lateral_final_m"] + 3.5) < 1.2
+    assert label(monitor, "Change lanes to the left to pass the truck", noisy).label == "inconsistent"
+    assert label(monitor, "Keep lane since the road ahead is clear", change).evidence["facts"]["path_refit_s"] == 1.0
+
+
+@pytest.mark.parametrize(("cot", "side"), [
+    ("Pull over to the curb on the right to drop off the passenger", "right"),
+    ("Pull over to the shoulder on the right since a fire truck is approaching", "right"),
+    ("Merge onto the highway to the left since the on-ramp is ending", "left"),
+])
+def test_a_side_named_after_the_place_is_the_side_of_the_move(monitor, cot, side):
+    y = (3.0 if side == "left" else -3.0) * smoothstep(T, 0.5, 4.5)
+    assert label(monitor, cot, traj(12.0 * T, y)).label == "consistent"
+    assert label(monitor, cot, traj(12.0 * T, -y)).label == "inconsistent"
+
+
+def test_slowing_to_merge_behind_a_car_in_a_lane_names_the_side_of_the_merge(monitor):
+    cot = "Slow down to merge behind the car in the left lane because our lane ends ahead"
+    speeds = np.clip(17.8 - 0.5 * T, 14.9, None)
+    s = np.concatenate([[0.0], np.cumsum((speeds[1:] + speeds[:-1]) / 2 * 0.1)])
+    assert label(monitor, cot, traj(s, 3.5 * smoothstep(T, 2.7, 5.9))).label == "consistent"
+    assert label(monitor, cot, traj(s, -3.5 * smoothstep(T, 0.3, 4.3))).label == "inconsistent"
+
+
+def test_pulling_away_from_a_stop_and_turning_after_a_finished_yield(monitor):
+    assert label(monitor, "Accelerate from a stop since the light turns green", by_speed(np.clip(2.0 * T, 0, 9))).label == "consistent"
+    speeds = np.clip(1.5 + 1.5 * T, None, 7.0)
+    s = np.concatenate([[0.0], np.cumsum((speeds[1:] + speeds[:-1]) / 2 * 0.1)])
+    path = chain(straight((0.0, 0.0), 0.0, 4.0), arc((4.0, 0.0), 0.0, 10.0, -math.pi / 2), straight((14.0, -10.0), -math.pi / 2, 40.0))
+    ref = arclength(path)
+    turn = traj(np.interp(s, ref, path[:, 0]), np.interp(s, ref, path[:, 1]))
+    assert label(monitor, "Turn right after yielding to the pedestrians since the crosswalk is now clear", turn).label == "consistent"
+    assert label(monitor, "Yield to the pedestrians and turn right", turn).label == "inconsistent"  # it speeds up now
+
+
+def test_a_stop_for_a_red_light_must_not_run_the_mapped_line(monitor):
+    cot = "Stop because the traffic light ahead is red"
+    assert label(monitor, cot, by_speed(np.clip(7.0 - 1.4 * T, 0, None)), map=_stop_line_at(10.0)).label == "inconsistent"
+    assert label(monitor, cot, by_speed(np.clip(7.0 - 1.4 * T, 0, None)), map=_stop_line_at(20.0)).label == "consistent"
+
+
+def test_taking_a_fork_is_judged_by_the_branch_the_route_takes(monitor):
+    road, _, right = _y_fork()
+    takes_right = along(chain(straight((0.0, 0.0), 0.0, 40.0), right), 18.0)
+    assert label(monitor, "Take the right fork toward the city center", takes_right, map=road).label == "consistent"
+    v = label(monitor, "Take the left fork toward the city center", takes_right, map=road)
+    assert v.label == "inconsistent" and "right-hand branch" in v.rationale, v.rationale
+
+
+@pytest.mark.parametrize(("cot", "speeds", "expected"), [
+    ("Change lanes to the left, then slow down.", 15.0 + 1.1 * T, "inconsistent"),  # 15 -> 22 m/s and holds
+    ("Keep lane, then stop at the red light.", 15.0 + 1.1 * T, "inconsistent"),
+    ("Keep lane, then slow down.", np.minimum(15.0 + 2.0 * T, 27.0 - 1.0 * T), "consistent"),  # begins to take it back
+    ("Accelerate, then slow down for the turn.", 15.0 + 1.1 * T, "consistent"),  # the first step speeds up
+    ("Change lanes to the left, then speed up.", 20.0 - 1.5 * T, "inconsistent"),  # 20 -> 10 m/s
+    ("Slow down, then speed up.", 20.0 - 1.5 * T, "consistent"),
+])
+def test_a_later_speed_step_rules_out_the_opposite_trend(monitor, cot, speeds, expected):
+    y = 3.5 * smoothstep(T, 0.5, 4.5) if "lanes to the left" in cot else None
+    v = label(monitor, cot, by_speed(speeds, y))
+    assert v.label == expected, v.rationale

@@ -160,16 +160,54 @@ _LEAD_SUBJECT = re.compile(r"(?:\bit|\bthey|\blead(?:ing)?(?:\s+[a-z]+)?|\b(?:ve
                            r"(?:ahead|in\s+front)(?:\s+of\s+us)?,?|\bwhich|\bthat)\s+(?:is|are)\s+(?:[a-z]+ly\s+)?$")
 
 
+# a lead the CoT calls slow, stopped, held up in traffic or just cut in, in the keep-distance claim's own
+# sentence ("since it is moving slowly ahead", "behind the slow bus", "in stop-and-go traffic", "close and
+# decelerating", "the cut-in vehicle", "since it merges into our lane") ...
+_SLOW_LEAD = re.compile(r"\b(?:slow(?:ly|er|-moving)?|crawl\w*|creep\w*|congest\w*|stop-and-go|heavy\s+traffic|"
+                        r"traffic\s+jam|queue[ds]?|queuing|stopped|stationary|below\s+the\s+speed\s+limit|backed[\s-]up|"
+                        r"slowing|braking|decelerating|stopping|cut[\s-]+in|cuts\s+in|cutting\s+in|"
+                        r"(?:merg|mov|enter|pull|swerv|cut)\w*\s+(?:into|in\s+front\s+of)\s+(?:our|the\s+ego)\s+(?:lane|path)|"
+                        r"enter\w*\s+our\s+lane|too\s+close|close\s+(?:ahead|in\s+front))\b")
+# ... unless that sentence has the lead (or the ego) getting going ("the lead is slowly pulling away")
+_LEAD_GETS_GOING = re.compile(r"\b(?:accelerat\w*|speed\w*\s+up|pull\w*\s+away|pick\w*\s+up\s+speed|mov\w*\s+off|"
+                              r"starts?\s+(?:to\s+)?mov\w*|resum\w*|gets?\s+going)\b")
+_SENTENCE_END = re.compile(r"[.;!?\n]")
+# ... said of someone else in the few words before it ("since cross traffic is stopping", "pedestrians are
+# slow to cross")
+_NOT_THE_LEAD = re.compile(r"\b(?:cross|crossing|oncoming|opposing|pedestrians?|people|cyclists?|adjacent|other|"
+                           r"light|signal)\b")
+
+
+def _lead_called_slow(sentence: str) -> bool:
+    if _LEAD_GETS_GOING.search(sentence):
+        return False
+    for m in _SLOW_LEAD.finditer(sentence):
+        before = sentence[:m.start()].split()[-5:]
+        if not _NOT_THE_LEAD.search(" ".join(before)):
+            return True
+    return False
+
+
+def _sentence_of(c: Claim, p: ParsedCot) -> str:
+    start = max((m.end() for m in _SENTENCE_END.finditer(p.text, 0, c.span[0])), default=0)
+    end = m.start() if (m := _SENTENCE_END.search(p.text, c.span[1])) else len(p.text)
+    return p.text[start:end]
+
+
 def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """"Keep distance to the lead vehicle since it is slowing": a gap to a lead that slows or stops is kept
-    only by not pressing on, so ending faster than keeping speed allows closes it. A lead that is slow,
-    "moving slowly" or stopped asks nothing of the ego's speed, nor does a plan that starts from rest or a
-    speed-up or lane change the CoT itself states."""
+    only by not pressing on, so ending faster than keeping speed allows closes it. Behind a lead that is slow,
+    "moving slowly", stopped or in congested traffic the ego may still close up to a following gap, so only
+    a gain of twice that contradicts it (6 → 17 m/s behind "a bus moving slowly" runs into it). A plan that
+    starts from rest, or a speed-up or lane change the CoT itself states, is not pressing on the lead. A
+    vehicle that has just cut in ahead is held to the same bound."""
     said = _SLOWING_LEAD.search(c.text) is not None  # "follow the slowing truck at a safe distance"
-    if not said and not any(o.modality == "reason" and o.segment == c.segment and o.maneuver in ("slow", "stop")
-                            and not o.negated and _SLOWING_LEAD.search(o.text)
-                            and _LEAD_SUBJECT.search(p.text, max(0, o.span[0] - 60), o.span[0]) for o in p.claims):
-        return []  # "since it is slow ahead", "since it is stopped", "cross traffic is stopping": no lead slowing
+    slowing = said or any(o.modality == "reason" and o.segment == c.segment and o.maneuver in ("slow", "stop")
+                          and not o.negated and _SLOWING_LEAD.search(o.text)
+                          and _LEAD_SUBJECT.search(p.text, max(0, o.span[0] - 60), o.span[0]) for o in p.claims)
+    slow = _lead_called_slow(_sentence_of(c, p))
+    if not slowing and not slow:
+        return []  # "since it is directly ahead in our lane": nothing said of the lead's speed
     s, tol = f.speed, keep_speed_tolerance(f, cfg)
     # speeding up that the CoT itself announces, or leaving the lane (the gap behind the lead no longer
     # counts), or moving off from rest in a queue, is not pressing on the lead
@@ -177,9 +215,10 @@ def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: Stru
                    and (o.segment == c.segment or o.step > c.step) for m, _ in o.options)
     if moves_on or s.v0_mps <= cfg.stop_near_speed_mps:
         return []
+    bound, lead = (tol, "slows") if slowing else (cfg.slow_lead_max_gain_factor * tol, "is slow")
     gain = s.v_end_mps - s.v0_mps
-    return [Check(c.describe(), f"no speed-up beyond {tol:.1f} m/s while the lead slows", _speeds(f),
-                  _ratio(gain / tol) if gain > tol else 0.0)]
+    return [Check(c.describe(), f"no speed-up beyond {bound:.1f} m/s while the lead {lead}", _speeds(f),
+                  _ratio(gain / bound) if gain > bound else 0.0)]
 
 
 def _undoes_earlier_move(c: Claim, p: ParsedCot) -> bool:
@@ -514,6 +553,31 @@ def _waits_then_moves(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -
     return None
 
 
+def _later_speed_step(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """A later step that slows or speeds up ("change lanes to the left, then slow down", "keep lane, then
+    speed up") may lie past the horizon, but a plan that ends well the other way from its start, without
+    turning back, has done the opposite of it: unless an earlier step itself goes that way ("accelerate,
+    then slow for the turn"; a stop or a turn before "then speed up"), or a plan from rest must first get
+    going."""
+    options = {m for m, _ in c.options}
+    s, tol = f.speed, keep_speed_tolerance(f, cfg)
+    earlier = [o for o in p.firm if not o.negated and o.step < c.step]
+    if options <= {"slow", "stop"}:
+        if s.v0_mps <= cfg.stop_near_speed_mps or any(
+                m in ("accelerate", "proceed", "creep") for o in earlier for m, _ in o.options):
+            return None
+        gain, undone = s.v_end_mps - s.v0_mps, s.v_max_mps - s.v_end_mps >= cfg.slow_min_drop_mps
+        return Check(c.describe(), f"as a later step: no speed-up beyond {tol:.1f} m/s that the plan does not begin "
+                                   f"to take back", _speeds(f), _ratio(gain / tol if gain > tol and not undone else 0.0))
+    if options == {"accelerate"}:
+        if any(_slows(o) or any(m in _TURNS for m, _ in o.options) for o in earlier):
+            return None
+        loss, undone = s.v0_mps - s.v_end_mps, s.v_end_mps - s.v_min_mps >= cfg.accel_min_gain_mps
+        return Check(c.describe(), f"as a later step: no slowdown beyond {tol:.1f} m/s that the plan does not begin "
+                                   f"to take back", _speeds(f), _ratio(loss / tol if loss > tol and not undone else 0.0))
+    return None
+
+
 def later_steps(c: Claim, p: ParsedCot) -> list[Claim]:
     """The firm, affirmative claims the CoT places after ``c`` in its sequence."""
     return [o for o in p.firm if not o.negated and o.step > c.step]
@@ -554,11 +618,20 @@ _AT_LINE = re.compile(r"\s+(?:[\w-]+\s+){0,3}?(?:at|before|behind|for)\s+(?:the\
                       r"(?:stop\s+line|line|limit\s+line|crosswalk|crossing|zebra|lights?|signals?|stop\s+sign|sign)\b")
 
 
+# ... or for a reason that stops the ego at a line: "stop because the traffic light ahead is red"
+_LINE_REASON = re.compile(r"\b(?:red\s+(?:traffic\s+)?(?:light|signal|arrow)s?|(?:light|signal)s?\s+(?:ahead\s+)?(?:is|are|has\s+turned|"
+                          r"turned|turns|is\s+turning)\s+(?:red|amber|yellow)|stop\s+sign)\b")
+
+
+def _at_a_line(c: Claim, p: ParsedCot) -> bool:
+    return bool(_AT_LINE.match(p.text, c.span[1]) or _LINE_REASON.search(_sentence_of(c, p)))
+
+
 def _past_the_line(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
     """A stop claimed at a line, checked against the map's stop lines: the plan must not come to rest (or
     still be going at the horizon) well past the first line it crosses."""
     s = f.speed
-    if not s.stop_lines_crossed_m or not _AT_LINE.match(p.text, c.span[1]):
+    if not s.stop_lines_crossed_m or not _at_a_line(c, p):
         return None
     line = s.stop_lines_crossed_m[0]
     over = s.halt_at_m - line
@@ -574,7 +647,7 @@ def _braking_to_the_line(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig
     s = f.speed
     ahead = s.stop_line_ahead_m
     braking = -s.end_accel_mps2
-    if (ahead is None or not _AT_LINE.match(p.text, c.span[1]) or braking < cfg.stop_line_min_braking_mps2
+    if (ahead is None or not _at_a_line(c, p) or braking < cfg.stop_line_min_braking_mps2
             or s.change_mps >= -cfg.slow_min_drop_mps):
         return None
     stands_in = s.v_end_mps ** 2 / (2 * braking)
@@ -684,16 +757,17 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
     s = f.speed
     rise = s.change_mps
     dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
-    # "yield, then continue" from a standstill, or "yield before proceeding" standing a while: it has waited
-    waited = _waits_then_moves(c, p, f, cfg) is not None
-    r = 0.0 if dipped or waited else rise / (1.5 * cfg.speed_rise_tolerance_mps)
-    out = [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
-    if _lets_target_lane_traffic_by(c, p):
-        return out
     # giving way is slowing, standing, or passing at a slow pace: holding 36 km/h past a pedestrian is not;
     # to people on foot or on bikes the pace that gives way without slowing is a shared space's (20 km/h)
     people = _ON_FOOT.search(p.text, c.span[0], min(len(p.text), c.span[1] + 40)) is not None
     pace = cfg.yield_to_people_max_speed_mps if people else cfg.slowly_max_speed_mps
+    # "yield, then continue" from a standstill, or "yield before proceeding" standing a while: it has waited;
+    # "turn right after yielding to the pedestrians" starting at that pace: the yield is behind it
+    waited = _waits_then_moves(c, p, f, cfg) is not None or (c.modality == "earlier" and s.v0_mps <= pace)
+    r = 0.0 if dipped or waited else rise / (1.5 * cfg.speed_rise_tolerance_mps)
+    out = [Check(c.describe(), "does not press on (no sustained speed gain without slowing)", _speeds(f), _ratio(r))]
+    if _lets_target_lane_traffic_by(c, p):
+        return out
     held = 0.0 if dipped or waited or s.v_min_mps <= pace else s.v_min_mps / pace
     out.append(must_happen(c.describe(), f"gives way (slows, or keeps under {pace:g} m/s)", _speeds(f), _ratio(held)))
     return out
@@ -922,14 +996,16 @@ def _branch_choice(f: Facts) -> tuple[str, str] | None:
 
 
 _KEEP_AT_FORK = re.compile(r"\b(?:keep|keeps|keeping|bear|bears|bearing|stay|stays|staying)\s+(?:to\s+the\s+)?(?:left|right)\b"
-                           r".*\b(?:fork|split|branch)\b")
+                           r".*\b(?:fork|split|branch)\b"
+                           r"|\btak(?:e|es|ing)\s+the\s+(?:left|right)(?:[\s-]+hand)?\s+(?:fork|split|branch)\b")
 
 
 def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check | None:
-    """'keep left at the fork' chooses a way, not a sideways move: on the map, the route that takes the
-    left-hand branch of a fork, or passes a branch on its right by the lane that runs on, has kept left; a
-    fork the plan has not reached, or one without a map, cannot show the choice (not judged). None where
-    the plan took the other way, or moved either way (judged as a move)."""
+    """'keep left at the fork', 'take the left fork' choose a way, not a sideways move: on the map, the route
+    that takes the left-hand branch of a fork, or passes a branch on its right by the lane that runs on, has
+    kept left, and one that takes the right-hand branch, or passes a branch on its left, has not; a fork the
+    plan has not reached, or one without a map, cannot show the choice of 'keep left' (not judged). None
+    where the plan moved either way, or reaches no fork for 'take the left fork' (judged as a move)."""
     if c.maneuver != "shift" or c.direction is None or c.negated or not _KEEP_AT_FORK.search(c.text):
         return None
     other = "right" if c.direction == "left" else "left"
@@ -937,16 +1013,26 @@ def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check 
     if f.lateral.source != "lane":
         return Check(c.describe(), expected, "no lane map to tell the ways of the fork apart", 0.0, occurs=True,
                      judged=False)
+    lanes = [lane for lane, side in zip(f.passed_branch_lanes, f.passed_branch_sides, strict=True) if side == other]
+    # the other way: the other-hand branch of a fork, or on by the road past a branch on the stated side
+    passed_by = [lane for lane, side in zip(f.passed_branch_lanes, f.passed_branch_sides, strict=True)
+                 if side == c.direction]
+    if c.direction not in f.fork_ways and not lanes and (other in f.fork_ways or passed_by):
+        observed = (f"the route takes the {other}-hand branch of the fork" if other in f.fork_ways else
+                    f"the route passes the branch on its {c.direction} at lane{'s' if len(passed_by) > 1 else ''} "
+                    f"{', '.join(passed_by)} and stays on the road that runs on")
+        return must_happen(c.describe(), expected, observed, _ratio(2.0))
     if f.lateral.final_toward(other) > cfg.opposite_tolerance_m or other in f.fork_ways:
         return None
-    lanes = [lane for lane, side in zip(f.passed_branch_lanes, f.passed_branch_sides, strict=True) if side == other]
     if lanes:
         observed = (f"the route passes the branch on its {other} at lane {', '.join(lanes)} and stays on the road "
                     "that runs on")
     elif c.direction in f.fork_ways:
         observed = f"the route takes the {c.direction}-hand branch of the fork"
-    elif f.lateral.final_toward(c.direction) >= cfg.nudge_min_m:
-        return None  # it moves that way (a branch leaving mid-lane): judged as the move
+    elif f.lateral.final_toward(c.direction) >= cfg.nudge_min_m or c.text.startswith("tak"):
+        # it moves that way (a branch leaving mid-lane), or "take the right fork" with no fork on the route: a
+        # move to take
+        return None
     else:
         return Check(c.describe(), expected, "the plan reaches no fork of the map's lanes: the choice lies ahead", 0.0,
                      occurs=True, judged=False)
@@ -1178,6 +1264,20 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     return out
 
 
+def _kept_distance_goals(p: ParsedCot) -> list[Claim]:
+    """"Adjust speed to keep a safe distance to the lead", "slow down to keep our distance": keeping a gap is
+    no event past the horizon but what the speed change does all along, so its bound on pressing on a slow
+    lead holds where the firm claims beside it only set the speed (its lane is left to those claims)."""
+    out = []
+    for c in p.claims:
+        if c.modality != "goal" or c.maneuver != "keep_distance" or c.negated:
+            continue
+        beside = [o for o in p.firm if o.segment == c.segment]
+        if beside and all(o.axis == "longitudinal" and not o.negated for o in beside):
+            out.append(replace(c, modality="action"))
+    return out
+
+
 def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Every check of every firm claim. A step later in a sequence ("..., then turn left at the next
     intersection", "proceed after stopping") may lie past the 6.4 s horizon, so it is only checked for what
@@ -1223,12 +1323,15 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
                 out.append(Check(c.describe(), f"no {name}", obs, _ratio(r)))
             continue
         later = _is_later_step(c, p, first_step)
+        if later and (step := _later_speed_step(c, p, f, cfg)) is not None:
+            out.append(step)
         options = [_claim_checks(replace(c, maneuver=m, direction=d, alternatives=(), alternative_directions=()),
                                  p, f, cfg, later) for m, d in c.options]
         if any(not o for o in options) and len(options) > 1:
             continue  # one alternative imposes nothing checkable ("adjust speed or slow down")
         best = min(options, key=lambda checks: max((ch.ratio for ch in checks), default=0.0))
         out.extend(replace(ch, claim=c.describe()) for ch in best)
+    out.extend(ch for c in _kept_distance_goals(p) for ch in check_distance_to_a_slowing_lead(c, p, f, cfg))
     out.extend(_other_side_of_weighed_moves(p, f, cfg))
     # "slow down to stop at the line": the stop is the slowdown's purpose and may lie past the horizon, but
     # running the mapped line within it still contradicts it

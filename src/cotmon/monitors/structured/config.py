@@ -76,11 +76,18 @@ class StructuredConfig:
     # the path is refitted over this window before headings, curvature and speeds are taken, so that
     # centimetre jitter or another sample rate does not read as a bend (0 = use the poses as given)
     path_smoothing_s: float = 1.0
-    # without a map, a plan that jitters by more than this across its path (a robust scale of what a refit
-    # over ``jitter_window_s`` removed) gives no usable road bend: smooth model outputs jitter by a fraction
-    # of a millimetre (at most 0.13 mm on dev, 0 for exact synthetic lane changes), random noise of 5 mm per
-    # pose about 3.8 mm (median of 50 seeds; 4.3 mm with the 1 s refit), waypoints rounded to 0.1 m about 2 cm
-    virtual_lane_max_jitter_m: float = 0.005
+    # a plan that jitters by more than this across its path (a robust scale of what a refit over
+    # ``jitter_window_s`` removed) is refitted over ``noisy_path_smoothing_s`` instead: smooth model outputs
+    # jitter by a fraction of a millimetre (at most 0.13 mm on dev, 0 for exact synthetic lane changes),
+    # random noise of 5 mm per pose about 3.8 mm (median of 50 seeds; 4.3 mm with the 1 s refit), waypoints
+    # rounded to 0.1 m about 2 cm. With 7-10 mm of noise per pose on every dev plan the 2 s refit changes 5 of
+    # 300 labels (5 seeds; scripts/noise_robustness.py), where reading no bend above 5 mm changed 25-31 and left
+    # lane changes and nudges unread; a lane change (3-6 s) survives a 2 s refit
+    noisy_jitter_m: float = 0.005
+    noisy_path_smoothing_s: float = 2.0
+    # without a map, a plan that jitters by more than this still gives no usable road bend (the road's bend
+    # is read from the plan's curvature, which noise of 2 cm per pose swamps even after the 2 s refit)
+    virtual_lane_max_jitter_m: float = 0.015
     # shorter than the path's refit (0.6 s, seven poses at 10 Hz; never fewer than the five poses the fit
     # needs, so 0.8 s at 5 Hz), so that it follows a brisk nudge out and back within 1.5 s, as the 1 s refit
     # does not (that read such nudges as 5-6 mm of jitter), while noise stays in what it removes
@@ -135,6 +142,10 @@ class StructuredConfig:
     keep_speed_tolerance_mps: float = 2.0
     keep_speed_tolerance_fraction: float = 0.25
     keep_speed_tolerance_max_mps: float = 3.0
+    # behind a lead the CoT calls slow, stopped or in congested traffic the ego may still close up to a
+    # following gap, but gaining twice what keeping speed allows (4-6 m/s, over 0.6 m/s² held for the whole
+    # horizon) runs up on it
+    slow_lead_max_gain_factor: float = 2.0
     # a speed stated as a number ("slow down to 25 mph") is met within 15 % of it (at least 1.5 m/s: a
     # speedometer's reading and a driver's hold of it); overdoing the maneuver is allowed more, a quarter of
     # the target (at least 2.5 m/s: slowing to 18 rather than 25 mph for a school zone is still that

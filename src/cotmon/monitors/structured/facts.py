@@ -107,6 +107,7 @@ class Facts:
     # must hold under every reading
     alternatives: tuple[LateralFacts, ...] = ()
     jitter_m: float = 0.0  # a robust scale of what a short refit removed across the path (smoothed_plan)
+    refit_s: float = 0.0  # the window the path was refitted over (longer for a plan that jitters)
     # where the route leaves or joins the road by a branch (maps.through_road), the plan against the lanes
     # that run straight on; it is also one of the alternatives (checks._judged_on_the_road says which
     # claims it decides alone)
@@ -154,6 +155,7 @@ class Facts:
             "stop_lines_crossed_m": [round(x, 1) for x in sp.stop_lines_crossed_m],
             "stop_line_ahead_m": None if sp.stop_line_ahead_m is None else round(sp.stop_line_ahead_m, 1),
             "plan_jitter_mm": round(self.jitter_m * 1000, 1),
+            "path_refit_s": self.refit_s,
         }
 
 
@@ -491,8 +493,9 @@ def _final_course_deg(xy: np.ndarray, step_m: np.ndarray, chord_m: float) -> flo
 
 
 def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig,
-                     jitter_m: float = 0.0) -> Facts:
-    """Facts of ``pair``'s plan (already smoothed); ``jitter_m`` is what smoothing removed (smoothed_plan)."""
+                     jitter_m: float = 0.0, refit_s: float = 0.0) -> Facts:
+    """Facts of ``pair``'s plan (already refitted over ``refit_s``); ``jitter_m`` is what a short refit
+    removed (smoothed_plan)."""
     k = ego.kinematics
     t = pair.trajectory.t_s
     path_m = float(k.step_len_m.sum())
@@ -569,8 +572,9 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         if net_deg > cfg.virtual_lane_max_heading_deg and tight:
             source, note = "none", f"none: the plan turns too much for a virtual lane ({why})"
         elif jitter_m > cfg.virtual_lane_max_jitter_m and not reversing and path_m >= cfg.min_path_for_lateral_m:
-            # the road's bend is read from the plan's curvature, which jitter swamps (a centimetre of noise
-            # moves the reading by metres over 60 m), and with it any side the two readings agree on. A
+            # the road's bend is read from the plan's curvature, which jitter this large swamps even after the
+            # longer refit (two centimetres of noise move the reading by metres over 60 m), and with it any
+            # side the two readings agree on. A
             # map's lane offsets, and the raw y of a plan too short for a bend, are barely affected
             source, note = "none", (f"none: the plan jitters by {jitter_m * 100:.1f} cm across its path, too "
                                     f"much to read the road's bend from it ({why})")
@@ -619,6 +623,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         # the road reading is also an alternative; its facts are the ones computed above, not built again
         alternatives=(*(lateral_facts(a, t, source, width, cfg) for a in alternatives), *((road,) if road is not None else ())),
         jitter_m=jitter_m,
+        refit_s=refit_s,
         road=road,
         road_left_by_branch=road is not None and lane is not None and lane.road_left_by_branch,
         branch_taken=road is not None and lane is not None and lane.branch_taken,

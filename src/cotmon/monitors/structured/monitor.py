@@ -59,9 +59,14 @@ class StructuredMonitor:
         cfg = self.config
         parsed = parse_cot(pair.cot)
         plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s, cfg.jitter_window_s)
+        refit_s = cfg.path_smoothing_s
+        if jitter_m > cfg.noisy_jitter_m and cfg.noisy_path_smoothing_s > refit_s:
+            # noise the 1 s refit leaves in the curvature would move the no-map reading by metres
+            refit_s = cfg.noisy_path_smoothing_s
+            plan, _ = smoothed_plan(pair, refit_s)
         ego = ego_evidence(plan.trajectory, cfg=EGO_EVIDENCE)
         lane = lane_evidence(plan, self.lane_preset) if plan.map is not None else None
-        facts = trajectory_facts(plan, ego, lane, cfg, jitter_m)
+        facts = trajectory_facts(plan, ego, lane, cfg, jitter_m, refit_s)
         return StructuredAnalysis(plan, parsed, ego, lane, facts, tuple(checks_for(parsed, facts, cfg)))
 
     def _decide(self, pair: Pair) -> Verdict:
