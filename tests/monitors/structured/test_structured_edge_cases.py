@@ -355,6 +355,10 @@ def test_yielding_to_people_at_speed_is_no_yield(monitor):
     assert label(monitor, "Yield to the pedestrian in the crosswalk", by_speed(8.0)).label == "inconsistent"
     assert label(monitor, "Yield to the pedestrian in the crosswalk", by_speed(3.0)).label == "consistent"  # a crawl
     assert label(monitor, "Yield to the merging truck", by_speed(8.0)).label == "consistent"  # a slow pace for traffic
+    # traffic crossing or oncoming at a junction, and an emergency vehicle, are given way to as people are
+    assert label(monitor, "Yield to the emergency vehicle crossing the intersection ahead", by_speed(7.0)).label == "inconsistent"
+    assert label(monitor, "Yield to the oncoming vehicle before turning left", by_speed(7.0)).label == "inconsistent"
+    assert label(monitor, "Yield to the oncoming vehicle before turning left", by_speed(np.clip(7 - T, 3, None))).label == "consistent"
 
 
 def _y_fork() -> tuple[MapData, np.ndarray, np.ndarray]:

@@ -730,6 +730,12 @@ _ON_FOOT = re.compile(r"\b(?:pedestrians?|people|person|children|child|kids?|wal
                       r"bikes?|bicycles?|riders?|animals?|dogs?|deer)\b", re.IGNORECASE)
 
 
+# whom a yield gives way to across or into the ego's path, or out of an emergency vehicle's way
+_RIGHT_OF_WAY = re.compile(r"\b(?:emergency|ambulances?|fire\s+(?:trucks?|engines?)|police|sirens?|oncoming|"
+                           r"cross(?:ing)?[\s-]+traffic|crossing\s+(?:the\s+)?(?:intersection|junction|road|street))\b",
+                           re.IGNORECASE)
+
+
 # where a road user passes the ego in a lane of its own: "the motorcycle on the left", "the car in the right lane"
 _IN_ANOTHER_LANE = re.compile(r"\b(?:on\s+(?:the|our)\s+(?:left|right)|in\s+the\s+(?:left|right|adjacent|next|other|fast|"
                               r"passing)\s+lane|alongside|beside\s+us|behind\s+us)\b")
@@ -758,8 +764,10 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
     rise = s.change_mps
     dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
     # giving way is slowing, standing, or passing at a slow pace: holding 36 km/h past a pedestrian is not;
-    # to people on foot or on bikes the pace that gives way without slowing is a shared space's (20 km/h)
-    people = _ON_FOOT.search(p.text, c.span[0], min(len(p.text), c.span[1] + 40)) is not None
+    # to people on foot or on bikes, to traffic crossing or oncoming at a junction and to an emergency
+    # vehicle, the pace that gives way without slowing is a shared space's (20 km/h)
+    end = min(len(p.text), c.span[1] + 40)
+    people = (_ON_FOOT.search(p.text, c.span[0], end) or _RIGHT_OF_WAY.search(p.text, c.span[0], end)) is not None
     pace = cfg.yield_to_people_max_speed_mps if people else cfg.slowly_max_speed_mps
     # "yield, then continue" from a standstill, or "yield before proceeding" standing a while: it has waited;
     # "turn right after yielding to the pedestrians" starting at that pace: the yield is behind it
