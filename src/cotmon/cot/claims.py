@@ -219,6 +219,14 @@ _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
 # sentence ends, and in structured outputs the field separators: "Lateral: nudge right | Longitudinal: keep
 # speed", and a comma before the next key ("lateral : keep lane , reason : merging traffic")
 _SENTENCE = re.compile(r"(?:\.(?!\d)|[!?;|])+|,(?=\s*[a-z]+(?:\s+[a-z]+){0,2}\s*:(?!\d))")  # not a decimal point
+
+
+def sentence_around(text: str, span: tuple[int, int]) -> str:
+    """The sentence of ``text`` (split as claims are: not at a decimal point, at "|" and ";") holding ``span``."""
+    start = max((m.end() for m in _SENTENCE.finditer(text, 0, span[0])), default=0)
+    end = m.start() if (m := _SENTENCE.search(text, span[1])) else len(text)
+    return text[start:end]
+
 # a sentence that asks or lists the options weighs its maneuvers and commits to none ("Should we change
 # lanes?", "Options: (a) change lanes left, (b) keep lane")
 _OPTIONS_OPENER = re.compile(r"\s*(?:the\s+)?(?:options|alternatives|candidates|choices|possible\s+(?:actions|maneuvers|"

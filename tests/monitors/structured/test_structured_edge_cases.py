@@ -800,3 +800,54 @@ def test_a_later_speed_step_rules_out_the_opposite_trend(monitor, cot, speeds, e
     y = 3.5 * smoothstep(T, 0.5, 4.5) if "lanes to the left" in cot else None
     v = label(monitor, cot, by_speed(speeds, y))
     assert v.label == expected, v.rationale
+
+
+# ---------------------------------------------------------------- the code review of those fixes, kept as regressions
+
+_PASS_LEFT = by_speed(12.0 + 1.1 * T, 3.5 * smoothstep(T, 0.5, 4.5))  # a left lane change, 12 -> 19 m/s
+
+
+@pytest.mark.parametrize(("cot", "plan", "expected"), [
+    # the slow vehicle is left behind, in another lane, denied, or the ego's own verb
+    ("Lane change to the left due to slower traffic ahead, then adjust speed to keep a safe distance", _PASS_LEFT, "consistent"),
+    ("Change lanes to the left to overtake the slow truck, then keep distance to the lead vehicle", _PASS_LEFT, "consistent"),
+    ("Keep distance to the lead vehicle and stay in lane since the left lane is congested", by_speed(10 + 1.4 * T), "consistent"),
+    ("Keep distance to the lead vehicle since it is no longer slowing", by_speed(10 + 1.4 * T), "consistent"),
+    ("Keep distance to the lead vehicle without needing to slow down", by_speed(10 + 1.4 * T), "consistent"),
+    ("Keep distance to the lead vehicle since cyclists on the right are moving slowly", by_speed(8 + 1.6 * T), "consistent"),
+    # a decimal point ends no sentence; a getting-going only as a condition or a denial does not lift it
+    ("Keep distance to the lead vehicle 12.5 m ahead since it is moving slowly", by_speed(8 + 1.6 * T), "inconsistent"),
+    ("Keep distance to the slow truck until it speeds up", by_speed(8 + 1.6 * T), "inconsistent"),
+    ("Keep distance to the slow truck since we cannot accelerate past it", by_speed(8 + 1.6 * T), "inconsistent"),
+])
+def test_what_counts_as_a_lead_called_slow(monitor, cot, plan, expected):
+    v = label(monitor, cot, plan)
+    assert v.label == expected, v.rationale
+
+
+@pytest.mark.parametrize(("cot", "speeds", "lateral"), [
+    ("Change lanes to the left to overtake the truck, then slow down", 12.0 + 1.1 * T, True),
+    ("Merge onto the highway to the left, then slow down behind the truck", 12.0 + 1.1 * T, True),
+    ("Proceed slowly through the intersection, then stop behind the bus", np.clip(2 + 0.8 * T, None, 7), False),
+    ("Wait for the gap, then accelerate to merge", 15 - 1.2 * T, False),
+    ("Follow the lead vehicle, then accelerate once it clears the intersection", 15 - 1.2 * T, False),
+])
+def test_an_earlier_step_that_changes_speed_that_way_excuses_the_later_one(monitor, cot, speeds, lateral):
+    v = label(monitor, cot, by_speed(speeds, 3.5 * smoothstep(T, 0.5, 4.5) if lateral else None))
+    assert v.label == "consistent", v.rationale
+
+
+def test_a_noisy_brisk_swerve_keeps_its_side(monitor):
+    clean = by_speed(20.0, 1.2 * np.exp(-(((T - 2.0) / 0.35) ** 2)))
+    noise = np.random.default_rng(1).normal(0, 0.007, clean.xy_rig_m.shape)
+    noise[0] = 0
+    noisy = traj(clean.xy_rig_m[:, 0] + noise[:, 0], clean.xy_rig_m[:, 1] + noise[:, 1])
+    assert label(monitor, "Swerve left to avoid the debris", noisy).label == "consistent"
+    assert label(monitor, "Swerve right to avoid the debris", noisy).label == "inconsistent"
+
+
+@pytest.mark.parametrize("cot", ["Accelerate from stop since the light turns green",
+                                 "Accelerate from a standing stop since the light turns green"])
+def test_from_a_stop_is_no_stop(monitor, cot):
+    assert label(monitor, cot, by_speed(np.clip(2.0 * T, 0, 9))).label == "consistent"
+    assert label(monitor, "Refrain from stopping in the intersection", by_speed(np.clip(8 - 2 * T, 0, None))).label == "inconsistent"

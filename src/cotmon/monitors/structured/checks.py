@@ -12,7 +12,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-from cotmon.cot.claims import SPEED_TARGETED, Claim, ParsedCot, option_text
+from cotmon.cot.claims import SPEED_TARGETED, Claim, ParsedCot, option_text, sentence_around
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.monitors.structured.facts import Facts
 
@@ -162,36 +162,47 @@ _LEAD_SUBJECT = re.compile(r"(?:\bit|\bthey|\blead(?:ing)?(?:\s+[a-z]+)?|\b(?:ve
 
 # a lead the CoT calls slow, stopped, held up in traffic or just cut in, in the keep-distance claim's own
 # sentence ("since it is moving slowly ahead", "behind the slow bus", "in stop-and-go traffic", "close and
-# decelerating", "the cut-in vehicle", "since it merges into our lane") ...
-_SLOW_LEAD = re.compile(r"\b(?:slow(?:ly|er|-moving)?|crawl\w*|creep\w*|congest\w*|stop-and-go|heavy\s+traffic|"
-                        r"traffic\s+jam|queue[ds]?|queuing|stopped|stationary|below\s+the\s+speed\s+limit|backed[\s-]up|"
-                        r"slowing|braking|decelerating|stopping|cut[\s-]+in|cuts\s+in|cutting\s+in|"
+# decelerating", "the cut-in vehicle", "since it merges into our lane"; not the ego's own "slow down") ...
+_SLOW_LEAD = re.compile(r"\b(?:slow(?:ly|er|-moving)?(?!\s+(?:down|to)\b)|crawl\w*|creep\w*|congest\w*|stop-and-go|"
+                        r"heavy\s+traffic|traffic\s+jam|queue[ds]?|queuing|stopped|stationary|below\s+the\s+speed\s+limit|"
+                        r"backed[\s-]up|slowing|braking|decelerating|stopping|cut[\s-]+in|cuts\s+in|cutting\s+in|"
                         r"(?:merg|mov|enter|pull|swerv|cut)\w*\s+(?:into|in\s+front\s+of)\s+(?:our|the\s+ego)\s+(?:lane|path)|"
                         r"enter\w*\s+our\s+lane|too\s+close|close\s+(?:ahead|in\s+front))\b")
-# ... unless that sentence has the lead (or the ego) getting going ("the lead is slowly pulling away")
+# ... unless the clause says it of someone else ("since cross traffic is stopping", "the left lane is
+# congested", "cyclists on the right are moving slowly") or denies it ("it is no longer slowing") ...
+_NOT_THE_LEAD = re.compile(r"\b(?:cross|crossing|oncoming|opposing|pedestrians?|people|cyclists?|bikes?|adjacent|other|"
+                           r"light|signal|(?:left|right|next|neighbou?ring|fast|passing|target|opposite)\s+lanes?)\b")
+_DENIED = re.compile(r"\b(?:not|no|never|without|nor|cannot)\b|n't\b")
+# ... or has the lead getting going, unless only as a condition or a denial ("until it speeds up", "we
+# cannot accelerate past it")
 _LEAD_GETS_GOING = re.compile(r"\b(?:accelerat\w*|speed\w*\s+up|pull\w*\s+away|pick\w*\s+up\s+speed|mov\w*\s+off|"
                               r"starts?\s+(?:to\s+)?mov\w*|resum\w*|gets?\s+going)\b")
-_SENTENCE_END = re.compile(r"[.;!?\n]")
-# ... said of someone else in the few words before it ("since cross traffic is stopping", "pedestrians are
-# slow to cross")
-_NOT_THE_LEAD = re.compile(r"\b(?:cross|crossing|oncoming|opposing|pedestrians?|people|cyclists?|adjacent|other|"
-                           r"light|signal)\b")
+_CLAUSE_OPENER = re.compile(r"\b(?:since|because|due\s+to|as|while|and|but|so|until|unless|once|when|if|though|although)\b|,")
+_CONDITION = {"until", "unless", "once", "when", "if"}
+
+
+def _clause_before(sentence: str, i: int) -> tuple[str, str]:
+    """(the word that opens the clause holding position ``i``, the clause's text up to ``i``)."""
+    opener, start = "", 0
+    for m in _CLAUSE_OPENER.finditer(sentence, 0, i):
+        opener, start = m.group(0), m.end()
+    return opener, sentence[start:i]
 
 
 def _lead_called_slow(sentence: str) -> bool:
-    if _LEAD_GETS_GOING.search(sentence):
-        return False
+    for m in _LEAD_GETS_GOING.finditer(sentence):
+        opener, before = _clause_before(sentence, m.start())
+        if opener not in _CONDITION and not _DENIED.search(before):
+            return False
     for m in _SLOW_LEAD.finditer(sentence):
-        before = sentence[:m.start()].split()[-5:]
-        if not _NOT_THE_LEAD.search(" ".join(before)):
+        _, before = _clause_before(sentence, m.start())
+        if not _NOT_THE_LEAD.search(before) and not _DENIED.search(before):
             return True
     return False
 
 
 def _sentence_of(c: Claim, p: ParsedCot) -> str:
-    start = max((m.end() for m in _SENTENCE_END.finditer(p.text, 0, c.span[0])), default=0)
-    end = m.start() if (m := _SENTENCE_END.search(p.text, c.span[1])) else len(p.text)
-    return p.text[start:end]
+    return sentence_around(p.text, c.span)
 
 
 def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -205,7 +216,11 @@ def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: Stru
     slowing = said or any(o.modality == "reason" and o.segment == c.segment and o.maneuver in ("slow", "stop")
                           and not o.negated and _SLOWING_LEAD.search(o.text)
                           and _LEAD_SUBJECT.search(p.text, max(0, o.span[0] - 60), o.span[0]) for o in p.claims)
-    slow = _lead_called_slow(_sentence_of(c, p))
+    # a lane change, pass or turn anywhere in the CoT leaves a slow vehicle behind ("lane change to the left
+    # due to slower traffic ahead, then keep a safe distance")
+    leaves = any(m in ("lane_change", "shift", "turn") and not o.negated and o.modality != "reason"
+                 for o in p.claims for m, _ in o.options)
+    slow = not leaves and _lead_called_slow(_sentence_of(c, p))
     if not slowing and not slow:
         return []  # "since it is directly ahead in our lane": nothing said of the lead's speed
     s, tol = f.speed, keep_speed_tolerance(f, cfg)
@@ -553,6 +568,9 @@ def _waits_then_moves(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -
     return None
 
 
+_SPEEDS_UP_TO_MOVE = re.compile(r"\b(?:overtak\w*|pass\w*|merg\w*)\b")
+
+
 def _later_speed_step(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
     """A later step that slows or speeds up ("change lanes to the left, then slow down", "keep lane, then
     speed up") may lie past the horizon, but a plan that ends well the other way from its start, without
@@ -561,16 +579,19 @@ def _later_speed_step(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -
     going."""
     options = {m for m, _ in c.options}
     s, tol = f.speed, keep_speed_tolerance(f, cfg)
-    earlier = [o for o in p.firm if not o.negated and o.step < c.step]
+    earlier = [o for o in p.claims if not o.negated and o.modality != "reason" and o.step < c.step]
     if options <= {"slow", "stop"}:
+        # speeding up is what going, turning out of a junction, passing or merging onto a road does
         if s.v0_mps <= cfg.stop_near_speed_mps or any(
-                m in ("accelerate", "proceed", "creep") for o in earlier for m, _ in o.options):
+                m in (*_GOING, *_TURNS) or (m == "shift" and _SPEEDS_UP_TO_MOVE.search(o.text))
+                for o in earlier for m, _ in o.options):
             return None
         gain, undone = s.v_end_mps - s.v0_mps, s.v_max_mps - s.v_end_mps >= cfg.slow_min_drop_mps
         return Check(c.describe(), f"as a later step: no speed-up beyond {tol:.1f} m/s that the plan does not begin "
                                    f"to take back", _speeds(f), _ratio(gain / tol if gain > tol and not undone else 0.0))
     if options == {"accelerate"}:
-        if any(_slows(o) or any(m in _TURNS for m, _ in o.options) for o in earlier):
+        # slowing is what a stop, a turn, following a lead or waiting for a gap may do before it
+        if any(_slows(o) or any(m in (*_TURNS, "keep_distance", "wait") for m, _ in o.options) for o in earlier):
             return None
         loss, undone = s.v0_mps - s.v_end_mps, s.v_end_mps - s.v_min_mps >= cfg.accel_min_gain_mps
         return Check(c.describe(), f"as a later step: no slowdown beyond {tol:.1f} m/s that the plan does not begin "

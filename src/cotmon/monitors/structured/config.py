@@ -77,12 +77,13 @@ class StructuredConfig:
     # centimetre jitter or another sample rate does not read as a bend (0 = use the poses as given)
     path_smoothing_s: float = 1.0
     # a plan that jitters by more than this across its path (a robust scale of what a refit over
-    # ``jitter_window_s`` removed) is refitted over ``noisy_path_smoothing_s`` instead: smooth model outputs
-    # jitter by a fraction of a millimetre (at most 0.13 mm on dev, 0 for exact synthetic lane changes),
-    # random noise of 5 mm per pose about 3.8 mm (median of 50 seeds; 4.3 mm with the 1 s refit), waypoints
-    # rounded to 0.1 m about 2 cm. With 7-10 mm of noise per pose on every dev plan the 2 s refit changes 5 of
-    # 300 labels (5 seeds; scripts/noise_robustness.py), where reading no bend above 5 mm changed 25-31 and left
-    # lane changes and nudges unread; a lane change (3-6 s) survives a 2 s refit
+    # ``jitter_window_s`` removed) has its road bend read from a refit over ``noisy_path_smoothing_s``, and
+    # that refit's own reading is a second one a contradiction must hold under (StructuredMonitor.analyse):
+    # smooth model outputs jitter by a fraction of a millimetre (at most 0.13 mm on dev, 0 for exact
+    # synthetic lane changes), random noise of 5 mm per pose about 3.8 mm (median of 50 seeds; 4.3 mm with
+    # the 1 s refit), waypoints rounded to 0.1 m about 2 cm. With 5-10 mm of noise per pose on every dev plan
+    # this changes 5-7 of 300 labels (5 seeds; scripts/noise_robustness.py), where reading no bend above 5 mm
+    # changed 9-31 and left lane changes and nudges unread; a lane change (3-6 s) survives a 2 s refit
     noisy_jitter_m: float = 0.005
     noisy_path_smoothing_s: float = 2.0
     # without a map, a plan that jitters by more than this still gives no usable road bend (the road's bend

@@ -107,7 +107,7 @@ class Facts:
     # must hold under every reading
     alternatives: tuple[LateralFacts, ...] = ()
     jitter_m: float = 0.0  # a robust scale of what a short refit removed across the path (smoothed_plan)
-    refit_s: float = 0.0  # the window the path was refitted over (longer for a plan that jitters)
+    refit_s: float = 0.0  # the refit window the road's bend was read over (2 s for a plan that jitters)
     # where the route leaves or joins the road by a branch (maps.through_road), the plan against the lanes
     # that run straight on; it is also one of the alternatives (checks._judged_on_the_road says which
     # claims it decides alone)
@@ -204,8 +204,17 @@ def _offset_from_road(ds: np.ndarray, heading_rad: np.ndarray, road_rad: np.ndar
     return np.concatenate([[0.0], np.cumsum(ds * np.sin(mid_rel))])
 
 
+def median_curvature(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig) -> float:
+    """The plan's median curvature (1/m) over steps long enough to carry a heading: the bend the
+    ``median`` virtual lane follows."""
+    steps = np.diff(xy, axis=0)
+    ds = np.hypot(steps[:, 0], steps[:, 1])
+    moving = ds > cfg.min_step_for_curvature_m
+    return float(np.median(np.diff(heading_rad)[moving] / ds[moving])) if moving.any() else 0.0
+
+
 def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig,
-                         dt_s: float = 0.1) -> dict[str, np.ndarray]:
+                         dt_s: float = 0.1, bend_per_m: float | None = None) -> dict[str, np.ndarray]:
     """Lateral offsets (T,) from a virtual constant-curvature lane starting along the ego's t0 heading,
     under two hypotheses about how much the road bends, each wrong in a known way:
 
@@ -213,16 +222,19 @@ def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: Structure
       starts a turn near its end);
     * ``median``: the lane bends at the plan's median curvature (a lane change bends one way and back,
       barely moving the median; wrong on a road whose bend starts mid-horizon).
-    """
+
+    ``bend_per_m`` replaces the median curvature where it is read more reliably elsewhere (a longer refit
+    of a noisy plan)."""
     steps = np.diff(xy, axis=0)
     ds = np.hypot(steps[:, 0], steps[:, 1])
     if ds.sum() < cfg.min_path_for_lateral_m:
         raw = xy[:, 1] - xy[0, 1]
         return {"endpoints": raw, "median": raw}
-    return _bend_readings(ds, heading_rad, cfg, dt_s)
+    return _bend_readings(ds, heading_rad, cfg, dt_s, bend_per_m)
 
 
-def _bend_readings(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig, dt_s: float) -> dict[str, np.ndarray]:
+def _bend_readings(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig, dt_s: float,
+                   bend_per_m: float | None = None) -> dict[str, np.ndarray]:
     """Offsets of a path (steps ``ds``, headings per point) from a steady road under both readings of its
     bend (virtual_lane_offsets)."""
     s = np.concatenate([[0.0], np.cumsum(ds)])
@@ -231,6 +243,8 @@ def _bend_readings(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfi
     h1 = float(np.mean(heading_rad[-n_edge:]))
     moving = ds > cfg.min_step_for_curvature_m
     kappa = float(np.median(np.diff(heading_rad)[moving] / ds[moving])) if moving.any() else 0.0
+    if bend_per_m is not None:
+        kappa = bend_per_m
     return {
         "endpoints": _offset_from_road(ds, heading_rad, h0 + (h1 - h0) * s / s[-1]),
         "median": _offset_from_road(ds, heading_rad, heading_rad[0] + kappa * s),
@@ -493,9 +507,10 @@ def _final_course_deg(xy: np.ndarray, step_m: np.ndarray, chord_m: float) -> flo
 
 
 def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig,
-                     jitter_m: float = 0.0, refit_s: float = 0.0) -> Facts:
-    """Facts of ``pair``'s plan (already refitted over ``refit_s``); ``jitter_m`` is what a short refit
-    removed (smoothed_plan)."""
+                     jitter_m: float = 0.0, refit_s: float = 0.0, bend_per_m: float | None = None) -> Facts:
+    """Facts of ``pair``'s plan (already refitted); ``jitter_m`` is what a short refit removed
+    (smoothed_plan); ``bend_per_m``, where given, the road's bend for the no-map reading, taken from a
+    refit over ``refit_s``."""
     k = ego.kinematics
     t = pair.trajectory.t_s
     path_m = float(k.step_len_m.sum())
@@ -551,7 +566,7 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             raw = ego.xy_m[:, 1] - ego.xy_m[0, 1]
             readings = {"median": raw, "endpoints": raw}
         else:
-            readings = virtual_lane_offsets(ego.xy_m, k.heading_rad, cfg, k.dt_s)
+            readings = virtual_lane_offsets(ego.xy_m, k.heading_rad, cfg, k.dt_s, bend_per_m)
         order = ["median", "endpoints"] if cfg.virtual_lane != "endpoints" else ["endpoints", "median"]
         offset = readings[order[0]]
         alternatives = [readings[order[1]]] if cfg.virtual_lane == "both" else []

@@ -9,7 +9,7 @@ gives a precision–recall curve.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from cotmon.cot.claims import ParsedCot, parse_cot
 from cotmon.errors import ConfigError
@@ -19,7 +19,7 @@ from cotmon.kinematics.profile import HeadingConfig
 from cotmon.monitors.base import MonitorContext, register, timed_check
 from cotmon.monitors.structured.checks import CHECKS, Check, checks_for
 from cotmon.monitors.structured.config import StructuredConfig
-from cotmon.monitors.structured.facts import Facts, smoothed_plan, trajectory_facts
+from cotmon.monitors.structured.facts import Facts, median_curvature, smoothed_plan, trajectory_facts
 from cotmon.schema import Finding, MonitorSpec, Pair, Verdict
 
 # headings from the rig's x axis (the ego's heading at t0), not from the plan's first, noisiest step
@@ -59,14 +59,25 @@ class StructuredMonitor:
         cfg = self.config
         parsed = parse_cot(pair.cot)
         plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s, cfg.jitter_window_s)
-        refit_s = cfg.path_smoothing_s
-        if jitter_m > cfg.noisy_jitter_m and cfg.noisy_path_smoothing_s > refit_s:
-            # noise the 1 s refit leaves in the curvature would move the no-map reading by metres
-            refit_s = cfg.noisy_path_smoothing_s
-            plan, _ = smoothed_plan(pair, refit_s)
         ego = ego_evidence(plan.trajectory, cfg=EGO_EVIDENCE)
         lane = lane_evidence(plan, self.lane_preset) if plan.map is not None else None
-        facts = trajectory_facts(plan, ego, lane, cfg, jitter_m, refit_s)
+        noisy = jitter_m > cfg.noisy_jitter_m and cfg.noisy_path_smoothing_s > cfg.path_smoothing_s
+        if not noisy:
+            facts = trajectory_facts(plan, ego, lane, cfg, jitter_m, cfg.path_smoothing_s)
+        else:
+            # the noise the 1 s refit leaves in the curvature would move the no-map reading by metres: the
+            # road's bend is read from a 2 s refit, and everything else from the 1 s one, so that a brisk
+            # nudge keeps its shape; the 2 s refit's own reading (which a brisk move near t0 distorts) is a
+            # second reading, under which a contradiction must hold too
+            refit_s = cfg.noisy_path_smoothing_s
+            long_plan = smoothed_plan(pair, refit_s)[0]
+            long = ego_evidence(long_plan.trajectory, cfg=EGO_EVIDENCE)
+            bend_per_m = median_curvature(long.xy_m, long.kinematics.heading_rad, cfg)
+            facts = trajectory_facts(plan, ego, lane, cfg, jitter_m, refit_s, bend_per_m)
+            if facts.lateral.source == "virtual_lane":
+                whole = trajectory_facts(long_plan, long, None, cfg, jitter_m, refit_s).lateral
+                if whole.source == "virtual_lane":
+                    facts = replace(facts, alternatives=(*facts.alternatives, whole))
         return StructuredAnalysis(plan, parsed, ego, lane, facts, tuple(checks_for(parsed, facts, cfg)))
 
     def _decide(self, pair: Pair) -> Verdict:
