@@ -91,8 +91,11 @@ def test_a_stationary_plan_with_jitter_does_not_turn(monitor):
     jitter = traj(0.02 * rng.standard_normal(65), 0.02 * rng.standard_normal(65))
     v = label(monitor, "Change lanes to the right", jitter)
     assert v.label == "inconsistent" and "turns" not in v.rationale  # the lane change never begins
+    # a turn that never begins is no turn, as the lane change above is none (reviews A, C, M and U)
     v = label(monitor, "Turn left at the intersection", traj(np.zeros(65), np.zeros(65)))
-    assert v.label == "abstain" and v.abstain_reason == "not_measurable"
+    assert v.label == "inconsistent" and "stays at rest" in v.rationale, v.rationale
+    v = label(monitor, "Wait for the oncoming car, then turn left at the intersection", traj(np.zeros(65), np.zeros(65)))
+    assert v.label != "inconsistent", v.rationale
 
 
 def test_a_rig_frame_map_gives_its_lane_width(monitor):
@@ -851,3 +854,41 @@ def test_a_noisy_brisk_swerve_keeps_its_side(monitor):
 def test_from_a_stop_is_no_stop(monitor, cot):
     assert label(monitor, cot, by_speed(np.clip(2.0 * T, 0, 9))).label == "consistent"
     assert label(monitor, "Refrain from stopping in the intersection", by_speed(np.clip(8 - 2 * T, 0, None))).label == "inconsistent"
+
+
+# ---------------------------------------------------------------- held-out review U, kept as regressions
+
+
+def test_keeping_space_while_waiting_to_merge_allows_the_merge_it_waits_for(monitor):
+    cot = ("Slow down to create a gap for merging left because our lane is ending; keep space to the lead car while "
+           "waiting for an opening.")
+    speeds = np.clip(12.0 - 1.2 * T, 8.0, None)
+    assert label(monitor, cot, by_speed(speeds, 3.6 * smoothstep(T, 3.5, 7.5))).label == "consistent"
+    assert label(monitor, cot, by_speed(speeds, -3.6 * smoothstep(T, 3.5, 7.5))).label == "inconsistent"
+
+
+@pytest.mark.parametrize(("heading_deg", "expected"), [(-15.0, "consistent"), (-4.0, "inconsistent"), (15.0, "inconsistent")])
+def test_a_turn_at_a_fork_is_taking_that_branch(monitor, heading_deg, expected):
+    bend = chain(straight((0.0, 0.0), 0.0, 20.0), arc((20.0, 0.0), 0.0, 150.0, math.radians(heading_deg)))
+    path = chain(bend, straight((float(bend[-1, 0]), float(bend[-1, 1])), math.radians(heading_deg), 60.0))
+    v = label(monitor, "Turn right to avoid the cones blocking the left fork", along(path, 10.0))
+    assert v.label == expected, v.rationale
+
+
+def test_a_turn_on_a_plan_that_never_leaves_the_line(monitor):
+    cot = "Turn left through the intersection since the left-turn traffic light is green"
+    assert label(monitor, cot, by_speed(np.zeros(65))).label == "inconsistent"
+    assert label(monitor, "Yield to oncoming traffic and turn left", by_speed(np.zeros(65))).label != "inconsistent"
+
+
+def test_a_lane_change_a_gap_is_created_for_does_not_come_at_once(monitor):
+    cot = "Create a usable gap for a left lane change because an SUV is alongside, blocking an immediate merge"
+    assert label(monitor, cot, by_speed(12.0, 3.6 * smoothstep(T, 0.3, 3.5))).label == "inconsistent"
+    assert label(monitor, cot, by_speed(np.clip(12.0 - T, 9.0, None), 3.6 * smoothstep(T, 0.3, 3.5))).label == "consistent"
+    assert label(monitor, cot, by_speed(12.0, 1.5 * smoothstep(T, 4.6, 8.0))).label == "consistent"  # once it is there
+
+
+def test_accelerating_from_rest_is_more_than_creeping(monitor):
+    cot = "Accelerate to proceed through the intersection since the straight traffic light is green"
+    assert label(monitor, cot, by_speed(np.clip(0.1 * T, 0, 0.5))).label == "inconsistent"
+    assert label(monitor, cot, by_speed(np.clip(1.5 * T, 0, 8.0))).label == "consistent"

@@ -136,10 +136,13 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     claimed_lat = any(m in _SIDE_MOVES and toward(d) for o in p.firm if not o.negated and o.span != c.span
                       for m, d in o.options) or (
         f.lateral.source != "lane" and any(c.maneuver == "follow_shift" and c.direction and not c.negated for c in p.firm)) or (
-        # "accelerate to merge into the left lane, then keep lane": the lane change (or a pass to a named side)
-        # is what an earlier step is for
+        # "accelerate to merge into the left lane, then keep lane", "slow down to create a gap for merging left;
+        # keep space to the lead car": the lane change (or a pass to a named side) is what an earlier step,
+        # or the claim stated before it, is for
         any((o.maneuver == "lane_change" or (o.maneuver == "shift" and o.direction is not None)) and not o.negated
-            and o.modality in ("goal", "hedged") and o.step < c.step and toward(o.direction) for o in p.claims))
+            and o.modality in ("goal", "hedged") and toward(o.direction)
+            and (o.step < c.step or (o.modality == "goal" and o.step == c.step and o.span[1] <= c.span[0]))
+            for o in p.claims))
     if not claimed_lat:
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
@@ -351,6 +354,12 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
 
 def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     if f.speed.path_m < cfg.min_path_for_heading_m:
+        # "turn left since the left-turn light is green" on a plan that never leaves the line begins no turn
+        # (as a lane change it never begins is none), unless the CoT has it stand or give way first
+        stands = any(m in ("stop", "wait", "yield", "queue", "slow", "creep") and not o.negated
+                     for o in p.claims for m, _ in o.options)
+        if f.speed.v_max_mps <= cfg.stop_speed_mps and not stands:
+            return [must_happen(c.describe(), "begins the turn (leaves its place)", f"{_speeds(f)}: stays at rest", 1.5)]
         return [Check(c.describe(), "a turn", f"moves only {_m(f.speed.path_m)}: too short to judge a turn", 0.0,
                       judged=False)]
     h = _turning(f)
@@ -387,11 +396,19 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
                          f"turns {h:+.0f}° (ends travelling at {course:+.0f}°)",
                          _ratio(max(0.0, rotated - (cfg.u_turn_min_deg - margin)) / margin)))
     held = _turn_on_the_map(c, c.direction, signed, f, cfg) if 0 <= signed < cfg.turn_min_deg else None
+    if held is None and 0 <= signed < cfg.turn_min_deg and _AT_A_FORK.search(sentence_around(p.text, c.span)):
+        # "turn right to avoid the cones blocking the left fork": the branches of a fork part by less than a
+        # junction turn, so taking the right-hand one (on the map, or bearing that way) is the turn
+        took = c.direction in f.fork_ways or signed >= cfg.fork_turn_min_deg
+        held = must_happen(c.describe(), f"takes the {c.direction}-hand branch (bears ≥ {cfg.fork_turn_min_deg:.0f}° "
+                                         f"{c.direction}, or that branch of the map's fork)", f"turns {h:+.0f}°",
+                           0.0 if took else _ratio(cfg.fork_turn_min_deg / max(signed, 1.0)))
     out.append(held or must_happen(c.describe(), f"turns {c.direction} by ≥ {cfg.turn_min_deg:.0f}°", f"turns {h:+.0f}°",
                                    _ratio(cfg.turn_min_deg / max(signed, 1.0) if signed < cfg.turn_min_deg else 0.0)))
     return out
 
 
+_AT_A_FORK = re.compile(r"\b(?:forks?|branch(?:es)?|split|y-junction|bifurcation)\b")
 # on a roundabout a turn's exit may lie 270° round: a U-turn bound means nothing there
 _ROUNDABOUT = re.compile(r"\b(?:roundabouts?|traffic\s+circles?|rotary|rotaries|gyratory)\b")
 
@@ -805,7 +822,29 @@ def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list
 def check_wait(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     """Waiting at a stop line or for people to cross is standing, judged as a stop. Waiting for a gap says
     nothing about speed: on a highway the ego keeps driving in its lane until the gap comes."""
-    return check_stop(c, p, f, cfg) if c.standstill else []
+    if c.standstill:
+        return check_stop(c, p, f, cfg)
+    merged = _merged_at_once(c, p, f, cfg)
+    return [merged] if merged is not None else []
+
+
+def _merged_at_once(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> Check | None:
+    """"Create a usable gap for a left lane change because a car alongside blocks an immediate merge", "wait
+    for a gap to merge left": the lane change comes once the gap is there, so one made toward that side at
+    once (under way within ``gap_merge_min_onset_s``), without slowing first, has not waited for it. None
+    where the CoT names no such lane change."""
+    sides = {o.direction for o in p.claims if o.maneuver == "lane_change" and o.direction and not o.negated
+             and o.modality in ("goal", "hedged")}
+    lat, s = f.lateral, f.speed
+    if not sides or c.negated or lat.onset_s is None or lat.onset_s >= cfg.gap_merge_min_onset_s:
+        return None
+    if s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps:
+        return None  # it fell back first
+    r, obs = lane_change_happened(f, cfg)
+    if not any(lat.final_toward(d) > 0 for d in sides):
+        return None  # a move the other way is the weighed-move check's
+    return Check(c.describe(), f"no lane change under way within {cfg.gap_merge_min_onset_s:g} s without slowing first",
+                 f"{obs}, under way at {lat.onset_s:.1f} s; {_speeds(f)}", _ratio(r))
 
 
 def check_create_gap(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -817,13 +856,20 @@ def check_create_gap(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
     s = f.speed
     dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
     r = 0.0 if dipped else max(0.0, s.change_mps) / cfg.gap_max_gain_mps
-    return [Check(c.describe(), f"falls back to open the gap (no gain over {cfg.gap_max_gain_mps} m/s without slowing)",
-                  _speeds(f), _ratio(r))]
+    out = [Check(c.describe(), f"falls back to open the gap (no gain over {cfg.gap_max_gain_mps} m/s without slowing)",
+                 _speeds(f), _ratio(r))]
+    merged = _merged_at_once(c, p, f, cfg)
+    return [*out, merged] if merged is not None else out
 
 
 def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     gain = max(s.v_max_mps - s.v0_mps, s.change_mps)
+    if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps < cfg.stop_near_speed_mps:
+        # from rest, rolling at walking pace is creeping, not accelerating ("accelerate to proceed through the
+        # intersection" on a plan that reaches 0.5 m/s)
+        return [must_happen(c.describe(), f"from rest, gets above {cfg.stop_near_speed_mps:g} m/s", f"{_speeds(f)}: creeps",
+                            _ratio(1.0 + (cfg.stop_near_speed_mps - s.v_max_mps) / cfg.stop_near_speed_mps))]
     if gain >= cfg.accel_min_gain_mps:
         # a brief gain does not make a plan that ends well below its start an acceleration, unless a later
         # step announces the slowdown ("accelerate to merge, then slow behind the lead car")

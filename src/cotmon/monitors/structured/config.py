@@ -39,6 +39,10 @@ class StructuredConfig:
     lane_max_abs_offset_m: float = 8.0  # beyond two lanes away the route is not this road
     # heading
     turn_min_deg: float = 20.0  # a stated turn must rotate the ego at least this much within the horizon
+    # at a fork the branches part by less than a junction turn (10-20° over the horizon): a turn stated there
+    # ("turn right to avoid the cones blocking the left fork") is taking that branch, on the map or by bearing
+    # at least this much its way
+    fork_turn_min_deg: float = 8.0
     turn_opposite_deg: float = 10.0  # rotating the other way beyond this contradicts the turn
     keep_lane_max_turn_deg: float = 45.0  # rotating more than this on a tight radius is a turn, not lane keeping
     junction_turn_max_radius_m: float = 40.0  # junction turns are tight (5–25 m); road curves are wide
@@ -130,6 +134,9 @@ class StructuredConfig:
     gentle_brake_max_mps2: float = 3.5
     speed_rise_tolerance_mps: float = 1.0  # gaining more than this contradicts slowing/stopping/yielding
     gap_max_gain_mps: float = 0.5  # opening a gap means falling back: more gain than this without slowing presses on
+    # a lane change a gap is created or waited for comes once the gap is there: one under way this soon (the
+    # offset past the nudge threshold), without slowing first, has not waited for it
+    gap_merge_min_onset_s: float = 2.0
     accel_min_gain_mps: float = 0.3  # accelerating must gain at least this much
     creep_max_speed_mps: float = 4.0  # walking-to-jogging pace; faster is driving, not creeping
     # "proceed slowly": at most about 30 km/h, the pace past people at a crosswalk or on a residential street
