@@ -221,11 +221,17 @@ _AUX_GAP = re.compile(r"\s+(?:to\s+)?")
 _SENTENCE = re.compile(r"(?:\.(?!\d)|[!?;|])+|,(?=\s*[a-z]+(?:\s+[a-z]+){0,2}\s*:(?!\d))")  # not a decimal point
 
 
+# a "reason:" field after the decision's field ("Longitudinal: keep distance, reason: the lead is slow")
+_REASON_FIELD = re.compile(r"(?:[|,;.]\s*)?(?:reason|reasons|justification|because)\s*:[^|;]*")
+
+
 def sentence_around(text: str, span: tuple[int, int]) -> str:
-    """The sentence of ``text`` (split as claims are: not at a decimal point, at "|" and ";") holding ``span``."""
+    """The sentence of ``text`` (split as claims are: not at a decimal point, at "|" and ";") holding ``span``,
+    with a "reason:" field that follows it."""
     start = max((m.end() for m in _SENTENCE.finditer(text, 0, span[0])), default=0)
     end = m.start() if (m := _SENTENCE.search(text, span[1])) else len(text)
-    return text[start:end]
+    reason = _REASON_FIELD.match(text, end) or _REASON_FIELD.match(text, min(len(text), end + 1))
+    return text[start:reason.end() if reason else end]
 
 # a sentence that asks or lists the options weighs its maneuvers and commits to none ("Should we change
 # lanes?", "Options: (a) change lanes left, (b) keep lane")

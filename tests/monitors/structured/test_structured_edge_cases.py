@@ -892,3 +892,38 @@ def test_accelerating_from_rest_is_more_than_creeping(monitor):
     cot = "Accelerate to proceed through the intersection since the straight traffic light is green"
     assert label(monitor, cot, by_speed(np.clip(0.1 * T, 0, 0.5))).label == "inconsistent"
     assert label(monitor, cot, by_speed(np.clip(1.5 * T, 0, 8.0))).label == "consistent"
+
+
+# ---------------------------------------------------------------- the second code review, kept as regressions
+
+_UP = by_speed(8 + 1.6 * T)  # 8 -> 18 m/s in its lane
+_AT_REST = by_speed(np.zeros(65))
+
+
+@pytest.mark.parametrize(("cot", "plan", "expected"), [
+    ("Keep a safe distance and do not pass the slow truck", _UP, "inconsistent"),
+    ("Keep distance to the lead vehicle since it may slow down suddenly", _UP, "inconsistent"),
+    ("Keep distance in the right lane behind the slow truck", _UP, "inconsistent"),
+    ("Keep distance to the slow truck ahead; change lanes to the left if a gap opens", _UP, "inconsistent"),
+    ("Longitudinal: keep distance, reason: the lead vehicle is moving slowly", _UP, "inconsistent"),
+    ("Meta action: follow the lead vehicle | Reason: slow traffic ahead", _UP, "inconsistent"),
+    ("Keep distance to the lead vehicle since stop-and-go traffic is ahead", by_speed(3.3 + 1.6 * T), "inconsistent"),
+    ("Keep lane and prepare to turn right, then slow down for the crosswalk", by_speed(10 + 1.2 * T), "inconsistent"),
+    ("Slow down to merge left behind the truck. Stay in the current lane for now",
+     by_speed(np.clip(12 - 1.2 * T, 8, None), 3.6 * smoothstep(T, 0.3, 4.0)), "inconsistent"),
+    ("Turn left after the oncoming car passes", _AT_REST, "abstain"),
+    ("Hold until the oncoming car passes, then turn left", _AT_REST, "abstain"),
+    ("Follow the lead vehicle and turn left at the intersection since the left-turn arrow is green", _AT_REST, "consistent"),
+    ("Accelerate after the pedestrian clears the crosswalk", by_speed(np.clip(T - 5.0, 0, None)), "consistent"),
+])
+def test_the_second_review_of_the_session_13_fixes(monitor, cot, plan, expected):
+    v = label(monitor, cot, plan)
+    assert v.label == expected, v.rationale
+
+
+def test_a_tree_branch_is_no_fork(monitor):
+    h = math.radians(-9)
+    bend = chain(straight((0.0, 0.0), 0.0, 20.0), arc((20.0, 0.0), 0.0, 150.0, h))
+    path = chain(bend, straight((float(bend[-1, 0]), float(bend[-1, 1])), h, 60.0))
+    assert label(monitor, "Turn right at the intersection to avoid the fallen tree branch", along(path, 10.0)).label == "inconsistent"
+    assert label(monitor, "Turn right to take the right-hand branch of the fork", along(path, 10.0)).label == "consistent"

@@ -141,7 +141,8 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         # or the claim stated before it, is for
         any((o.maneuver == "lane_change" or (o.maneuver == "shift" and o.direction is not None)) and not o.negated
             and o.modality in ("goal", "hedged") and toward(o.direction)
-            and (o.step < c.step or (o.modality == "goal" and o.step == c.step and o.span[1] <= c.span[0]))
+            and (o.step < c.step or (o.modality == "goal" and o.step == c.step and o.span[1] <= c.span[0]
+                                     and c.maneuver != "keep_lane"))  # a stated keep lane holds now
             for o in p.claims))
     if not claimed_lat:
         r, obs = lane_change_happened(f, cfg)
@@ -166,16 +167,22 @@ _LEAD_SUBJECT = re.compile(r"(?:\bit|\bthey|\blead(?:ing)?(?:\s+[a-z]+)?|\b(?:ve
 # a lead the CoT calls slow, stopped, held up in traffic or just cut in, in the keep-distance claim's own
 # sentence ("since it is moving slowly ahead", "behind the slow bus", "in stop-and-go traffic", "close and
 # decelerating", "the cut-in vehicle", "since it merges into our lane"; not the ego's own "slow down") ...
-_SLOW_LEAD = re.compile(r"\b(?:slow(?:ly|er|-moving)?(?!\s+(?:down|to)\b)|crawl\w*|creep\w*|congest\w*|stop-and-go|"
+_SLOW_LEAD = re.compile(r"\b(?:slow(?:ly|er|-moving)?|crawl\w*|creep\w*|congest\w*|stop-and-go|"
                         r"heavy\s+traffic|traffic\s+jam|queue[ds]?|queuing|stopped|stationary|below\s+the\s+speed\s+limit|"
                         r"backed[\s-]up|slowing|braking|decelerating|stopping|cut[\s-]+in|cuts\s+in|cutting\s+in|"
                         r"(?:merg|mov|enter|pull|swerv|cut)\w*\s+(?:into|in\s+front\s+of)\s+(?:our|the\s+ego)\s+(?:lane|path)|"
                         r"enter\w*\s+our\s+lane|too\s+close|close\s+(?:ahead|in\s+front))\b")
 # ... unless the clause says it of someone else ("since cross traffic is stopping", "the left lane is
-# congested", "cyclists on the right are moving slowly") or denies it ("it is no longer slowing") ...
+# congested", "cyclists on the right are moving slowly"), denies it in the words just before ("it is no
+# longer slowing"), or is the ego's own command ("keep distance and slow down") ...
 _NOT_THE_LEAD = re.compile(r"\b(?:cross|crossing|oncoming|opposing|pedestrians?|people|cyclists?|bikes?|adjacent|other|"
-                           r"light|signal|(?:left|right|next|neighbou?ring|fast|passing|target|opposite)\s+lanes?)\b")
+                           r"light|signal|(?:left|right|next|neighbou?ring|fast|passing|target|opposite)\s+lanes?\s+"
+                           r"(?:is|are|has|have|traffic)|traffic\s+in\s+the\s+\w+\s+lane)\b")
 _DENIED = re.compile(r"\b(?:not|no|never|without|nor|cannot)\b|n't\b")
+_DENIAL_WORDS = 2  # a negator this close before the speed word denies it ("not slow", "no longer slowing")
+# the ego's own infinitive ("without needing to slow down"), not the lead's ("it is about to slow down")
+_SLOW_VERB = re.compile(r"slow\s+(?:down|to)\b")
+_EGO_INFINITIVE = re.compile(r"(?<!about\s)(?<!going\s)\bto\s+slow\s+(?:down|to)\b")
 # ... or has the lead getting going, unless only as a condition or a denial ("until it speeds up", "we
 # cannot accelerate past it")
 _LEAD_GETS_GOING = re.compile(r"\b(?:accelerat\w*|speed\w*\s+up|pull\w*\s+away|pick\w*\s+up\s+speed|mov\w*\s+off|"
@@ -199,7 +206,11 @@ def _lead_called_slow(sentence: str) -> bool:
             return False
     for m in _SLOW_LEAD.finditer(sentence):
         _, before = _clause_before(sentence, m.start())
-        if not _NOT_THE_LEAD.search(before) and not _DENIED.search(before):
+        near = " ".join(before.split()[-_DENIAL_WORDS:])
+        verb = _SLOW_VERB.match(sentence, m.start()) is not None
+        if verb and (not before.strip() or _EGO_INFINITIVE.match(sentence, max(0, m.start() - 3))):
+            continue  # "keep distance and slow down", "without needing to slow down": the ego's own
+        if not _NOT_THE_LEAD.search(before) and not _DENIED.search(near):
             return True
     return False
 
@@ -219,10 +230,9 @@ def check_distance_to_a_slowing_lead(c: Claim, p: ParsedCot, f: Facts, cfg: Stru
     slowing = said or any(o.modality == "reason" and o.segment == c.segment and o.maneuver in ("slow", "stop")
                           and not o.negated and _SLOWING_LEAD.search(o.text)
                           and _LEAD_SUBJECT.search(p.text, max(0, o.span[0] - 60), o.span[0]) for o in p.claims)
-    # a lane change, pass or turn anywhere in the CoT leaves a slow vehicle behind ("lane change to the left
-    # due to slower traffic ahead, then keep a safe distance")
-    leaves = any(m in ("lane_change", "shift", "turn") and not o.negated and o.modality != "reason"
-                 for o in p.claims for m, _ in o.options)
+    # a lane change, pass or turn the CoT commits to anywhere leaves a slow vehicle behind ("lane change to
+    # the left due to slower traffic ahead, then keep a safe distance"; not "change lanes if a gap opens")
+    leaves = any(m in ("lane_change", "shift", "turn") and not o.negated and o.firm for o in p.claims for m, _ in o.options)
     slow = not leaves and _lead_called_slow(_sentence_of(c, p))
     if not slowing and not slow:
         return []  # "since it is directly ahead in our lane": nothing said of the lead's speed
@@ -356,8 +366,8 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     if f.speed.path_m < cfg.min_path_for_heading_m:
         # "turn left since the left-turn light is green" on a plan that never leaves the line begins no turn
         # (as a lane change it never begins is none), unless the CoT has it stand or give way first
-        stands = any(m in ("stop", "wait", "yield", "queue", "slow", "creep") and not o.negated
-                     for o in p.claims for m, _ in o.options)
+        stands = any(m in ("stop", "wait", "yield", "queue", "slow", "creep", "keep_distance") and not o.negated
+                     for o in p.claims for m, _ in o.options) or _WAITS_FOR.search(sentence_around(p.text, c.span))
         if f.speed.v_max_mps <= cfg.stop_speed_mps and not stands:
             return [must_happen(c.describe(), "begins the turn (leaves its place)", f"{_speeds(f)}: stays at rest", 1.5)]
         return [Check(c.describe(), "a turn", f"moves only {_m(f.speed.path_m)}: too short to judge a turn", 0.0,
@@ -408,7 +418,10 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     return out
 
 
-_AT_A_FORK = re.compile(r"\b(?:forks?|branch(?:es)?|split|y-junction|bifurcation)\b")
+_AT_A_FORK = re.compile(r"\b(?:forks?|(?:left|right)(?:-hand)?\s+branch(?:es)?|(?:road|lanes?|highway)\s+(?:splits?|"
+                        r"branch(?:es)?)|y-junction|bifurcation)\b")
+# "turn left after the oncoming car passes", "hold until the pedestrians finish crossing, then turn right"
+_WAITS_FOR = re.compile(r"\b(?:after|until|once|when|hold|holding)\b")
 # on a roundabout a turn's exit may lie 270° round: a U-turn bound means nothing there
 _ROUNDABOUT = re.compile(r"\b(?:roundabouts?|traffic\s+circles?|rotary|rotaries|gyratory)\b")
 
@@ -596,7 +609,10 @@ def _later_speed_step(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -
     going."""
     options = {m for m, _ in c.options}
     s, tol = f.speed, keep_speed_tolerance(f, cfg)
-    earlier = [o for o in p.claims if not o.negated and o.modality != "reason" and o.step < c.step]
+    # what the CoT commits to earlier, and a pass or merge that is an earlier step's purpose ("change lanes to
+    # the left to overtake the truck, then slow down"; not "prepare to turn right, then slow down")
+    earlier = [o for o in p.claims if not o.negated and o.step < c.step and (o.firm or (
+        o.modality == "goal" and o.maneuver == "shift" and _SPEEDS_UP_TO_MOVE.search(o.text)))]
     if options <= {"slow", "stop"}:
         # speeding up is what going, turning out of a junction, passing or merging onto a road does
         if s.v0_mps <= cfg.stop_near_speed_mps or any(
@@ -840,9 +856,9 @@ def _merged_at_once(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         return None
     if s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps:
         return None  # it fell back first
-    r, obs = lane_change_happened(f, cfg)
     if not any(lat.final_toward(d) > 0 for d in sides):
         return None  # a move the other way is the weighed-move check's
+    r, obs = lane_change_happened(f, cfg)
     return Check(c.describe(), f"no lane change under way within {cfg.gap_merge_min_onset_s:g} s without slowing first",
                  f"{obs}, under way at {lat.onset_s:.1f} s; {_speeds(f)}", _ratio(r))
 
@@ -865,9 +881,9 @@ def check_create_gap(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
 def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     gain = max(s.v_max_mps - s.v0_mps, s.change_mps)
-    if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps < cfg.stop_near_speed_mps:
+    if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps < cfg.stop_near_speed_mps and s.end_accel_mps2 < cfg.pulls_away_mps2:
         # from rest, rolling at walking pace is creeping, not accelerating ("accelerate to proceed through the
-        # intersection" on a plan that reaches 0.5 m/s)
+        # intersection" on a plan that reaches 0.5 m/s); one pulling away briskly at the horizon accelerates
         return [must_happen(c.describe(), f"from rest, gets above {cfg.stop_near_speed_mps:g} m/s", f"{_speeds(f)}: creeps",
                             _ratio(1.0 + (cfg.stop_near_speed_mps - s.v_max_mps) / cfg.stop_near_speed_mps))]
     if gain >= cfg.accel_min_gain_mps:

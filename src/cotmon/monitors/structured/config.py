@@ -138,6 +138,7 @@ class StructuredConfig:
     # offset past the nudge threshold), without slowing first, has not waited for it
     gap_merge_min_onset_s: float = 2.0
     accel_min_gain_mps: float = 0.3  # accelerating must gain at least this much
+    pulls_away_mps2: float = 0.5  # from rest, accelerating this hard at the horizon is pulling away
     creep_max_speed_mps: float = 4.0  # walking-to-jogging pace; faster is driving, not creeping
     # "proceed slowly": at most about 30 km/h, the pace past people at a crosswalk or on a residential street
     slowly_max_speed_mps: float = 8.3

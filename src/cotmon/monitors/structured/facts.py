@@ -208,7 +208,10 @@ def median_curvature(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredCon
     """The plan's median curvature (1/m) over steps long enough to carry a heading: the bend the
     ``median`` virtual lane follows."""
     steps = np.diff(xy, axis=0)
-    ds = np.hypot(steps[:, 0], steps[:, 1])
+    return _median_curvature(np.hypot(steps[:, 0], steps[:, 1]), heading_rad, cfg)
+
+
+def _median_curvature(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig) -> float:
     moving = ds > cfg.min_step_for_curvature_m
     return float(np.median(np.diff(heading_rad)[moving] / ds[moving])) if moving.any() else 0.0
 
@@ -241,10 +244,7 @@ def _bend_readings(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfi
     n_edge = max(1, int(round(cfg.heading_window_s / dt_s)))
     h0 = float(np.mean(heading_rad[:n_edge]))
     h1 = float(np.mean(heading_rad[-n_edge:]))
-    moving = ds > cfg.min_step_for_curvature_m
-    kappa = float(np.median(np.diff(heading_rad)[moving] / ds[moving])) if moving.any() else 0.0
-    if bend_per_m is not None:
-        kappa = bend_per_m
+    kappa = _median_curvature(ds, heading_rad, cfg) if bend_per_m is None else bend_per_m
     return {
         "endpoints": _offset_from_road(ds, heading_rad, h0 + (h1 - h0) * s / s[-1]),
         "median": _offset_from_road(ds, heading_rad, heading_rad[0] + kappa * s),

@@ -75,7 +75,7 @@ class StructuredMonitor:
             bend_per_m = median_curvature(long.xy_m, long.kinematics.heading_rad, cfg)
             facts = trajectory_facts(plan, ego, lane, cfg, jitter_m, refit_s, bend_per_m)
             if facts.lateral.source == "virtual_lane":
-                whole = trajectory_facts(long_plan, long, None, cfg, jitter_m, refit_s).lateral
+                whole = trajectory_facts(long_plan, long, lane, cfg, jitter_m, refit_s).lateral
                 if whole.source == "virtual_lane":
                     facts = replace(facts, alternatives=(*facts.alternatives, whole))
         return StructuredAnalysis(plan, parsed, ego, lane, facts, tuple(checks_for(parsed, facts, cfg)))
