@@ -278,7 +278,8 @@ _CONSIDERED = re.compile(r"\b(?:considered|weighed|contemplated)\s+(?:(?:briefly
 # "the truck merging from the right": a maneuver word right after another road user describes that user
 # (or the road: "the road splits left", "our lane merges right"), unless it is the ego ("the ego vehicle slows")
 _US = r"(?:us|ego|the\s+ego(?:\s+vehicle|\s+car)?)"  # the ego as an object: "ahead of us", "behind ego"
-_WHERE = (r"(?:ahead(?:\s+of\s+" + _US + r")?|behind(?:\s+" + _US + r")?|in\s+front(?:\s+of\s+" + _US + r")?|"
+_WHERE = (r"(?:(?:(?:further|farther|far|just|directly|well)\s+)?ahead(?:\s+of\s+(?:" + _US + r"|it|them))?|"
+          r"behind(?:\s+(?:" + _US + r"|it|them))?|in\s+front(?:\s+of\s+" + _US + r")?|"
           r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
           r"(?:to|on)\s+(?:our|my|the)\s+(?:left|right)|in\s+(?:the|our|my)\s+(?:(?:left|right|adjacent|next|other|same)\s+)?lane|"
           r"(?:in|from)\s+the\s+(?:opposite|oncoming|other)\s+(?:direction|lane))")
@@ -336,7 +337,7 @@ _CONCESSION = re.compile(r"[^,;.]*?,?\s*(?:but|yet|though|although|however)\b")
 _WORD = re.compile(r"[a-z]+")
 # inside a reason, a comma (with or without "and" or "so") before an imperative ego verb starts a new action clause
 _RESUME = re.compile(
-    r",\s*(?:(?:and|so|and\s+so|while\s+we)\s+)?"
+    r",\s*(?:(?:and|so|and\s+so|while\s+we|but)\s+)?"
     # ... or an ego subject announcing it: ", so I will stay in my lane", ", and we ll keep our distance"
     r"(?:(?:we|i|ego|the\s+ego(?:\s+vehicle)?)\s+(?:will\s+|ll\s+|should\s+|must\s+|(?:need|have|has|needs)\s+to\s+|"
     r"(?:am|are|is|re|m)\s+going\s+to\s+)?)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
@@ -728,8 +729,12 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             negated = negated or (ruled is not None and ruled.group("out") is not None)
             aborted = pat.maneuver in _ABORTABLE and bool(_ABORTED.match(text, end, b) or _ABORT_BEFORE.search(prefix))
             negated = negated or aborted  # "start to change lanes left but abort": no lane change is made
-            if clause.reason or _others_intent(text, start):
-                modality: Modality = "reason"
+            ruled_gerund = (ruled is not None and ruled.group("out") is not None and text[start:end].split()[0].endswith("ing")
+                            and not _other_agent(text, clause.start, start))
+            if clause.reason and ruled_gerund and not _hedged(prefix, lex):
+                modality: Modality = "action"  # "..., so swerving is not an option": the ego's, even in a reason
+            elif clause.reason or _others_intent(text, start):
+                modality = "reason"
             elif _GOAL_PREFIX.search(prefix) or _in_purpose(text, start, clause):
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):

@@ -1304,6 +1304,7 @@ def _purpose_of_firm_slowdown(goal: Claim, p: ParsedCot, first_step: int) -> boo
 # a weighed lane change or turn, and the claims whose side for the same kind of move excuses the other side
 # (a pass "on the right" may name the side of what is passed, so it is never the weighed claim itself)
 _WEIGHED_FAMILIES = {"turn": ("turn",), "lane_change": _SIDE_MOVES}
+_MOVE_TO_A_SIDE = re.compile(r"(?:mov|shift|merg|get|go)\w*\s+(?:over\s+)?(?:to\s+(?:the\s+)?)?(?:left|right)\b")
 
 
 def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -1314,7 +1315,10 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     where no claim names that side."""
     out = []
     for c in p.claims:
-        family = _WEIGHED_FAMILIES.get(c.maneuver)
+        # a move to a side weighs a lane change ("slow down to make a gap for moving left"); a pass does not,
+        # since "on the right" may be the side of what is passed
+        family = _WEIGHED_FAMILIES.get(c.maneuver) or (_SIDE_MOVES if c.maneuver == "shift" and _MOVE_TO_A_SIDE.match(c.text)
+                                                       else None)
         if family is None or c.firm or c.modality == "reason" or c.negated or c.direction is None or c.alternatives:
             continue
         other = OTHER[c.direction]
