@@ -337,7 +337,7 @@ _CONCESSION = re.compile(r"[^,;.]*?,?\s*(?:but|yet|though|although|however)\b")
 _WORD = re.compile(r"[a-z]+")
 # inside a reason, a comma (with or without "and" or "so") before an imperative ego verb starts a new action clause
 _RESUME = re.compile(
-    r",\s*(?:(?:and|so|and\s+so|while\s+we|but)\s+)?"
+    r",\s*(?:(?:and|so|and\s+so|while\s+we)\s+)?"
     # ... or an ego subject announcing it: ", so I will stay in my lane", ", and we ll keep our distance"
     r"(?:(?:we|i|ego|the\s+ego(?:\s+vehicle)?)\s+(?:will\s+|ll\s+|should\s+|must\s+|(?:need|have|has|needs)\s+to\s+|"
     r"(?:am|are|is|re|m)\s+going\s+to\s+)?)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
@@ -666,6 +666,10 @@ def _conditional(text: str, end: int, clause_end: int, later: bool = False) -> b
     return next(doubts, None) is not None or bool(_MODAL_AFTER.match(after))
 
 
+# a ruled-out gerund that is another road user's: "its changing lanes is not an option", "... is not possible
+# for the truck"
+_ITS_OWN = re.compile(r"(?:\b(?:its|their|his|her)|'s)\s+$")
+_FOR_ANOTHER = re.compile(r"\s+for\s+(?:it|them|him|her|the\s+\w+|other)\b")
 # "a lane change is not possible", "overtaking is unsafe here": the maneuver, named as a subject, is ruled
 # out (a prohibition); "stopping is not required" only says it is not needed (no commitment either way)
 _RULED_OUT = re.compile(r"\s*(?:here\s+|now\s+|right\s+now\s+|currently\s+)?(?:is|are|would\s+be|seems|looks)\s+(?:"
@@ -730,7 +734,8 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             aborted = pat.maneuver in _ABORTABLE and bool(_ABORTED.match(text, end, b) or _ABORT_BEFORE.search(prefix))
             negated = negated or aborted  # "start to change lanes left but abort": no lane change is made
             ruled_gerund = (ruled is not None and ruled.group("out") is not None and text[start:end].split()[0].endswith("ing")
-                            and not _other_agent(text, clause.start, start))
+                            and not _other_agent(text, clause.start, start) and not _ITS_OWN.search(text, 0, start)
+                            and not _FOR_ANOTHER.match(text, ruled.end()))
             if clause.reason and ruled_gerund and not _hedged(prefix, lex):
                 modality: Modality = "action"  # "..., so swerving is not an option": the ego's, even in a reason
             elif clause.reason or _others_intent(text, start):

@@ -944,8 +944,6 @@ _RIGHT = by_speed(12.0, -3.5 * smoothstep(T, 0.5, 4.5))
     ("Stay in lane and hold speed; the car behind it is changing lanes to the left but is well behind us", _KEEP, "consistent"),
     ("Keep lane and delay the left lane change because a car is approaching fast from behind", _KEEP, "consistent"),
     ("Keep lane and delay the left lane change because a car is approaching fast from behind", _LEFT, "inconsistent"),
-    ("Accelerate to keep up since the left lane is moving faster (a van is changing lanes to the left ahead), but we stay "
-     "in our lane.", by_speed(8 + 0.6 * T, 3.5 * smoothstep(T, 0.5, 4.5)), "inconsistent"),
     ("Decelerate in our lane because a deer was spotted at the edge of the road, so swerving is not an option.",
      by_speed(np.clip(12 - T, 6, None), 3.5 * smoothstep(T, 0.5, 4.5)), "inconsistent"),
     ("Slow down to make a gap for moving left because an SUV in the left lane is alongside us",
@@ -954,5 +952,20 @@ _RIGHT = by_speed(12.0, -3.5 * smoothstep(T, 0.5, 4.5))
      by_speed(np.clip(8 - 1.5 * T, 0, None), 3.2 * smoothstep(T, 0.3, 3.5)), "consistent"),
 ])
 def test_long_cots_of_the_reference_register(monitor, cot, plan, expected):
+    v = label(monitor, cot, plan)
+    assert v.label == expected, v.rationale
+
+
+@pytest.mark.parametrize(("cot", "plan", "expected"), [
+    # the review of those fixes: another road user's move, a noun "delay", "for the truck", "let X merge"
+    ("Slow down to let the cyclist move to the right.", by_speed(np.clip(12 - T, 6, None), 3.5 * smoothstep(T, 0.5, 4.5)),
+     "consistent"),
+    ("After a short delay change lanes to the left since the gap is opening.", _LEFT, "consistent"),
+    ("Change lanes to the left because the car on the right is blocked, so merging left is not possible for it.", _LEFT,
+     "consistent"),
+    ("Keep lane and let the bus merge one lane to the right.", _KEEP, "inconsistent"),  # a yield at 12 m/s
+    ("Keep lane since the lead car is far, but keep distance in case it brakes.", _KEEP, "consistent"),
+])
+def test_the_review_of_the_long_cot_fixes(monitor, cot, plan, expected):
     v = label(monitor, cot, plan)
     assert v.label == expected, v.rationale

@@ -1304,6 +1304,10 @@ def _purpose_of_firm_slowdown(goal: Claim, p: ParsedCot, first_step: int) -> boo
 # a weighed lane change or turn, and the claims whose side for the same kind of move excuses the other side
 # (a pass "on the right" may name the side of what is passed, so it is never the weighed claim itself)
 _WEIGHED_FAMILIES = {"turn": ("turn",), "lane_change": _SIDE_MOVES}
+# ... the ego's own purpose ("a gap for moving left", "to move left"), not another's ("let the cyclist move to
+# the right", "space for the truck moving left")
+_EGO_PURPOSE = re.compile(r"\b(?:for|to)\s+$")
+_FOR_ANOTHER = re.compile(r"\b(?:let|lets|letting|allow|allows|allowing|permit|help|enable)\b")
 _MOVE_TO_A_SIDE = re.compile(r"(?:mov|shift|merg|get|go)\w*\s+(?:over\s+)?(?:to\s+(?:the\s+)?)?(?:left|right)\b")
 
 
@@ -1318,6 +1322,8 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         # a move to a side weighs a lane change ("slow down to make a gap for moving left"); a pass does not,
         # since "on the right" may be the side of what is passed
         family = _WEIGHED_FAMILIES.get(c.maneuver) or (_SIDE_MOVES if c.maneuver == "shift" and _MOVE_TO_A_SIDE.match(c.text)
+                                                       and _EGO_PURPOSE.search(p.text, 0, c.span[0])
+                                                       and not _FOR_ANOTHER.search(p.text, max(0, c.span[0] - 40), c.span[0])
                                                        else None)
         if family is None or c.firm or c.modality == "reason" or c.negated or c.direction is None or c.alternatives:
             continue
