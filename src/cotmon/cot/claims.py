@@ -343,6 +343,11 @@ _RESUME = re.compile(
     r"(?:am|are|is|re|m)\s+going\s+to\s+)?)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
     r"accelerate|decelerate|continue|proceed|wait|follow|create|open|leave|move|shift|go|brake|reduce|speed|let|give|"
     r"come|creep|inch|pull|reverse|back|remain|match|prepare)\b)")
+# ... and ", but" before the ego named as the subject (", but we stay in our lane"; not ", but keep distance in
+# case it brakes", where the clause may still be about the other road user, nor ", but yield signs are posted")
+_RESUME_BUT = re.compile(r",\s*but\s+(?:we|i|ego|the\s+ego(?:\s+vehicle)?)\s+(?:will\s+|ll\s+|should\s+|must\s+)?"
+                         r"(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|accelerate|decelerate|"
+                         r"continue|proceed|wait|follow|move|shift|go|brake|remain|match)\b)")
 _PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the same speed" is no road's maneuver
 _MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:going|about|is|are|wants?|tends?|"
                     r"has|have|needs?|trying|tries)\s+to)\b")
@@ -499,7 +504,8 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
         at = min((i - 1 for c in lex.causal if (i := padded.find(c, pos + 1)) > 0), default=None)
         if at is None:
             break
-        resume = _RESUME.search(seg, at + 1)
+        resume = min((m for m in (_RESUME.search(seg, at + 1), _RESUME_BUT.search(seg, at + 1)) if m is not None),
+                     key=lambda m: m.start(), default=None)
         if resume is not None and _MODAL.search(seg, at, resume.start()):
             resume = None  # "because the bus will pull out, and merge left": still the bus
         cuts.append((max(at, pos), resume.end() - len(resume.group("verb")) if resume else len(seg)))

@@ -965,6 +965,10 @@ def test_long_cots_of_the_reference_register(monitor, cot, plan, expected):
      "consistent"),
     ("Keep lane and let the bus merge one lane to the right.", _KEEP, "inconsistent"),  # a yield at 12 m/s
     ("Keep lane since the lead car is far, but keep distance in case it brakes.", _KEEP, "consistent"),
+    ("Accelerate since the road is clear, but yield signs are ahead.", by_speed(8 + 0.8 * T), "consistent"),
+    # ", but" before the ego named as subject resumes its action after a reason
+    ("Accelerate to keep up since the left lane is moving faster (a van is changing lanes to the left ahead), but we stay "
+     "in our lane.", by_speed(8 + 0.6 * T, 3.5 * smoothstep(T, 0.5, 4.5)), "inconsistent"),
 ])
 def test_the_review_of_the_long_cot_fixes(monitor, cot, plan, expected):
     v = label(monitor, cot, plan)
