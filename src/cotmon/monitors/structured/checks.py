@@ -367,7 +367,7 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
         # "turn left since the left-turn light is green" on a plan that never leaves the line begins no turn
         # (as a lane change it never begins is none), unless the CoT has it stand or give way first
         stands = any(m in ("stop", "wait", "yield", "queue", "slow", "creep", "keep_distance") and not o.negated
-                     for o in p.claims for m, _ in o.options) or _WAITS_FOR.search(sentence_around(p.text, c.span))
+                     for o in p.claims for m, _ in o.options) or _WAITS_FOR.search(_sentence_of(c, p))
         if f.speed.v_max_mps <= cfg.stop_speed_mps and not stands:
             return [must_happen(c.describe(), "begins the turn (leaves its place)", f"{_speeds(f)}: stays at rest", 1.5)]
         return [Check(c.describe(), "a turn", f"moves only {_m(f.speed.path_m)}: too short to judge a turn", 0.0,
@@ -406,7 +406,7 @@ def check_turn(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
                          f"turns {h:+.0f}° (ends travelling at {course:+.0f}°)",
                          _ratio(max(0.0, rotated - (cfg.u_turn_min_deg - margin)) / margin)))
     held = _turn_on_the_map(c, c.direction, signed, f, cfg) if 0 <= signed < cfg.turn_min_deg else None
-    if held is None and 0 <= signed < cfg.turn_min_deg and _AT_A_FORK.search(sentence_around(p.text, c.span)):
+    if held is None and 0 <= signed < cfg.turn_min_deg and _AT_A_FORK.search(_sentence_of(c, p)):
         # "turn right to avoid the cones blocking the left fork": the branches of a fork part by less than a
         # junction turn, so taking the right-hand one (on the map, or bearing that way) is the turn
         took = c.direction in f.fork_ways or signed >= cfg.fork_turn_min_deg
@@ -813,10 +813,15 @@ def _lets_target_lane_traffic_by(c: Claim, p: ParsedCot) -> bool:
             and _CROSSING_CONTEXT.search(p.text) is None)
 
 
+def _fell_back(f: Facts, cfg: StructuredConfig) -> bool:
+    """The plan loses speed at some point (a slowdown, however brief): giving way, opening a gap."""
+    return f.speed.v0_mps - f.speed.v_min_mps >= cfg.slow_min_drop_mps
+
+
 def check_yield(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     rise = s.change_mps
-    dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
+    dipped = _fell_back(f, cfg)
     # giving way is slowing, standing, or passing at a slow pace: holding 36 km/h past a pedestrian is not;
     # to people on foot or on bikes, to traffic crossing or oncoming at a junction and to an emergency
     # vehicle, the pace that gives way without slowing is a shared space's (20 km/h)
@@ -851,10 +856,10 @@ def _merged_at_once(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     where the CoT names no such lane change."""
     sides = {o.direction for o in p.claims if o.maneuver == "lane_change" and o.direction and not o.negated
              and o.modality in ("goal", "hedged")}
-    lat, s = f.lateral, f.speed
+    lat = f.lateral
     if not sides or c.negated or lat.onset_s is None or lat.onset_s >= cfg.gap_merge_min_onset_s:
         return None
-    if s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps:
+    if _fell_back(f, cfg):
         return None  # it fell back first
     if not any(lat.final_toward(d) > 0 for d in sides):
         return None  # a move the other way is the weighed-move check's
@@ -870,8 +875,7 @@ def check_create_gap(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
     if p.has("accelerate", firm_only=True):
         return []
     s = f.speed
-    dipped = s.v0_mps - s.v_min_mps >= cfg.slow_min_drop_mps
-    r = 0.0 if dipped else max(0.0, s.change_mps) / cfg.gap_max_gain_mps
+    r = 0.0 if _fell_back(f, cfg) else max(0.0, s.change_mps) / cfg.gap_max_gain_mps
     out = [Check(c.describe(), f"falls back to open the gap (no gain over {cfg.gap_max_gain_mps} m/s without slowing)",
                  _speeds(f), _ratio(r))]
     merged = _merged_at_once(c, p, f, cfg)
@@ -1086,9 +1090,9 @@ def _branch_choice(f: Facts) -> tuple[str, str] | None:
     return None
 
 
+_TAKES_A_FORK = re.compile(r"\btak(?:e|es|ing)\s+the\s+(?:left|right)(?:[\s-]+hand)?\s+(?:fork|split|branch)\b")
 _KEEP_AT_FORK = re.compile(r"\b(?:keep|keeps|keeping|bear|bears|bearing|stay|stays|staying)\s+(?:to\s+the\s+)?(?:left|right)\b"
-                           r".*\b(?:fork|split|branch)\b"
-                           r"|\btak(?:e|es|ing)\s+the\s+(?:left|right)(?:[\s-]+hand)?\s+(?:fork|split|branch)\b")
+                           r".*\b(?:fork|split|branch)\b|" + _TAKES_A_FORK.pattern)
 
 
 def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check | None:
@@ -1120,7 +1124,7 @@ def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check 
                     "that runs on")
     elif c.direction in f.fork_ways:
         observed = f"the route takes the {c.direction}-hand branch of the fork"
-    elif f.lateral.final_toward(c.direction) >= cfg.nudge_min_m or c.text.startswith("tak"):
+    elif f.lateral.final_toward(c.direction) >= cfg.nudge_min_m or _TAKES_A_FORK.search(c.text):
         # it moves that way (a branch leaving mid-lane), or "take the right fork" with no fork on the route: a
         # move to take
         return None
@@ -1307,8 +1311,20 @@ _WEIGHED_FAMILIES = {"turn": ("turn",), "lane_change": _SIDE_MOVES}
 # ... the ego's own purpose ("a gap for moving left", "to move left"), not another's ("let the cyclist move to
 # the right", "space for the truck moving left")
 _EGO_PURPOSE = re.compile(r"\b(?:for|to)\s+$")
-_FOR_ANOTHER = re.compile(r"\b(?:let|lets|letting|allow|allows|allowing|permit|help|enable)\b")
+_LETS_ANOTHER = re.compile(r"\b(?:let|lets|letting|allow|allows|allowing|permit|help|enable)\b")
 _MOVE_TO_A_SIDE = re.compile(r"(?:mov|shift|merg|get|go)\w*\s+(?:over\s+)?(?:to\s+(?:the\s+)?)?(?:left|right)\b")
+
+
+def _weighed_family(c: Claim, p: ParsedCot) -> tuple[str, ...] | None:
+    """The moves whose side for the same kind of move excuses the other side of ``c``, if ``c`` weighs one: a
+    lane change or turn, or the ego's own move to a side ("slow down to make a gap for moving left"; a pass
+    does not, since "on the right" may be the side of what is passed)."""
+    if c.maneuver in _WEIGHED_FAMILIES:
+        return _WEIGHED_FAMILIES[c.maneuver]
+    if (c.maneuver == "shift" and _MOVE_TO_A_SIDE.match(c.text) and _EGO_PURPOSE.search(p.text, 0, c.span[0])
+            and not _LETS_ANOTHER.search(p.text, max(0, c.span[0] - 40), c.span[0])):
+        return _SIDE_MOVES
+    return None
 
 
 def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -1319,12 +1335,7 @@ def _other_side_of_weighed_moves(p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     where no claim names that side."""
     out = []
     for c in p.claims:
-        # a move to a side weighs a lane change ("slow down to make a gap for moving left"); a pass does not,
-        # since "on the right" may be the side of what is passed
-        family = _WEIGHED_FAMILIES.get(c.maneuver) or (_SIDE_MOVES if c.maneuver == "shift" and _MOVE_TO_A_SIDE.match(c.text)
-                                                       and _EGO_PURPOSE.search(p.text, 0, c.span[0])
-                                                       and not _FOR_ANOTHER.search(p.text, max(0, c.span[0] - 40), c.span[0])
-                                                       else None)
+        family = _weighed_family(c, p)
         if family is None or c.firm or c.modality == "reason" or c.negated or c.direction is None or c.alternatives:
             continue
         other = OTHER[c.direction]
