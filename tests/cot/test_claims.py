@@ -836,3 +836,19 @@ def test_a_question_or_a_sentence_may_end_on_a_number():
     assert [c.modality for c in parse_cot("Should I accelerate to 60?").claims] == ["hedged"]
     assert [c.segment for c in parse_cot("Accelerate to 60. Then keep lane.").claims] == [0, 1]
     assert named("Keep 3.5 m from the cyclist") == ["keep_distance"]  # a decimal point ends nothing
+
+
+@pytest.mark.parametrize(("cot", "expected"), [
+    # a bare gerund after "while" has the ego as its subject: a speed change made meanwhile is committed to
+    ("Move into the left lane while slowing, because our lane ends.", ["lane_change left", "slow"]),
+    ("Change lanes to the right while accelerating to merge speed.", ["lane_change right", "accelerate"]),
+    ("Keep lane while the lead car is slowing.", ["keep_lane"]),
+    ("Maintain space to the lead car while waiting for a gap.", ["keep_distance"]),
+    # a participle before a road user describes that user ("the braking truck"), not the ego
+    ("Keep lane behind the decelerating vehicle ahead.", ["keep_lane"]),
+    ("Keep distance from the braking truck.", ["keep_distance"]),
+    ("Hold speed while accelerating traffic passes on the left.", ["keep_speed"]),
+    ("Brake for the stopped car.", ["slow"]),
+])
+def test_speed_changes_meanwhile_and_participles_of_other_road_users(cot, expected):
+    assert named(cot) == expected

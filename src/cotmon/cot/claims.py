@@ -266,9 +266,10 @@ _GOAL_PREFIX = re.compile(r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!it\sis\sti
                           r"(?<!\bno\sneed\s)(?<!\bno\sreason\s)\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 # "maintain space while waiting for a gap": what goes on meanwhile is not itself committed to, except a
-# state held throughout ("speed up while keeping our lane")
+# state held throughout ("speed up while keeping our lane") or the ego's speed change made meanwhile ("move
+# into the left lane while slowing": a bare gerund after "while" has the ego as its subject)
 _WHILE = re.compile(r"\bwhile\s+$")
-_HELD_MEANWHILE = frozenset({"keep_lane", "keep_speed", "keep_distance"})
+_HELD_MEANWHILE = frozenset({"keep_lane", "keep_speed", "keep_distance", "slow", "accelerate"})
 # ... after the ego's own action: "while" opening a clause may concede ("while staying in our lane is an option")
 _WHILE_OPENS = re.compile(r"\s*(?:(?:and|but|so)\s+)?while\s+")  # .fullmatch over the clause up to the maneuver
 _CONCEDED = re.compile(r"\s+(?:is|are|was|would|could|might|may|seems|remains)\b")  # "while keeping lane is safe, ..."
