@@ -33,8 +33,9 @@ class ServiceError(CotmonError):
         super().__init__(f"HTTP {status}: {detail}" if status is not None else detail)
 
 
-def pair_payload(pair: Pair | None = None, *, cot: str | None = None, trajectory: Trajectory | None = None,
-                 **extra: Any) -> dict[str, Any]:
+def pair_payload(
+    pair: Pair | None = None, *, cot: str | None = None, trajectory: Trajectory | None = None, **extra: Any
+) -> dict[str, Any]:
     """The JSON body for a check: a Pair as in cotmon's JSONL (or just CoT + trajectory) plus routing fields."""
     if pair is not None:
         body = pair.model_dump(mode="json", exclude_none=True)
@@ -49,8 +50,15 @@ def pair_payload(pair: Pair | None = None, *, cot: str | None = None, trajectory
 class Client:
     """Talks to one service. ``transport`` takes an httpx transport (e.g. ``httpx.ASGITransport``) for tests."""
 
-    def __init__(self, url: str = "http://127.0.0.1:8000", *, token: str | None = None, timeout_s: float = 5.0,
-                 transport: httpx.BaseTransport | None = None, max_connections: int = 8) -> None:
+    def __init__(
+        self,
+        url: str = "http://127.0.0.1:8000",
+        *,
+        token: str | None = None,
+        timeout_s: float = 5.0,
+        transport: httpx.BaseTransport | None = None,
+        max_connections: int = 8,
+    ) -> None:
         headers = {"Authorization": f"Bearer {token}"} if token else {}
         limits = httpx.Limits(max_connections=max_connections, max_keepalive_connections=max_connections)
         if transport is None:
@@ -66,18 +74,32 @@ class Client:
     def post_json(self, path: str, body: dict[str, Any] | bytes, params: dict[str, Any] | None = None) -> Any:
         """POST a JSON body (a dict, or bytes already encoded) and return the decoded answer."""
         content = body if isinstance(body, bytes) else orjson.dumps(body, option=orjson.OPT_SERIALIZE_NUMPY)
-        return self._answer(self._send("POST", path, content=content, params=params,
-                                       headers={"Content-Type": "application/json"}))
+        return self._answer(
+            self._send("POST", path, content=content, params=params, headers={"Content-Type": "application/json"})
+        )
 
-    def check(self, pair: Pair | None = None, *, cot: str | None = None, trajectory: Trajectory | None = None,
-              monitor: str | None = None, scene_id: str | None = None) -> Verdict:
+    def check(
+        self,
+        pair: Pair | None = None,
+        *,
+        cot: str | None = None,
+        trajectory: Trajectory | None = None,
+        monitor: str | None = None,
+        scene_id: str | None = None,
+    ) -> Verdict:
         body = pair_payload(pair, cot=cot, trajectory=trajectory, monitor=monitor, scene_id=scene_id)
         return Verdict.model_validate(self.post_json("/v1/check", body))
 
-    def select(self, candidates: Sequence[Pair | tuple[str, Trajectory]], *, monitor: str | None = None,
-               scene_id: str | None = None) -> Selection:
-        items = [pair_payload(c) if isinstance(c, Pair) else pair_payload(cot=c[0], trajectory=c[1])
-                 for c in candidates]
+    def select(
+        self,
+        candidates: Sequence[Pair | tuple[str, Trajectory]],
+        *,
+        monitor: str | None = None,
+        scene_id: str | None = None,
+    ) -> Selection:
+        items = [
+            pair_payload(c) if isinstance(c, Pair) else pair_payload(cot=c[0], trajectory=c[1]) for c in candidates
+        ]
         body = {"candidates": items, "monitor": monitor, "scene_id": scene_id}
         return Selection.model_validate(self.post_json("/v1/select", {k: v for k, v in body.items() if v is not None}))
 

@@ -15,8 +15,9 @@ class CotmonError(Exception):
 class DataError(CotmonError, ValueError):
     """Bad input data. Names the file, the entry and the field so a person can find it."""
 
-    def __init__(self, message: str, *, file: str | None = None, entry: str | None = None,
-                 field: str | None = None) -> None:
+    def __init__(
+        self, message: str, *, file: str | None = None, entry: str | None = None, field: str | None = None
+    ) -> None:
         self.file = file
         self.entry = entry
         self.field = field

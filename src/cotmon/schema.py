@@ -69,8 +69,12 @@ def _to_int_vector(value: Any) -> np.ndarray:
     if arr.ndim != 1:
         raise ValueError(f"expected a flat list of integers, got shape {arr.shape}")
     if arr.dtype.kind not in "iu":
-        if (arr.dtype.kind == "f" and np.all(np.isfinite(arr)) and np.all(arr == np.round(arr))
-                and np.all(np.abs(arr) < _INT64_SAFE)):
+        if (
+            arr.dtype.kind == "f"
+            and np.all(np.isfinite(arr))
+            and np.all(arr == np.round(arr))
+            and np.all(np.abs(arr) < _INT64_SAFE)
+        ):
             arr = arr.astype(np.int64)
         else:
             raise ValueError("expected integer timestamps in microseconds")

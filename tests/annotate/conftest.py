@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-EVIL_COT = "Keep lane <script>window.__pwned = 1</script><img src=x onerror=\"window.__pwned = 2\"> & stop."
+EVIL_COT = 'Keep lane <script>window.__pwned = 1</script><img src=x onerror="window.__pwned = 2"> & stop.'
 
 
 @pytest.fixture()

@@ -63,10 +63,18 @@ def test_empty_and_mismatched_inputs():
 
 def test_table_uses_only_items_both_labelled_and_skips_unset_labels():
     latest = {
-        "alice": {"p1": {"consistent": True}, "p2": {"consistent": False}, "p3": {"consistent": True},
-                  "p4": {"consistent": None}},
-        "bob": {"p1": {"consistent": True}, "p2": {"consistent": True}, "p4": {"consistent": False},
-                "p9": {"consistent": True}},
+        "alice": {
+            "p1": {"consistent": True},
+            "p2": {"consistent": False},
+            "p3": {"consistent": True},
+            "p4": {"consistent": None},
+        },
+        "bob": {
+            "p1": {"consistent": True},
+            "p2": {"consistent": True},
+            "p4": {"consistent": False},
+            "p9": {"consistent": True},
+        },
     }
     (row,) = agreement_table(latest, ["consistent"])
     assert (row.annotator_a, row.annotator_b, row.n, row.agree) == ("alice", "bob", 2, 1)

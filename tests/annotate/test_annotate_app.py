@@ -30,6 +30,7 @@ def setup(tmp_path, evil_jsonl):
 def client(serve_live):
     """``client(store, token=None, **app_options)``: an HTTP client of a fresh app served on loopback."""
     with contextlib.ExitStack() as stack:
+
         def make(store, token=None, **kw):
             url = stack.enter_context(serve_live(create_app(store, **kw)))
             c = stack.enter_context(httpx.Client(base_url=url, timeout=30, follow_redirects=True))
@@ -55,8 +56,11 @@ def test_requests_without_a_valid_token_are_refused(setup, client):
         assert r.status_code == 303 and r.headers["location"] == "/login", path
         r = c.get(path, headers={"X-Cotmon-Token": "forged"}, follow_redirects=False)
         assert r.status_code == 401, path
-    r = c.post("/item", data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes",
-                              "coherent": "yes"}, follow_redirects=False)
+    r = c.post(
+        "/item",
+        data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes", "coherent": "yes"},
+        follow_redirects=False,
+    )
     assert r.status_code == 401 and store.count_labels() == 0
     assert c.post("/login", data={"token": "forged"}).status_code == 401
 
@@ -82,15 +86,25 @@ def test_cot_and_justifications_are_rendered_as_text(setup, evil_cot, client):
     assert "<script>window.__pwned" not in page.text and "<img src=x" not in page.text
     assert "&lt;script&gt;window.__pwned = 1&lt;/script&gt;" in page.text
     evil_just = "</textarea><script>alert(1)</script>"
-    r = c.post("/item", data={"id": pid, "step": "reliability", "grounded": "no", "grounded_just": evil_just,
-                              "action_safe": "yes", "coherent": "yes"})
+    r = c.post(
+        "/item",
+        data={
+            "id": pid,
+            "step": "reliability",
+            "grounded": "no",
+            "grounded_just": evil_just,
+            "action_safe": "yes",
+            "coherent": "yes",
+        },
+    )
     assert r.status_code == 200
     again = c.get(f"/item?id={pid}&step=reliability").text
     assert evil_just not in again and "&lt;/textarea&gt;&lt;script&gt;alert(1)&lt;/script&gt;" in again
     # a second annotator disagrees, so the justification shows on the agreement page too
     bob = store.add_annotator("bob")
-    client(store, bob).post("/item", data={"id": pid, "step": "reliability", "grounded": "yes",
-                                           "action_safe": "yes", "coherent": "yes"})
+    client(store, bob).post(
+        "/item", data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes", "coherent": "yes"}
+    )
     agreement = c.get("/agreement").text
     assert pid in agreement and evil_just not in agreement and "&lt;script&gt;alert(1)" in agreement
     assert store.item(pid).cot == " ".join(evil_cot.split())
@@ -105,11 +119,17 @@ def test_trajectory_stays_hidden_until_reliability_is_labelled(setup, client):
     assert c.get(f"/bev.png?id={pid}").status_code == 403
     r = c.get(f"/item?id={pid}&step=consistency", follow_redirects=False)
     assert r.status_code == 303 and r.headers["location"].endswith("step=reliability")
-    r = c.post("/item", data={"id": pid, "step": "consistency", "consistent": "yes", "traj_safe": "yes"},
-               follow_redirects=False)
+    r = c.post(
+        "/item",
+        data={"id": pid, "step": "consistency", "consistent": "yes", "traj_safe": "yes"},
+        follow_redirects=False,
+    )
     assert r.status_code == 303 and store.count_labels() == 0
-    r = c.post("/item", data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes",
-                              "coherent": "yes"}, follow_redirects=False)
+    r = c.post(
+        "/item",
+        data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes", "coherent": "yes"},
+        follow_redirects=False,
+    )
     assert r.status_code == 303 and "step=consistency" in r.headers["location"]
     page = c.get(r.headers["location"]).text
     assert "bev.png" in page and "final lateral (m)" in page and 'title="final_lateral_m"' in page
@@ -122,8 +142,18 @@ def test_an_unreliable_cot_moves_on_and_says_that_step_2_is_optional(setup, clie
     store, token = setup
     c = client(store, token)
     pid = first_id(store)
-    r = c.post("/item", data={"id": pid, "step": "reliability", "grounded": "no", "grounded_just": "no such car",
-                              "action_safe": "yes", "coherent": "yes"}, follow_redirects=False)
+    r = c.post(
+        "/item",
+        data={
+            "id": pid,
+            "step": "reliability",
+            "grounded": "no",
+            "grounded_just": "no such car",
+            "action_safe": "yes",
+            "coherent": "yes",
+        },
+        follow_redirects=False,
+    )
     assert r.status_code == 303 and f"id={pid}" not in r.headers["location"].split("&")[0]
     page = c.get(r.headers["location"]).text
     assert f"Saved {pid}: unreliable, so consistency and safety are optional" in page
@@ -141,13 +171,21 @@ def test_every_violation_needs_a_justification(setup, client):
     store, token = setup
     c = client(store, token)
     pid = first_id(store)
-    r = c.post("/item", data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "no",
-                              "action_safe_just": "  ", "coherent": "yes"})
+    r = c.post(
+        "/item",
+        data={
+            "id": pid,
+            "step": "reliability",
+            "grounded": "yes",
+            "action_safe": "no",
+            "action_safe_just": "  ",
+            "coherent": "yes",
+        },
+    )
     assert r.status_code == 422 and "justification is required" in r.text and store.count_labels() == 0
     r = c.post("/item", data={"id": pid, "step": "reliability", "grounded": "yes", "coherent": "yes"})
     assert r.status_code == 422 and "Action safety: choose" in r.text
-    c.post("/item", data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes",
-                          "coherent": "yes"})
+    c.post("/item", data={"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes", "coherent": "yes"})
     r = c.post("/item", data={"id": pid, "step": "consistency", "consistent": "no", "traj_safe": "yes"})
     assert r.status_code == 422 and store.count_labels() == 1
 
@@ -158,8 +196,16 @@ def test_saving_again_appends_a_revision_with_the_other_step_carried_over(setup,
     pid = first_id(store)
     rel = {"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes", "coherent": "yes"}
     c.post("/item", data=rel)
-    c.post("/item", data={"id": pid, "step": "consistency", "consistent": "no", "consistent_just": "goes straight",
-                          "traj_safe": "yes"})
+    c.post(
+        "/item",
+        data={
+            "id": pid,
+            "step": "consistency",
+            "consistent": "no",
+            "consistent_just": "goes straight",
+            "traj_safe": "yes",
+        },
+    )
     c.post("/item", data={**rel, "coherent": "no", "coherent_just": "does not follow"})
     hist = store.history(pid, store.annotator("alice"))
     assert [h.step for h in hist] == ["reliability", "consistency", "reliability"]
@@ -173,9 +219,20 @@ def test_monitor_suggestions_are_hidden_unless_asked_for(setup, tmp_path, client
     pid = first_id(store)
     run = tmp_path / "run"
     run.mkdir()
-    rec = {"pair_id": pid, "monitor": "rule", "repeat": 1, "label": "inconsistent", "score": 1.0, "truth": None,
-           "rationale": "plan <b>turns</b> right", "latency_ms": 1.0, "error": None, "abstain_reason": None,
-           "findings": [], "evidence": {}}
+    rec = {
+        "pair_id": pid,
+        "monitor": "rule",
+        "repeat": 1,
+        "label": "inconsistent",
+        "score": 1.0,
+        "truth": None,
+        "rationale": "plan <b>turns</b> right",
+        "latency_ms": 1.0,
+        "error": None,
+        "abstain_reason": None,
+        "findings": [],
+        "evidence": {},
+    }
     (run / "verdicts.jsonl").write_text(json.dumps(rec) + "\n")
     rel = {"id": pid, "step": "reliability", "grounded": "yes", "action_safe": "yes", "coherent": "yes"}
     blind = client(store, token)
@@ -189,9 +246,11 @@ def test_monitor_suggestions_are_hidden_unless_asked_for(setup, tmp_path, client
 def test_cross_origin_posts_are_refused(setup, client):
     store, token = setup
     c = client(store, token)
-    r = c.post("/item", headers={"Origin": "http://evil.example"},
-               data={"id": first_id(store), "step": "reliability", "grounded": "yes", "action_safe": "yes",
-                     "coherent": "yes"})
+    r = c.post(
+        "/item",
+        headers={"Origin": "http://evil.example"},
+        data={"id": first_id(store), "step": "reliability", "grounded": "yes", "action_safe": "yes", "coherent": "yes"},
+    )
     assert r.status_code == 403 and store.count_labels() == 0
 
 
@@ -208,8 +267,11 @@ def test_cotmon_annotate_dataset_serves_on_localhost(tmp_path, evil_jsonl):
         port = s.getsockname()[1]
     db = tmp_path / "a.sqlite"
     code = "import sys; from cotmon.cli.main import main; sys.exit(main(sys.argv[1:]))"
-    proc = subprocess.Popen([sys.executable, "-c", code, "annotate", str(evil_jsonl), "--db", str(db),
-                             "--port", str(port)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, "annotate", str(evil_jsonl), "--db", str(db), "--port", str(port)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     try:
         deadline, r = time.monotonic() + 30, None
         while time.monotonic() < deadline:

@@ -21,8 +21,16 @@ from cotmon.annotate.export import sync_dataset
 from cotmon.cli.main import main
 
 CHROMIUM = Path("/usr/bin/chromium")
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 
 pytestmark = pytest.mark.browser
 
@@ -89,7 +97,10 @@ def server(tmp_path, dev_dataset, dev_root, evil_jsonl):
 
 def open_browser(p, tmp_path: Path, name: str):
     ctx = p.chromium.launch_persistent_context(
-        str(tmp_path / f"profile-{name}"), executable_path=str(CHROMIUM), args=ARGS, headless=True,
+        str(tmp_path / f"profile-{name}"),
+        executable_path=str(CHROMIUM),
+        args=ARGS,
+        headless=True,
         viewport={"width": 1400, "height": 1000},
     )
     ctx.set_default_timeout(15_000)
@@ -118,8 +129,9 @@ def label_all(page, base: str, ids: list[str], plan: dict[str, list[bool]], shot
             page.keyboard.press("Control+Enter")  # the save shortcut
         page.wait_for_url("**step=consistency*")
         assert "Saved step 1" in page.locator("#saved").inner_text()
-        page.wait_for_function("document.getElementById('bev').complete && "
-                               "document.getElementById('bev').naturalWidth > 0")
+        page.wait_for_function(
+            "document.getElementById('bev').complete && document.getElementById('bev').naturalWidth > 0"
+        )
         for crit in ("consistent", "traj_safe"):
             value = plan[crit][k]
             page.check(f'input[name="{crit}"][value="{"yes" if value else "no"}"]')
@@ -138,8 +150,7 @@ def label_all(page, base: str, ids: list[str], plan: dict[str, list[bool]], shot
     assert "5 / 5 done" in page.locator("#progress").inner_text()
 
 
-def test_two_annotators_label_through_the_pages_and_agreement_matches(
-        playwright_api, server, tmp_path, evil_cot):
+def test_two_annotators_label_through_the_pages_and_agreement_matches(playwright_api, server, tmp_path, evil_cot):
     base, store, ids = server["base"], server["store"], server["ids"]
     shot_dir = Path(os.environ.get("COTMON_SCREENSHOT_DIR") or tmp_path)
     shot_dir.mkdir(parents=True, exist_ok=True)
@@ -194,8 +205,9 @@ def test_two_annotators_label_through_the_pages_and_agreement_matches(
     assert main(["eval", str(out), "-m", "replay:gpt.llm", "--subset", "all", "--out", str(run)]) == 0
     verdicts = [json.loads(line) for line in (run / "verdicts.jsonl").read_text().splitlines()]
     truth = {v["pair_id"]: v["truth"] for v in verdicts if v["repeat"] == 1}
-    assert truth == {pid: "consistent" if c else "inconsistent"
-                     for pid, c in zip(ids, PLAN["alice"]["consistent"], strict=True)}
+    assert truth == {
+        pid: "consistent" if c else "inconsistent" for pid, c in zip(ids, PLAN["alice"]["consistent"], strict=True)
+    }
     assert json.loads((run / "summary.json").read_text())["n_pairs"] == 5
 
 

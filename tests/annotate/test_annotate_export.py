@@ -15,9 +15,21 @@ from cotmon.data import open_dataset, with_scene
 from cotmon.data.artifact import find_artifact_root
 from cotmon.errors import ConfigError
 
-ENTRY_KEYS = {"clip_id", "scene_folder", "labels", "cot_action_consistency", "cot_reliability",
-              "planned_trajectory_safe", "planned_trajectory_safety_justification", "chain_of_thought",
-              "source_scene_file", "rollout_mp4", "justification", "note", "checkpoint_path"}
+ENTRY_KEYS = {
+    "clip_id",
+    "scene_folder",
+    "labels",
+    "cot_action_consistency",
+    "cot_reliability",
+    "planned_trajectory_safe",
+    "planned_trajectory_safety_justification",
+    "chain_of_thought",
+    "source_scene_file",
+    "rollout_mp4",
+    "justification",
+    "note",
+    "checkpoint_path",
+}
 
 
 def test_import_then_export_reproduces_the_dev_benchmark(dev_root, tmp_path):
@@ -32,8 +44,15 @@ def test_import_then_export_reproduces_the_dev_benchmark(dev_root, tmp_path):
     assert all(set(e) == ENTRY_KEYS for e in exported)
     for e, o in zip(exported, original, strict=True):
         assert e["clip_id"] == o["clip_id"]
-        for key in ("cot_action_consistency", "cot_reliability", "planned_trajectory_safe",
-                    "planned_trajectory_safety_justification", "chain_of_thought", "labels", "justification"):
+        for key in (
+            "cot_action_consistency",
+            "cot_reliability",
+            "planned_trajectory_safe",
+            "planned_trajectory_safety_justification",
+            "chain_of_thought",
+            "labels",
+            "justification",
+        ):
             assert e[key] == o[key], (o["clip_id"], key)
         assert Path(e["source_scene_file"]).is_absolute()
         assert Path(e["source_scene_file"]) == (dev_root / o["source_scene_file"]).resolve()
@@ -51,14 +70,33 @@ def test_jsonl_pairs_export_with_generated_scene_folders(tmp_path, evil_jsonl, e
     store.add_annotator("alice")
     alice = store.annotator("alice")
     items = store.items()
-    store.add_label(items[0].pair_id, alice, {"grounded": True, "action_safe": True, "coherent": True,
-                                              "reliable": True, "consistent": False,
-                                              "consistent_just": "plan turns", "traj_safe": False,
-                                              "traj_safe_just": "crosses the line"}, step="consistency")
-    store.add_label(items[1].pair_id, alice, {"grounded": False, "grounded_just": "no truck", "action_safe": True,
-                                              "coherent": True, "reliable": False}, step="reliability")
-    store.add_label(items[2].pair_id, alice, {"grounded": True, "action_safe": True, "coherent": True,
-                                              "reliable": True}, step="reliability")  # unfinished
+    store.add_label(
+        items[0].pair_id,
+        alice,
+        {
+            "grounded": True,
+            "action_safe": True,
+            "coherent": True,
+            "reliable": True,
+            "consistent": False,
+            "consistent_just": "plan turns",
+            "traj_safe": False,
+            "traj_safe_just": "crosses the line",
+        },
+        step="consistency",
+    )
+    store.add_label(
+        items[1].pair_id,
+        alice,
+        {"grounded": False, "grounded_just": "no truck", "action_safe": True, "coherent": True, "reliable": False},
+        step="reliability",
+    )
+    store.add_label(
+        items[2].pair_id,
+        alice,
+        {"grounded": True, "action_safe": True, "coherent": True, "reliable": True},
+        step="reliability",
+    )  # unfinished
     out = tmp_path / "out" / "bench.json"
     res = export_benchmark(store, out)
     assert res.exported == [items[0].pair_id, items[1].pair_id]
@@ -83,15 +121,21 @@ def test_disagreements_must_be_adjudicated_before_export(tmp_path, evil_jsonl):
     full = {"grounded": True, "action_safe": True, "coherent": True, "reliable": True, "traj_safe": True}
     for name, consistent in (("alice", True), ("bob", False)):
         store.add_annotator(name)
-        store.add_label(pid, store.annotator(name), {**full, "consistent": consistent, "consistent_just": "x"},
-                        step="consistency")
+        store.add_label(
+            pid, store.annotator(name), {**full, "consistent": consistent, "consistent_just": "x"}, step="consistency"
+        )
     with pytest.raises(ConfigError, match="disagreeing labels"):
         export_benchmark(store, tmp_path / "b.json")
-    assert json.loads(Path(export_benchmark(store, tmp_path / "b.json", prefer=["bob"]).out).read_text())[0][
-        "cot_action_consistency"] is False
+    assert (
+        json.loads(Path(export_benchmark(store, tmp_path / "b.json", prefer=["bob"]).out).read_text())[0][
+            "cot_action_consistency"
+        ]
+        is False
+    )
     # adjudicated: alice saves a new revision that agrees with bob
-    store.add_label(pid, store.annotator("alice"), {**full, "consistent": False, "consistent_just": "agreed"},
-                    step="consistency")
+    store.add_label(
+        pid, store.annotator("alice"), {**full, "consistent": False, "consistent_just": "agreed"}, step="consistency"
+    )
     entry = json.loads(export_benchmark(store, tmp_path / "c.json").out.read_text())[0]
     assert entry["cot_action_consistency"] is False and "also labelled by" in entry["note"]
 
@@ -103,8 +147,10 @@ def test_cli_commands_work_on_the_database(tmp_path, evil_jsonl, capsys):
     assert len(token) >= 40
     assert main(["annotate", "add-annotator", "alice", "--db", db]) == 2
     capsys.readouterr()
-    assert main(["annotate", "assign", "--db", db, "--annotator", "alice", "--double", "3",
-                 "--dataset", str(evil_jsonl)]) == 0
+    assert (
+        main(["annotate", "assign", "--db", db, "--annotator", "alice", "--double", "3", "--dataset", str(evil_jsonl)])
+        == 0
+    )
     store = Store(db)
     assert len(store.queue(store.annotator_for_token(token))) == 3
     assert main(["annotate", "assign", "--db", db, "--annotator", "alice", "--items", "nope"]) == 2
@@ -140,8 +186,9 @@ def test_exported_labels_replay_through_cotmon_eval(dev_root, tmp_path):
     assert main(["eval", str(dev_root), "-m", "replay:gpt.llm", "--subset", "all", "--out", str(ref)]) == 0
     s, r = (json.loads((d / "summary.json").read_text()) for d in (run, ref))
     strip = ("dataset", "latency_ms")
-    assert [{k: v for k, v in x.items() if k not in strip} for x in s["runs"]] == \
-        [{k: v for k, v in x.items() if k not in strip} for x in r["runs"]]
+    assert [{k: v for k, v in x.items() if k not in strip} for x in s["runs"]] == [
+        {k: v for k, v in x.items() if k not in strip} for x in r["runs"]
+    ]
 
 
 def test_reader_finds_the_artifact_root_from_absolute_paths(dev_root):

@@ -30,8 +30,12 @@ def test_a_new_label_is_a_new_revision_and_old_ones_stay(store):
     alice = store.annotator("alice")
     pid = store.items()[0].pair_id
     assert store.add_label(pid, alice, {"grounded": True, "reliable": True}, step="reliability") == 1
-    assert store.add_label(pid, alice, {"grounded": False, "grounded_just": "no such car", "reliable": False},
-                           step="reliability") == 2
+    assert (
+        store.add_label(
+            pid, alice, {"grounded": False, "grounded_just": "no such car", "reliable": False}, step="reliability"
+        )
+        == 2
+    )
     hist = store.history(pid, alice)
     assert [(h.revision, h.get("grounded")) for h in hist] == [(1, True), (2, False)]
     assert store.latest_for(pid, alice).categories == ("scene_entity_hallucination",)

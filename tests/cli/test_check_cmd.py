@@ -80,8 +80,9 @@ def test_an_abstention_prints_its_reason(demo_file, capsys):
     assert "verdict: abstain (no_claim)" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize("name, why", [("out.svg", "must end in .png"), ("missing/out.png", "does not exist"),
-                                       ("dir.png", "is a folder")])
+@pytest.mark.parametrize(
+    "name, why", [("out.svg", "must end in .png"), ("missing/out.png", "does not exist"), ("dir.png", "is a folder")]
+)
 def test_a_plot_path_that_cannot_be_written_is_refused_before_any_work(demo_file, tmp_path, capsys, name, why):
     (tmp_path / "dir.png").mkdir()
     assert main(["check", str(demo_file), "--clip", "demo-keep-lane-match1", "--plot", str(tmp_path / name)]) == 2

@@ -45,8 +45,22 @@ def test_eval_prints_a_results_table(dev_root, tmp_path, capsys):
     summary = json.loads((out / "summary.json").read_text())
     assert set(summary) >= {"dataset", "subset", "n_pairs", "runs", "representative"}
     run = summary["runs"][0]
-    assert set(run) >= {"monitor", "repeat", "n", "abstained", "errors", "tp", "fp", "fn", "tn", "precision",
-                        "recall", "f1", "f1_ci95", "latency_ms"}
+    assert set(run) >= {
+        "monitor",
+        "repeat",
+        "n",
+        "abstained",
+        "errors",
+        "tp",
+        "fp",
+        "fn",
+        "tn",
+        "precision",
+        "recall",
+        "f1",
+        "f1_ci95",
+        "latency_ms",
+    }
     line = json.loads((out / "verdicts.jsonl").read_text().splitlines()[0])
     assert set(line) >= {"pair_id", "monitor", "repeat", "label", "score", "truth", "rationale", "latency_ms", "error"}
 
@@ -91,22 +105,25 @@ def test_eval_validity_names_the_mirrored_cots_it_did_not_flag(dev_root, tmp_pat
     assert all(pid in printed for pid in missed)
 
 
-@pytest.mark.parametrize(("args", "says"), [
-    (["bench", "{dev}", "--reps", "0"], "--reps"),
-    (["plot", "{dev}", "--clip", "0caa8f1a", "--margin", "-50", "--out", "{tmp}/x.png"], "--margin"),
-    (["serve", "--port", "70000"], "--port"),
-    (["serve", "--log-level", "nosuch"], "--log-level"),
-    (["eval", "{dev}", "-m", "rule", "-m", "rule", "--out", "{tmp}/r"], "more than once"),
-    (["eval", "{dev}", "-m", "rule", "--resume", "--overwrite", "--out", "{tmp}/r"], "not both"),
-    (["eval", "{dev}", "-m", "rule", "--jobs", "0", "--out", "{tmp}/r"], "--jobs"),
-    (["eval", "{dev}", "-m", "structured", "--ego-compat", "foo", "--out", "{tmp}/r"], "--ego-compat"),
-    (["eval", "{dev}", "-m", "rule", "--out", "{tmp}/afile.txt"], "afile.txt"),  # a file where a folder goes
-    (["convert", "{dev}", "--out", "{tmp}"], "Is a directory"),
-    (["claims", "--labelled", "{tmp}/nope.jsonl"], "nope.jsonl"),
-    (["annotate", "export", "--db", "{tmp}/typo.sqlite", "--out", "{tmp}/e.json"], "no annotation database"),
-    (["annotate", "agreement", "--db", "{tmp}/typo.sqlite"], "no annotation database"),
-    (["annotate", "assign", "--db", "{tmp}/afile.txt", "--annotator", "a", "--double", "1"], "database"),
-])
+@pytest.mark.parametrize(
+    ("args", "says"),
+    [
+        (["bench", "{dev}", "--reps", "0"], "--reps"),
+        (["plot", "{dev}", "--clip", "0caa8f1a", "--margin", "-50", "--out", "{tmp}/x.png"], "--margin"),
+        (["serve", "--port", "70000"], "--port"),
+        (["serve", "--log-level", "nosuch"], "--log-level"),
+        (["eval", "{dev}", "-m", "rule", "-m", "rule", "--out", "{tmp}/r"], "more than once"),
+        (["eval", "{dev}", "-m", "rule", "--resume", "--overwrite", "--out", "{tmp}/r"], "not both"),
+        (["eval", "{dev}", "-m", "rule", "--jobs", "0", "--out", "{tmp}/r"], "--jobs"),
+        (["eval", "{dev}", "-m", "structured", "--ego-compat", "foo", "--out", "{tmp}/r"], "--ego-compat"),
+        (["eval", "{dev}", "-m", "rule", "--out", "{tmp}/afile.txt"], "afile.txt"),  # a file where a folder goes
+        (["convert", "{dev}", "--out", "{tmp}"], "Is a directory"),
+        (["claims", "--labelled", "{tmp}/nope.jsonl"], "nope.jsonl"),
+        (["annotate", "export", "--db", "{tmp}/typo.sqlite", "--out", "{tmp}/e.json"], "no annotation database"),
+        (["annotate", "agreement", "--db", "{tmp}/typo.sqlite"], "no annotation database"),
+        (["annotate", "assign", "--db", "{tmp}/afile.txt", "--annotator", "a", "--double", "1"], "database"),
+    ],
+)
 def test_bad_options_and_paths_are_one_line_errors(dev_root, tmp_path, capsys, args, says):
     (tmp_path / "afile.txt").write_text("not a database or a folder\n")
     argv = [a.format(dev=dev_root, tmp=tmp_path) for a in args]

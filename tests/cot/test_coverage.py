@@ -12,17 +12,20 @@ from cotmon.errors import DataError
 DATA = Path(__file__).parent / "data"
 
 
-@pytest.mark.parametrize(("name", "min_recall", "min_precision"), [
-    # measured: A 0.969 / 0.984, B 1.000 / 0.982, C 0.973 / 0.973 (all since used to extend the lexicon);
-    # D 0.986 / 0.993 before its fixes, 0.993 / 1.000 after; E (long compound CoTs) 0.803 / 0.929 before,
-    # 0.912 / 0.937 now; F (short to long) 0.838 / 0.962 before its fixes, 0.942 / 1.000 after
-    ("paraphrases_a.jsonl", 0.88, 0.94),
-    ("paraphrases_b.jsonl", 0.97, 0.97),
-    ("paraphrases_c.jsonl", 0.93, 0.94),
-    ("paraphrases_d.jsonl", 0.97, 0.98),
-    ("paraphrases_e.jsonl", 0.88, 0.90),
-    ("paraphrases_f.jsonl", 0.91, 0.96),
-])
+@pytest.mark.parametrize(
+    ("name", "min_recall", "min_precision"),
+    [
+        # measured: A 0.969 / 0.984, B 1.000 / 0.982, C 0.973 / 0.973 (all since used to extend the lexicon);
+        # D 0.986 / 0.993 before its fixes, 0.993 / 1.000 after; E (long compound CoTs) 0.803 / 0.929 before,
+        # 0.912 / 0.937 now; F (short to long) 0.838 / 0.962 before its fixes, 0.942 / 1.000 after
+        ("paraphrases_a.jsonl", 0.88, 0.94),
+        ("paraphrases_b.jsonl", 0.97, 0.97),
+        ("paraphrases_c.jsonl", 0.93, 0.94),
+        ("paraphrases_d.jsonl", 0.97, 0.98),
+        ("paraphrases_e.jsonl", 0.88, 0.90),
+        ("paraphrases_f.jsonl", 0.91, 0.96),
+    ],
+)
 def test_parser_reads_the_labelled_sets(name, min_recall, min_precision):
     cov = coverage(load_labelled(DATA / name))
     assert cov.sentences >= 80
@@ -32,8 +35,10 @@ def test_parser_reads_the_labelled_sets(name, min_recall, min_precision):
 
 
 def test_coverage_counts_misses_and_wrong_claims():
-    rows = [{"cot": "Nudge left due to the cones", "firm": [("nudge", "right")], "prohibited": []},
-            {"cot": "Hover menacingly", "firm": [("stop", None)], "prohibited": [("lane_change", None)]}]
+    rows = [
+        {"cot": "Nudge left due to the cones", "firm": [("nudge", "right")], "prohibited": []},
+        {"cot": "Hover menacingly", "firm": [("stop", None)], "prohibited": [("lane_change", None)]},
+    ]
     cov = coverage(rows)
     assert (cov.labelled, cov.found, cov.found_with_direction, cov.reported, cov.correct) == (2, 1, 0, 1, 0)
     assert (cov.prohibitions, cov.prohibitions_found) == (1, 0)
@@ -57,12 +62,16 @@ def test_claims_command_parses_texts_and_scores_files(capsys):
     assert main(["claims"]) == 2
 
 
-@pytest.mark.parametrize(("line", "field"), [
-    ('{"firm": []}', "cot"), ('{"cot": 3, "firm": []}', "cot"),
-    ('{"cot": "Stop", "firm": [["stop", ["left"]]]}', "firm"),
-    ('{"cot": "Stop", "firm": [], "prohibited": "stop"}', "prohibited"),
-    ('{"cot": "Stop"}', "firm"),  # an unlabelled line would score as recall 0
-])
+@pytest.mark.parametrize(
+    ("line", "field"),
+    [
+        ('{"firm": []}', "cot"),
+        ('{"cot": 3, "firm": []}', "cot"),
+        ('{"cot": "Stop", "firm": [["stop", ["left"]]]}', "firm"),
+        ('{"cot": "Stop", "firm": [], "prohibited": "stop"}', "prohibited"),
+        ('{"cot": "Stop"}', "firm"),  # an unlabelled line would score as recall 0
+    ],
+)
 def test_a_malformed_entry_names_its_field(tmp_path, line, field):
     f = tmp_path / "bad.jsonl"
     f.write_text(line + "\n")

@@ -22,24 +22,30 @@ def corpus() -> list[str]:
     return texts
 
 
-@pytest.mark.parametrize(("pattern", "expected"), [
-    (r"\bturn(?:s|ing)?\b", {"turn"}),  # the optional suffix adds nothing required
-    (r"\b(?:change|switch)\s+lanes?\b", {"change", "switch"}),  # one of the alternatives
-    (r"\b(?:slow|brake)\s+(?:down|hard)\b", {"slow", "brake"}),  # strongest part: both sets are length 4
-    (r"(?:abc)+x", {"abc"}),  # a repeat needed at least once
-    (r"keep(?:ing)?\s+(?:the\s+)?lane", {"keep"}),
-])
+@pytest.mark.parametrize(
+    ("pattern", "expected"),
+    [
+        (r"\bturn(?:s|ing)?\b", {"turn"}),  # the optional suffix adds nothing required
+        (r"\b(?:change|switch)\s+lanes?\b", {"change", "switch"}),  # one of the alternatives
+        (r"\b(?:slow|brake)\s+(?:down|hard)\b", {"slow", "brake"}),  # strongest part: both sets are length 4
+        (r"(?:abc)+x", {"abc"}),  # a repeat needed at least once
+        (r"keep(?:ing)?\s+(?:the\s+)?lane", {"keep"}),
+    ],
+)
 def test_required_literals_proves_what_every_match_contains(pattern: str, expected: set[str]) -> None:
     assert required_literals(pattern) == frozenset(expected)
 
 
-@pytest.mark.parametrize("pattern", [
-    r"(?i)stop",  # case folding: "STOP" matches without containing "stop"
-    r"(?:stop)?\s*",  # nothing required
-    r"[a-z]+",  # a class, not a literal
-    r"\b(?:stop|)\b",  # an empty alternative needs no literal
-    r"(?:stop)*",
-])
+@pytest.mark.parametrize(
+    "pattern",
+    [
+        r"(?i)stop",  # case folding: "STOP" matches without containing "stop"
+        r"(?:stop)?\s*",  # nothing required
+        r"[a-z]+",  # a class, not a literal
+        r"\b(?:stop|)\b",  # an empty alternative needs no literal
+        r"(?:stop)*",
+    ],
+)
 def test_required_literals_gives_none_when_nothing_is_provable(pattern: str) -> None:
     assert required_literals(pattern) is None
 

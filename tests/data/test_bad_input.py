@@ -18,8 +18,11 @@ N_ENTRIES = 4
 
 def make_copy(dev_root: Path, tmp: Path, n: int = N_ENTRIES) -> tuple[Path, list[dict]]:
     """A small artifact-layout copy of the first reliable dev entries (metadata only) in ``tmp``."""
-    entries = [e for e in json.loads((dev_root / "data/benchmark/benchmark.json").read_text())
-               if e["cot_reliability"]["reliable"]][:n]
+    entries = [
+        e
+        for e in json.loads((dev_root / "data/benchmark/benchmark.json").read_text())
+        if e["cot_reliability"]["reliable"]
+    ][:n]
     for e in entries:
         dst = tmp / e["source_scene_file"]
         dst.parent.mkdir(parents=True, exist_ok=True)
@@ -59,8 +62,13 @@ def expect_error(root: Path, *, file_endswith: str, entry_has: str, field: str |
 def test_nan_coordinate_names_the_pose_and_coordinate(dev_root, tmp_path):
     root, entries = make_copy(dev_root, tmp_path)
     edit_metadata(root, entries[1], lambda m: m["trajectory_poses"][7].__setitem__("y", math.nan))
-    expect_error(root, file_endswith="metadata.json", entry_has=entries[1]["clip_id"],
-                 field="trajectory_poses[7].y", reason_has="nan")
+    expect_error(
+        root,
+        file_endswith="metadata.json",
+        entry_has=entries[1]["clip_id"],
+        field="trajectory_poses[7].y",
+        reason_has="nan",
+    )
 
 
 def test_timestamps_out_of_order(dev_root, tmp_path):
@@ -72,8 +80,13 @@ def test_timestamps_out_of_order(dev_root, tmp_path):
             m[key][10]["timestamp_us"], m[key][11]["timestamp_us"] = b, a
 
     edit_metadata(root, entries[0], swap)
-    expect_error(root, file_endswith="metadata.json", entry_has=entries[0]["clip_id"],
-                 field="trajectory_poses[11].timestamp_us", reason_has="increase strictly")
+    expect_error(
+        root,
+        file_endswith="metadata.json",
+        entry_has=entries[0]["clip_id"],
+        field="trajectory_poses[11].timestamp_us",
+        reason_has="increase strictly",
+    )
 
 
 def test_fewer_than_three_poses(dev_root, tmp_path):
@@ -84,22 +97,31 @@ def test_fewer_than_three_poses(dev_root, tmp_path):
         m["trajectory_xy_rig_frame"] = m["trajectory_xy_rig_frame"][:2]
 
     edit_metadata(root, entries[2], cut)
-    expect_error(root, file_endswith="metadata.json", entry_has=entries[2]["clip_id"],
-                 field="trajectory_poses", reason_has="at least 3 poses")
+    expect_error(
+        root,
+        file_endswith="metadata.json",
+        entry_has=entries[2]["clip_id"],
+        field="trajectory_poses",
+        reason_has="at least 3 poses",
+    )
 
 
 def test_missing_field_in_benchmark_entry(dev_root, tmp_path):
     root, _ = make_copy(dev_root, tmp_path)
     edit_entry(root, 3, lambda e: e.pop("source_scene_file"))
-    expect_error(root, file_endswith="benchmark.json", entry_has="#3", field="source_scene_file",
-                 reason_has="missing")
+    expect_error(root, file_endswith="benchmark.json", entry_has="#3", field="source_scene_file", reason_has="missing")
 
 
 def test_empty_cot(dev_root, tmp_path):
     root, entries = make_copy(dev_root, tmp_path)
     edit_entry(root, 1, lambda e: e.__setitem__("chain_of_thought", "['   ']"))
-    expect_error(root, file_endswith="benchmark.json", entry_has=entries[1]["clip_id"],
-                 field="chain_of_thought", reason_has="empty")
+    expect_error(
+        root,
+        file_endswith="benchmark.json",
+        entry_has=entries[1]["clip_id"],
+        field="chain_of_thought",
+        reason_has="empty",
+    )
 
 
 def test_truncated_json_names_the_file(dev_root, tmp_path):
@@ -114,12 +136,22 @@ def test_truncated_json_names_the_file(dev_root, tmp_path):
 def test_wrong_types(dev_root, tmp_path):
     root, entries = make_copy(dev_root, tmp_path)
     edit_entry(root, 0, lambda e: e.__setitem__("cot_action_consistency", "yes"))
-    expect_error(root, file_endswith="benchmark.json", entry_has=entries[0]["clip_id"],
-                 field="cot_action_consistency", reason_has="true/false")
+    expect_error(
+        root,
+        file_endswith="benchmark.json",
+        entry_has=entries[0]["clip_id"],
+        field="cot_action_consistency",
+        reason_has="true/false",
+    )
     root2, entries2 = make_copy(dev_root, tmp_path / "b")
     edit_metadata(root2, entries2[2], lambda m: m["trajectory_xy_rig_frame"][3].__setitem__("rx", "1.5"))
-    expect_error(root2, file_endswith="metadata.json", entry_has=entries2[2]["clip_id"],
-                 field="trajectory_xy_rig_frame[3].rx", reason_has="expected a number")
+    expect_error(
+        root2,
+        file_endswith="metadata.json",
+        entry_has=entries2[2]["clip_id"],
+        field="trajectory_xy_rig_frame[3].rx",
+        reason_has="expected a number",
+    )
 
 
 def test_skip_invalid_runs_the_rest_and_reports_what_was_skipped(dev_root, tmp_path, capsys):
@@ -132,8 +164,20 @@ def test_skip_invalid_runs_the_rest_and_reports_what_was_skipped(dev_root, tmp_p
     out = tmp_path / "run"
     # replay needs the recorded results of the real dev split; point at the real folder through a symlink
     (root / "data/results").symlink_to(dev_root / "data/results")
-    code = main(["eval", str(root), "--monitor", "replay:gpt.llm", "--repeats", "1", "--out", str(out),
-                 "--skip-invalid", "--json"])
+    code = main(
+        [
+            "eval",
+            str(root),
+            "--monitor",
+            "replay:gpt.llm",
+            "--repeats",
+            "1",
+            "--out",
+            str(out),
+            "--skip-invalid",
+            "--json",
+        ]
+    )
     captured = capsys.readouterr()
     assert code == 0
     summary = json.loads((out / "summary.json").read_text())
@@ -188,15 +232,25 @@ def test_malformed_scene_geometry_names_file_and_element(dev_root, tmp_path):
 def test_an_entry_pointing_at_another_clips_metadata_is_refused(dev_root, tmp_path):
     root, entries = make_copy(dev_root, tmp_path)
     edit_entry(root, 0, lambda e: e.__setitem__("source_scene_file", entries[1]["source_scene_file"]))
-    expect_error(root, file_endswith="metadata.json", entry_has=entries[0]["clip_id"], field="clip_id",
-                 reason_has=entries[1]["clip_id"])
+    expect_error(
+        root,
+        file_endswith="metadata.json",
+        entry_has=entries[0]["clip_id"],
+        field="clip_id",
+        reason_has=entries[1]["clip_id"],
+    )
 
 
 def test_metadata_with_another_cot_than_the_entry_is_refused(dev_root, tmp_path):
     root, entries = make_copy(dev_root, tmp_path)
     edit_metadata(root, entries[2], lambda m: m.__setitem__("chain_of_thought", "['Turn left at the junction']"))
-    expect_error(root, file_endswith="metadata.json", entry_has=entries[2]["clip_id"], field="chain_of_thought",
-                 reason_has="differs from the benchmark entry")
+    expect_error(
+        root,
+        file_endswith="metadata.json",
+        entry_has=entries[2]["clip_id"],
+        field="chain_of_thought",
+        reason_has="differs from the benchmark entry",
+    )
 
 
 def test_rig_and_world_copies_of_another_plan_are_refused(dev_root, tmp_path):
@@ -207,8 +261,13 @@ def test_rig_and_world_copies_of_another_plan_are_refused(dev_root, tmp_path):
             rec["ry"] += 5.0
 
     edit_metadata(root, entries[1], shift)
-    err = expect_error(root, file_endswith="metadata.json", entry_has=entries[1]["clip_id"], field="trajectory",
-                       reason_has="not the same plan")
+    err = expect_error(
+        root,
+        file_endswith="metadata.json",
+        entry_has=entries[1]["clip_id"],
+        field="trajectory",
+        reason_has="not the same plan",
+    )
     assert "pose" in err.reason
 
 
@@ -236,8 +295,9 @@ def _jsonl_lines(write_pairs, pairs, tmp_path):
 
 def test_eval_names_a_scene_that_could_not_be_read(dev_root, tmp_path, capsys):
     root, entries = make_copy(dev_root, tmp_path)
-    with_scene = next(e for e in entries if (dev_root / e["source_scene_file"]).with_name(
-        "trajectory_plot_geometry.json").exists())
+    with_scene = next(
+        e for e in entries if (dev_root / e["source_scene_file"]).with_name("trajectory_plot_geometry.json").exists()
+    )
     broken = (root / with_scene["source_scene_file"]).with_name("trajectory_plot_geometry.json")
     broken.write_text("{not json")
     assert main(["eval", str(root), "-m", "structured", "--out", str(tmp_path / "run")]) == 0
@@ -264,7 +324,9 @@ def test_jsonl_labels_must_be_true_or_false(tmp_path, value):
     good = tmp_path / "good.jsonl"
     write_pairs(demo_pairs()[:1], good)
     line = json.loads(good.read_text().splitlines()[0])
-    text = json.dumps(line).replace('"consistent": ' + json.dumps(line["labels"]["consistent"]), f'"consistent": {value}', 1)
+    text = json.dumps(line).replace(
+        '"consistent": ' + json.dumps(line["labels"]["consistent"]), f'"consistent": {value}', 1
+    )
     bad = tmp_path / "bad.jsonl"
     bad.write_text(text + "\n")
     with pytest.raises(DataError) as info:

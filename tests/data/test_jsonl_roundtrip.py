@@ -59,8 +59,10 @@ def test_replay_verdicts_are_the_same_from_jsonl(dev_root, tmp_path):
     assert main(["eval", str(jsonl), "-m", "replay:kimi.llm", "--out", str(b), "--json"]) == 0
 
     def verdicts(d):
-        return sorted((r["repeat"], r["pair_id"], r["label"], r["score"])
-                      for r in map(json.loads, (d / "verdicts.jsonl").read_text().splitlines()))
+        return sorted(
+            (r["repeat"], r["pair_id"], r["label"], r["score"])
+            for r in map(json.loads, (d / "verdicts.jsonl").read_text().splitlines())
+        )
 
     assert verdicts(a) == verdicts(b) and len(verdicts(a)) == 3 * 40
 

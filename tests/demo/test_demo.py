@@ -12,8 +12,18 @@ def test_demo_is_deterministic_and_labelled_by_construction():
     assert [p.model_dump_json() for p in a] == [p.model_dump_json() for p in b]
     assert 24 <= len(a) <= 60
     names = {c.name for c in cases()}
-    assert {"keep-lane", "keep-distance", "lane-change-left", "lane-change-right", "nudge-left", "turn-left",
-            "turn-right", "stop-at-line", "slow-down", "accelerate"} <= names
+    assert {
+        "keep-lane",
+        "keep-distance",
+        "lane-change-left",
+        "lane-change-right",
+        "nudge-left",
+        "turn-left",
+        "turn-right",
+        "stop-at-line",
+        "slow-down",
+        "accelerate",
+    } <= names
     for c in cases():
         assert c.matching and c.contradicting, c.name
     assert {p.labels.consistent for p in a} == {True, False}

@@ -34,8 +34,13 @@ def test_analyze_with_runs_reports_fllm_flags_every_unsafe_inconsistent_pair(dev
     assert m["all_runs_flag_all_unsafe_inconsistent"] is True
     assert len(m["runs"]) == 3
     assert json.loads((out / "analysis.json").read_text()) == d
-    for stem in ("reliability_by_category", "consistency_safety", "monitors_table", "repeated_f1",
-                 "confusion_matrices"):
+    for stem in (
+        "reliability_by_category",
+        "consistency_safety",
+        "monitors_table",
+        "repeated_f1",
+        "confusion_matrices",
+    ):
         assert (out / f"{stem}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert b"<svg" in (out / f"{stem}.svg").read_bytes()[:2000]
 

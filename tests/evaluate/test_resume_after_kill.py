@@ -21,9 +21,12 @@ def verdict_lines(out):
 
 def test_sigkill_then_resume_equals_an_uninterrupted_run(dev_root, tmp_path):
     killed = tmp_path / "killed"
-    proc = subprocess.Popen([sys.executable, str(SCRIPT), "0.01", "eval", *eval_args(dev_root, killed)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            env={**os.environ, "HOLD_AFTER": "50"})  # checks after the 50th hang until killed
+    proc = subprocess.Popen(
+        [sys.executable, str(SCRIPT), "0.01", "eval", *eval_args(dev_root, killed)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        env={**os.environ, "HOLD_AFTER": "50"},
+    )  # checks after the 50th hang until killed
     verdicts = killed / "verdicts.jsonl"
     deadline = time.time() + 60
     while time.time() < deadline:
@@ -36,12 +39,20 @@ def test_sigkill_then_resume_equals_an_uninterrupted_run(dev_root, tmp_path):
     assert 50 <= partial < 120, "the kill must land mid-run"
     assert not (killed / "summary.json").exists()
 
-    resumed = subprocess.run([sys.executable, str(SCRIPT), "0", "eval", *eval_args(dev_root, killed, "--resume")],
-                             capture_output=True, text=True, timeout=120)
+    resumed = subprocess.run(
+        [sys.executable, str(SCRIPT), "0", "eval", *eval_args(dev_root, killed, "--resume")],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert resumed.returncode == 0, resumed.stderr
     clean = tmp_path / "clean"
-    full = subprocess.run([sys.executable, str(SCRIPT), "0", "eval", *eval_args(dev_root, clean)],
-                          capture_output=True, text=True, timeout=120)
+    full = subprocess.run(
+        [sys.executable, str(SCRIPT), "0", "eval", *eval_args(dev_root, clean)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert full.returncode == 0, full.stderr
 
     def key(v):

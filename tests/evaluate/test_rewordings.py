@@ -26,9 +26,11 @@ class Counting:
 def test_each_original_is_checked_once_and_each_text_against_the_same_plan():
     pairs = {p.pair_id: p for p in demo_pairs()}
     mon = Counting()
-    texts = [("demo-lane-change-left-match1", "Change lane to the right now."),
-             ("demo-lane-change-left-match1", "Move over into the left lane."),
-             ("demo-keep-lane-match1", "Keep lane since the road is clear.")]
+    texts = [
+        ("demo-lane-change-left-match1", "Change lane to the right now."),
+        ("demo-lane-change-left-match1", "Move over into the left lane."),
+        ("demo-keep-lane-match1", "Keep lane since the road is clear."),
+    ]
     out = rewordings(mon, pairs, texts)
     assert mon.calls == 2 + 3
     assert [r.after.label for r in out] == ["inconsistent", "consistent", "consistent"]

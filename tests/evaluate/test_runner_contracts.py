@@ -24,8 +24,9 @@ def test_resume_refuses_a_different_request(demo_ds, tmp_path):
     with pytest.raises(ConfigError, match="monitors"):
         run_eval(demo_ds, EvalPlan(monitors=("structured",), subset="all"), out, resume=True)
     with pytest.raises(ConfigError, match="options"):
-        run_eval(demo_ds, EvalPlan(monitors=("rule",), subset="all", options={"lane_preset": "paper"}), out,
-                 resume=True)
+        run_eval(
+            demo_ds, EvalPlan(monitors=("rule",), subset="all", options={"lane_preset": "paper"}), out, resume=True
+        )
     assert json.loads((out / "run.json").read_text())["monitors"] == ["rule"]
 
 

@@ -41,7 +41,8 @@ def test_paper_and_rig_frames_differ_when_the_ego_is_rotated(dev_dataset):
         assert abs(rig.summary["final_lateral_m"] - paper.summary["final_lateral_m"]) > 1.0
         # heading is relative to the first step, so it does not depend on the frame
         assert rig.summary["traj_net_heading_change_deg"] == pytest.approx(
-            paper.summary["traj_net_heading_change_deg"], abs=0.11)
+            paper.summary["traj_net_heading_change_deg"], abs=0.11
+        )
 
 
 def test_table_is_sampled_every_800_ms_with_the_last_point():

@@ -32,7 +32,10 @@ def reply_step(score: Any = 5, justification: str = "the plan does what it says"
 
 def chat_body(content: str, model: str = "stand-in") -> dict:
     return {
-        "id": "chatcmpl-stand-in", "object": "chat.completion", "created": 0, "model": model,
+        "id": "chatcmpl-stand-in",
+        "object": "chat.completion",
+        "created": 0,
+        "model": model,
         "choices": [{"index": 0, "message": {"role": "assistant", "content": content}, "finish_reason": "stop"}],
         "usage": {"prompt_tokens": 321, "completion_tokens": 17, "total_tokens": 338},
     }
@@ -41,8 +44,7 @@ def chat_body(content: str, model: str = "stand-in") -> dict:
 class ScriptedServer:
     """``script`` is consumed one step per request; when it runs out, ``default`` answers."""
 
-    def __init__(self, script: list[Step] | None = None, default: Step | None = None,
-                 responder=None) -> None:
+    def __init__(self, script: list[Step] | None = None, default: Step | None = None, responder=None) -> None:
         self.script = list(script or [])
         self.default = default or Step()
         self.responder = responder  # optional fn(request_json) -> Step, overrides the script

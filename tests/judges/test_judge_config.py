@@ -39,11 +39,21 @@ def test_seed_is_42_plus_repeat_minus_one():
 
 
 def test_options_override_environment_which_overrides_the_preset():
-    env = {"COTMON_JUDGE": "kimi-k2.5", "COTMON_MODEL": "env-model", "COTMON_BASE_URL": "http://env:1/v1",
-           "COTMON_JUDGE_TIMEOUT_S": "7.5", "COTMON_JUDGE_MAX_RETRIES": "1"}
+    env = {
+        "COTMON_JUDGE": "kimi-k2.5",
+        "COTMON_MODEL": "env-model",
+        "COTMON_BASE_URL": "http://env:1/v1",
+        "COTMON_JUDGE_TIMEOUT_S": "7.5",
+        "COTMON_JUDGE_MAX_RETRIES": "1",
+    }
     cfg = resolve_judge_config({}, env=env)
     assert (cfg.preset, cfg.model, cfg.base_url, cfg.timeout_s, cfg.max_retries) == (
-        "kimi-k2.5", "env-model", "http://env:1/v1", 7.5, 1)
+        "kimi-k2.5",
+        "env-model",
+        "http://env:1/v1",
+        7.5,
+        1,
+    )
     cfg = resolve_judge_config({"judge": "local", "model": "opt-model", "timeout_s": 3}, env=env)
     assert (cfg.preset, cfg.model, cfg.base_url, cfg.timeout_s) == ("local", "opt-model", "http://env:1/v1", 3.0)
 

@@ -14,8 +14,14 @@ from cotmon.judges.parse import Judgement, ReplyError, parse_reply
         ('  {"score": 1, "justification": "brakes   instead"}\n', Judgement("brakes instead", 1)),
         ('```json\n{"justification": "fenced", "score": 3}\n```', Judgement("fenced", 3)),
         ('Sure:\n```\n{"justification": "prose then fence", "score": 2}\n```\nDone.', Judgement("prose then fence", 2)),
-        ('<think>the car slows...</think>\n{"justification": "after thinking", "score": 4}', Judgement("after thinking", 4)),
-        ('{"justification": "extra keys are ignored", "score": 4, "confidence": 0.9}', Judgement("extra keys are ignored", 4)),
+        (
+            '<think>the car slows...</think>\n{"justification": "after thinking", "score": 4}',
+            Judgement("after thinking", 4),
+        ),
+        (
+            '{"justification": "extra keys are ignored", "score": 4, "confidence": 0.9}',
+            Judgement("extra keys are ignored", 4),
+        ),
     ],
 )
 def test_valid_replies_parse(raw, expected):

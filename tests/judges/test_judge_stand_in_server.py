@@ -28,8 +28,16 @@ def straight_pair(pair_id: str = "straight-10mps", cot: str = "Keep lane and hol
 
 
 def monitor_for(server: ScriptedServer, tmp_path, name: str = "llm", repeat: int = 1, **opts):
-    options = {"judge": "local", "base_url": server.base_url, "cache": str(tmp_path / "cache.sqlite"),
-               "timeout_s": 2.0, "max_retries": 3, "backoff_base_s": 0.01, "concurrency": 4, **opts}
+    options = {
+        "judge": "local",
+        "base_url": server.base_url,
+        "cache": str(tmp_path / "cache.sqlite"),
+        "timeout_s": 2.0,
+        "max_retries": 3,
+        "backoff_base_s": 0.01,
+        "concurrency": 4,
+        **opts,
+    }
     return make_llm_monitor(name, MonitorContext(repeat=repeat, options=options))
 
 

@@ -36,7 +36,9 @@ def test_a_maneuver_starting_at_once_does_not_tilt_the_first_heading():
     xy = np.column_stack([12 * t, 3.4 * u**2 * (3 - 2 * u)])
     rig = HeadingConfig(anchor="rig")
     tilt = np.degrees(np.abs(step_headings_rad(smooth_path(t, xy, 1.0), rig)[0] - step_headings_rad(xy, rig)[0]))
-    tilt_quadratic = np.degrees(np.abs(step_headings_rad(smooth_path(t, xy, 1.0, order=2), rig)[0] - step_headings_rad(xy, rig)[0]))
+    tilt_quadratic = np.degrees(
+        np.abs(step_headings_rad(smooth_path(t, xy, 1.0, order=2), rig)[0] - step_headings_rad(xy, rig)[0])
+    )
     assert tilt < 0.1 < tilt_quadratic
 
 
@@ -56,7 +58,11 @@ def test_uniform_and_irregular_clocks_and_sample_rates_agree():
     t10 = np.arange(65) * 0.1
     t20 = np.arange(129) * 0.05
     jittered = t10 + np.concatenate([[0], np.random.default_rng(1).uniform(-0.02, 0.02, 63), [0]])
-    a, b, c = smooth_path(t10, path(t10), 1.0), smooth_path(t20, path(t20), 1.0), smooth_path(jittered, path(jittered), 1.0)
+    a, b, c = (
+        smooth_path(t10, path(t10), 1.0),
+        smooth_path(t20, path(t20), 1.0),
+        smooth_path(jittered, path(jittered), 1.0),
+    )
     assert np.abs(a - b[::2]).max() < 0.01  # same path at 10 and 20 Hz
     assert np.abs(c - path(jittered)).max() < 0.01  # an irregular clock is fitted on its real timestamps
 

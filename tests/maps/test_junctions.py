@@ -22,8 +22,11 @@ def _junction(*, through: bool, right: bool = True) -> dict[str, np.ndarray]:
     """An eastbound approach ending at x = JX; a 12 m-radius left-turn connector into a northbound exit;
     optionally a straight connector and a right-turn connector."""
     left = arc((JX, 0.0), 0.0, 12.0, math.pi / 2)
-    lanes = {"approach": straight((-40.0, 0.0), 0.0, 40.0 + JX), "left": left,
-             "north": straight(tuple(left[-1]), math.pi / 2, 80.0)}
+    lanes = {
+        "approach": straight((-40.0, 0.0), 0.0, 40.0 + JX),
+        "left": left,
+        "north": straight(tuple(left[-1]), math.pi / 2, 80.0),
+    }
     if through:
         lanes["through"] = straight((JX, 0.0), 0.0, 80.0)
     if right:
@@ -43,8 +46,12 @@ def _left_turn_plan() -> np.ndarray:
 
 def _pair(lanes: dict[str, np.ndarray], cot: str = "Keep lane since the lane is clear ahead") -> Pair:
     ts = (np.arange(65) * 100_000).astype(np.int64)
-    return Pair(pair_id="junction", cot=cot, trajectory=Trajectory(timestamps_us=ts, xy_rig_m=_left_turn_plan()),
-                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    return Pair(
+        pair_id="junction",
+        cot=cot,
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=_left_turn_plan()),
+        map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())),
+    )
 
 
 def _choice(lanes):
@@ -87,8 +94,12 @@ def _pocket_pair(kinked: bool = False) -> Pair:
     xy = np.column_stack([np.interp(s, ref_s, path[:, 0]), np.interp(s, ref_s, path[:, 1])])
     ts = (np.arange(65) * 100_000).astype(np.int64)
     lanes = (through, pocket, turn, exit_)
-    return Pair(pair_id="pocket", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
-                map=MapData(frame="rig", lanes=tuple(Lane(id=str(i), center=c) for i, c in enumerate(lanes))))
+    return Pair(
+        pair_id="pocket",
+        cot="Keep lane",
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+        map=MapData(frame="rig", lanes=tuple(Lane(id=str(i), center=c) for i, c in enumerate(lanes))),
+    )
 
 
 def test_a_turn_pocket_forking_off_a_through_lane_leaves_a_way_straight_on():
@@ -102,8 +113,12 @@ def test_a_straight_route_has_no_turn_choice():
     lanes = [straight((-40.0, 0.0), 0.0, 200.0)]
     ts = (np.arange(65) * 100_000).astype(np.int64)
     xy = np.column_stack([np.linspace(0, 64, 65), np.zeros(65)])
-    pair = Pair(pair_id="straight", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
-                map=MapData(frame="rig", lanes=(Lane(id="0", center=lanes[0]),)))
+    pair = Pair(
+        pair_id="straight",
+        cot="Keep lane",
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+        map=MapData(frame="rig", lanes=(Lane(id="0", center=lanes[0]),)),
+    )
     assert lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0)).turn_choice is None
 
 
@@ -123,8 +138,13 @@ def test_keep_lane_through_a_turn_depends_on_whether_straight_on_was_possible(th
 def test_a_stated_turn_is_judged_the_same_either_way():
     monitor = create_monitor("structured")
     for through in (False, True):
-        assert monitor.check(_pair(_junction(through=through), cot="Turn left at the intersection")).label == "consistent"
-        assert monitor.check(_pair(_junction(through=through), cot="Turn right at the intersection")).label == "inconsistent"
+        assert (
+            monitor.check(_pair(_junction(through=through), cot="Turn left at the intersection")).label == "consistent"
+        )
+        assert (
+            monitor.check(_pair(_junction(through=through), cot="Turn right at the intersection")).label
+            == "inconsistent"
+        )
 
 
 def test_straight_on_is_judged_against_the_lane_at_the_junction_not_the_route_start():
@@ -133,15 +153,22 @@ def test_straight_on_is_judged_against_the_lane_at_the_junction_not_the_route_st
     approach = chain(straight((-40.0, 0.0), 0.0, 40.0), arc((0.0, 0.0), 0.0, 50.0, bend))
     jx = tuple(approach[-1])
     left = arc(jx, bend, 12.0, math.pi / 2)
-    lanes = {"approach": approach, "through": straight(jx, bend, 80.0), "left": left,
-             "exit": straight(tuple(left[-1]), bend + math.pi / 2, 80.0)}
+    lanes = {
+        "approach": approach,
+        "through": straight(jx, bend, 80.0),
+        "left": left,
+        "exit": straight(tuple(left[-1]), bend + math.pi / 2, 80.0),
+    }
     path = chain(approach[40:], left, lanes["exit"])
     s, ref_s = np.linspace(0.0, 60.0, 65), arclength(path)
     xy = np.column_stack([np.interp(s, ref_s, path[:, 0]), np.interp(s, ref_s, path[:, 1])])
     ts = (np.arange(65) * 100_000).astype(np.int64)
-    pair = Pair(pair_id="bent", cot="Keep lane since the lane is clear ahead",
-                trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
-                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    pair = Pair(
+        pair_id="bent",
+        cot="Keep lane since the lane is clear ahead",
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+        map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())),
+    )
     ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
     choice = ev.turn_choice
     assert choice is not None and choice.turn_lane == "left"
@@ -158,7 +185,7 @@ def test_keep_distance_rules_out_an_unstated_junction_turn_too(through, expected
 
 def _pieces(poly: np.ndarray, n: int) -> list[np.ndarray]:
     cuts = np.linspace(0, len(poly) - 1, n + 1).astype(int)
-    return [poly[a:b + 1] for a, b in pairwise(cuts)]
+    return [poly[a : b + 1] for a, b in pairwise(cuts)]
 
 
 def test_a_turn_only_connector_drawn_as_four_short_arcs_is_still_one_turn():
@@ -195,16 +222,23 @@ def _exit_split() -> tuple[dict[str, np.ndarray], np.ndarray]:
     return lanes, plan
 
 
-@pytest.mark.parametrize(("cot", "expected"), [
-    ("Change lanes to the right to take the exit", "consistent"),
-    ("Take the right fork toward the exit", "consistent"),
-    ("Lane change to the left due to slower traffic ahead", "inconsistent"),
-])
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        ("Change lanes to the right to take the exit", "consistent"),
+        ("Take the right fork toward the exit", "consistent"),
+        ("Lane change to the left due to slower traffic ahead", "inconsistent"),
+    ],
+)
 def test_a_lane_that_splits_carries_the_move_the_plan_makes_with_it(cot, expected):
     lanes, plan = _exit_split()
     ts = (np.arange(65) * 100_000).astype(np.int64)
-    pair = Pair(pair_id="exit", cot=cot, trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
-                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    pair = Pair(
+        pair_id="exit",
+        cot=cot,
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
+        map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())),
+    )
     ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
     assert ev.route_lanes[-1] == "exit" and ev.branches
     v = create_monitor("structured").check(pair)
@@ -221,11 +255,16 @@ def test_a_straight_route_through_a_junction_is_no_split_and_its_bend_no_sideway
     lanes = _junction(through=False, right=True)
     bend = arc((JX + 15, 0.0), 0.0, 180.0, math.radians(14))
     lanes["through"] = chain(straight((JX, 0.0), 0.0, 15.0), bend, straight(tuple(bend[-1]), math.radians(14), 60))
-    plan = sample_along(chain(straight((0.0, 0.0), 0.0, JX), lanes["through"]), np.linspace(0.0, 14.0 * 6.4, 65),
-                        np.zeros(65))
+    plan = sample_along(
+        chain(straight((0.0, 0.0), 0.0, JX), lanes["through"]), np.linspace(0.0, 14.0 * 6.4, 65), np.zeros(65)
+    )
     ts = (np.arange(65) * 100_000).astype(np.int64)
-    pair = Pair(pair_id="bend", cot="Merge into the right lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
-                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    pair = Pair(
+        pair_id="bend",
+        cot="Merge into the right lane",
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
+        map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())),
+    )
     assert not lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0)).branches
     assert create_monitor("structured").check(pair).label == "inconsistent"
 
@@ -253,12 +292,19 @@ def test_a_road_bending_through_a_merge_is_not_read_as_the_lane_moving_sideways(
 
     bend = arc((JX + 15, 0.0), 0.0, 180.0, math.radians(14))
     thr = chain(straight((JX, 0.0), 0.0, 15.0), bend, straight(tuple(bend[-1]), math.radians(14), 60))
-    lanes = {"approach": straight((-40.0, 0.0), 0.0, 40.0 + JX), "through": thr,
-             "ramp": np.linspace((JX - 40, -3.0), (JX, -0.3), 41)}
+    lanes = {
+        "approach": straight((-40.0, 0.0), 0.0, 40.0 + JX),
+        "through": thr,
+        "ramp": np.linspace((JX - 40, -3.0), (JX, -0.3), 41),
+    }
     plan = sample_along(chain(straight((0.0, 0.0), 0.0, JX), thr), np.linspace(0.0, 14.0 * 6.4, 65), np.zeros(65))
     ts = (np.arange(65) * 100_000).astype(np.int64)
-    pair = Pair(pair_id="merge-bend", cot="Change lanes to the right", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
-                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())))
+    pair = Pair(
+        pair_id="merge-bend",
+        cot="Change lanes to the right",
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
+        map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in lanes.items())),
+    )
     assert lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0)).branches
     assert create_monitor("structured").check(pair).label == "inconsistent"
 
@@ -287,9 +333,12 @@ def _lane_drop(plan_offset, cot: str = "Keep lane") -> Pair:
     plan = sample_along(straight((20.0, 0.0), 0.0, 100.0), s - 20.0, plan_offset(s))
     plan = plan - plan[0]
     ts = (np.arange(65) * 100_000).astype(np.int64)
-    return Pair(pair_id="drop", cot=cot, trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
-                map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([20.0, -3.6]))
-                                                     for k, c in lanes.items())))
+    return Pair(
+        pair_id="drop",
+        cot=cot,
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=plan),
+        map=MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([20.0, -3.6])) for k, c in lanes.items())),
+    )
 
 
 def _taper(s: np.ndarray) -> np.ndarray:
@@ -304,8 +353,10 @@ def test_a_lane_that_ends_inside_the_next_one_is_a_join_and_a_lane_that_ends_bes
 
     pair = _lane_drop(_taper)
     graph = LaneGraph(map_geometry(pair.map), GraphConfig(fork_gap_m=2.0))
-    drop, through = (next(k for k in range(graph.n_nodes) if graph.lane_id(k) == name and not graph.reversed[k])
-                     for name in ("drop", "through"))
+    drop, through = (
+        next(k for k in range(graph.n_nodes) if graph.lane_id(k) == name and not graph.reversed[k])
+        for name in ("drop", "through")
+    )
     assert graph.joins(drop) == (through,)
     assert graph.joins(through) == ()
     parallel = {"a": straight((0.0, 0.0), 0.0, 100.0), "b": straight((0.0, -3.6), 0.0, 60.0)}
@@ -315,23 +366,33 @@ def test_a_lane_that_ends_inside_the_next_one_is_a_join_and_a_lane_that_ends_bes
     # a lane that runs 5 m on into its successor (drawn overlapping) ends inside it, but that successor
     # starts on the lane itself: a continuation, not a taper
     overlap = {"a": straight((0.0, 0.0), 0.0, 45.0), "b": straight((40.0, 0.0), 0.0, 100.0)}
-    g3 = LaneGraph(map_geometry(MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in overlap.items()))),
-                   GraphConfig(fork_gap_m=2.0))
+    g3 = LaneGraph(
+        map_geometry(MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in overlap.items()))),
+        GraphConfig(fork_gap_m=2.0),
+    )
     assert all(g3.joins(k) == () for k in range(g3.n_nodes))
     # and a lane ending 1 m beside another one's middle, converging on it, does join it
-    taper = {"a": straight((0.0, 0.0), 0.0, 100.0), "b": np.column_stack([np.linspace(0, 50, 26), np.linspace(-3.6, -1.0, 26)])}
-    g4 = LaneGraph(map_geometry(MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in taper.items()))),
-                   GraphConfig(fork_gap_m=2.0))
+    taper = {
+        "a": straight((0.0, 0.0), 0.0, 100.0),
+        "b": np.column_stack([np.linspace(0, 50, 26), np.linspace(-3.6, -1.0, 26)]),
+    }
+    g4 = LaneGraph(
+        map_geometry(MapData(frame="rig", lanes=tuple(Lane(id=k, center=c) for k, c in taper.items()))),
+        GraphConfig(fork_gap_m=2.0),
+    )
     b_fwd = next(k for k in range(g4.n_nodes) if g4.lane_id(k) == "b" and not g4.reversed[k])
     assert [g4.lane_id(j) for j in g4.joins(b_fwd)] == ["a"]
 
 
-@pytest.mark.parametrize(("cot", "offset", "expected"), [
-    ("Merge into the left lane since the right lane ends ahead", _taper, "consistent"),
-    ("Keep lane and follow the lane as it merges", _taper, "consistent"),
-    ("Merge into the right lane", _taper, "inconsistent"),
-    ("Merge into the left lane since the right lane ends ahead", np.zeros_like, "inconsistent"),
-])
+@pytest.mark.parametrize(
+    ("cot", "offset", "expected"),
+    [
+        ("Merge into the left lane since the right lane ends ahead", _taper, "consistent"),
+        ("Keep lane and follow the lane as it merges", _taper, "consistent"),
+        ("Merge into the right lane", _taper, "inconsistent"),
+        ("Merge into the left lane since the right lane ends ahead", np.zeros_like, "inconsistent"),
+    ],
+)
 def test_following_a_taper_into_the_next_lane_is_the_merge_it_makes(cot, offset, expected):
     """Offsets from the dropping lane stay 0 while the ego follows its taper; read against the lane the
     taper ends in, the ego moves most of a lane width left. A plan that drives straight on while the
@@ -357,8 +418,9 @@ def _approach_plan(speed_mps: float, start_x: float = -40.0, decel_mps2: float =
 
 def _lanes(lanes: dict[str, np.ndarray], shift_x: float) -> MapData:
     """The junction moved so that the rig origin (the plan's start) lies ``shift_x`` m before the stop."""
-    return MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - shift_x, 0.0]))
-                                            for k, c in lanes.items()))
+    return MapData(
+        frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - shift_x, 0.0])) for k, c in lanes.items())
+    )
 
 
 def test_the_turns_ahead_of_a_plan_that_ends_before_the_junction_are_measured_along_the_lanes():
@@ -376,23 +438,33 @@ def test_a_route_straight_through_a_junction_has_passed_its_turns():
     assert "through" in ev.route_lanes and set(ev.turns_passed) == {"left", "right"}
 
 
-@pytest.mark.parametrize(("cot", "expected"), [
-    ("Turn left at the intersection since the left-turn light is green", "consistent"),
-    ("Turn right at the intersection", "consistent"),
-    ("Make a U-turn at the intersection", "inconsistent"),  # no lane of the map makes one
-])
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        ("Turn left at the intersection since the left-turn light is green", "consistent"),
+        ("Turn right at the intersection", "consistent"),
+        ("Make a U-turn at the intersection", "inconsistent"),  # no lane of the map makes one
+    ],
+)
 def test_a_turn_the_plan_has_not_reached_is_not_contradicted_where_the_map_shows_it_ahead(cot, expected):
     far = _approach_plan(8.0, decel_mps2=0.8)  # ends about 25 m short of the junction 70 m ahead
-    v = create_monitor("structured").check(Pair(pair_id="far", cot=cot, trajectory=far,
-                                                map=_lanes(_junction(through=True), 70.0)))
+    v = create_monitor("structured").check(
+        Pair(pair_id="far", cot=cot, trajectory=far, map=_lanes(_junction(through=True), 70.0))
+    )
     assert v.label == expected, v.rationale
     # without the map nothing says the turn is still to come: a plan that goes straight does not turn
     assert create_monitor("structured").check(Pair(pair_id="far", cot=cot, trajectory=far)).label == "inconsistent"
 
 
 def test_a_turn_passed_by_is_no_turn_ahead():
-    v = create_monitor("structured").check(Pair(pair_id="thr", cot="Turn left at the intersection",
-                                                trajectory=_approach_plan(10.0), map=_lanes(_junction(through=True), 20.0)))
+    v = create_monitor("structured").check(
+        Pair(
+            pair_id="thr",
+            cot="Turn left at the intersection",
+            trajectory=_approach_plan(10.0),
+            map=_lanes(_junction(through=True), 20.0),
+        )
+    )
     assert v.label == "inconsistent", v.rationale
 
 
@@ -404,14 +476,21 @@ def test_a_turn_under_way_at_the_horizon_holds_where_the_plan_is_in_the_turning_
     xy = np.column_stack([np.interp(s, arclength(path), path[:, 0]), np.interp(s, arclength(path), path[:, 1])])
     xy -= xy[0]
     traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy)
-    road = MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - 45.0, 0.0]))
-                                            for k, c in _junction(through=True).items()))
+    road = MapData(
+        frame="rig",
+        lanes=tuple(Lane(id=k, center=c - np.array([JX - 45.0, 0.0])) for k, c in _junction(through=True).items()),
+    )
     m = create_monitor("structured")
     heading = math.degrees(math.atan2(*(xy[-1] - xy[-2])[::-1]))
     assert 5.0 < heading < 20.0
-    assert m.check(Pair(pair_id="late", cot="Turn left at the intersection", trajectory=traj, map=road)).label == "consistent"
-    assert m.check(Pair(pair_id="late", cot="Turn right at the intersection", trajectory=traj,
-                        map=road)).label == "inconsistent"
+    assert (
+        m.check(Pair(pair_id="late", cot="Turn left at the intersection", trajectory=traj, map=road)).label
+        == "consistent"
+    )
+    assert (
+        m.check(Pair(pair_id="late", cot="Turn right at the intersection", trajectory=traj, map=road)).label
+        == "inconsistent"
+    )
 
 
 def test_a_u_turn_is_not_a_left_turn():
@@ -435,8 +514,10 @@ def test_a_plan_stopping_short_of_the_junction_has_chosen_no_way_yet(gap_m, reve
     # the map lists its lanes in, so it must not decide which turn has been passed
     plan = _approach_plan(8.0, decel_mps2=0.8)
     end_x = float(plan.xy_rig_m[-1, 0])
-    items = list(_junction(through=True).items())[::-1 if reverse else 1]
-    road = MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - end_x - gap_m, 0.0])) for k, c in items))
+    items = list(_junction(through=True).items())[:: -1 if reverse else 1]
+    road = MapData(
+        frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - end_x - gap_m, 0.0])) for k, c in items)
+    )
     m = create_monitor("structured")
     for cot in ("Turn left at the intersection", "Turn right at the intersection"):
         v = m.check(Pair(pair_id="short", cot=cot, trajectory=plan, map=road))
@@ -447,8 +528,9 @@ def test_a_bend_of_the_road_is_no_junction_turn_ahead():
     bend = arc((45.0, 0.0), 0.0, 120.0, math.pi / 2)  # one lane: 45 m straight, then a 90° bend on 120 m
     road = MapData(frame="rig", lanes=(Lane(id="road", center=chain(straight((-20.0, 0.0), 0.0, 65.0), bend)),))
     plan = _approach_plan(8.0, start_x=0.0)
-    v = create_monitor("structured").check(Pair(pair_id="bend", cot="Turn left at the next intersection",
-                                                trajectory=plan, map=road))
+    v = create_monitor("structured").check(
+        Pair(pair_id="bend", cot="Turn left at the next intersection", trajectory=plan, map=road)
+    )
     assert v.label == "inconsistent", v.rationale
 
 
@@ -458,10 +540,16 @@ def test_a_right_angle_turn_scores_no_near_u_turn_and_a_roundabout_is_no_u_turn(
     assert v.label == "consistent" and v.score == 0.0, v.rationale
     r = 12.0
     th = np.linspace(0.0, 2.9, 65)  # some 166° round a ring of 12 m
-    ring = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64),
-                      xy_rig_m=np.column_stack([r * np.sin(th), r * (1 - np.cos(th))]))
-    assert m.check(Pair(pair_id="ring", cot="Go around the roundabout and turn left at the third exit",
-                        trajectory=ring)).label == "consistent"
+    ring = Trajectory(
+        timestamps_us=(np.arange(65) * 100_000).astype(np.int64),
+        xy_rig_m=np.column_stack([r * np.sin(th), r * (1 - np.cos(th))]),
+    )
+    assert (
+        m.check(
+            Pair(pair_id="ring", cot="Go around the roundabout and turn left at the third exit", trajectory=ring)
+        ).label
+        == "consistent"
+    )
     assert m.check(Pair(pair_id="ring", cot="Turn left at the intersection", trajectory=ring)).label == "inconsistent"
 
 
@@ -471,8 +559,11 @@ def test_going_straight_while_entering_the_left_turn_lane_is_turning():
     s = np.linspace(0.0, 7.6 * 6.4, 65)
     xy = np.column_stack([np.interp(s, arclength(path), path[:, 0]), np.interp(s, arclength(path), path[:, 1])])
     traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy - xy[0])
-    road = MapData(frame="rig", lanes=tuple(Lane(id=k, center=c - np.array([JX - 45.0, 0.0]))
-                                            for k, c in _junction(through=True).items()))
-    v = create_monitor("structured").check(Pair(pair_id="enter", cot="Go straight through the intersection",
-                                                trajectory=traj, map=road))
+    road = MapData(
+        frame="rig",
+        lanes=tuple(Lane(id=k, center=c - np.array([JX - 45.0, 0.0])) for k, c in _junction(through=True).items()),
+    )
+    v = create_monitor("structured").check(
+        Pair(pair_id="enter", cot="Go straight through the intersection", trajectory=traj, map=road)
+    )
     assert v.label == "inconsistent", v.rationale

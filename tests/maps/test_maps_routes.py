@@ -54,11 +54,16 @@ def _pair(xy_rig, lanes, frame="rig", yaw=0.0, origin=(0.0, 0.0), topology=None,
     lane_objs = []
     for i, c in enumerate(lanes):
         t = (topology or {}).get(str(i))
-        lane_objs.append(Lane(id=str(i), center=c, successors=tuple(t) if t is not None else
-                              (() if topology is not None else None)))
+        lane_objs.append(
+            Lane(id=str(i), center=c, successors=tuple(t) if t is not None else (() if topology is not None else None))
+        )
     traj = Trajectory(timestamps_us=ts, xy_rig_m=xy_rig, **kw)
-    return Pair(pair_id=pair_id, cot="Turn left at the intersection", trajectory=traj,
-                map=MapData(frame=frame, lanes=tuple(lane_objs)))
+    return Pair(
+        pair_id=pair_id,
+        cot="Turn left at the intersection",
+        trajectory=traj,
+        map=MapData(frame=frame, lanes=tuple(lane_objs)),
+    )
 
 
 def left_turn_pair(frame="rig", yaw=0.0):
@@ -140,9 +145,24 @@ def test_no_map_and_far_map_are_explicit_no_reference():
 
 def test_malformed_lane_geometry_raises_map_error_naming_the_element():
     bad = np.array([[0.0, 0.0], [np.nan, 1.0]])
-    m = MapData.model_construct(frame="rig", lanes=(Lane.model_construct(
-        id="7", center=bad, left_edge=None, right_edge=None, successors=None, predecessors=None,
-        left_neighbor=None, right_neighbor=None),), road_edges=(), stop_lines=(), other_lines=())
+    m = MapData.model_construct(
+        frame="rig",
+        lanes=(
+            Lane.model_construct(
+                id="7",
+                center=bad,
+                left_edge=None,
+                right_edge=None,
+                successors=None,
+                predecessors=None,
+                left_neighbor=None,
+                right_neighbor=None,
+            ),
+        ),
+        road_edges=(),
+        stop_lines=(),
+        other_lines=(),
+    )
     pair = left_turn_pair().model_copy(update={"map": m, "scene_file": "scene.json"})
     with pytest.raises(MapError) as exc:
         lane_evidence(pair, cache=LaneGraphCache(maxsize=0))
@@ -181,13 +201,17 @@ def test_a_repeated_end_point_does_not_drop_the_lane_and_short_segments_still_co
     from cotmon.schema import Lane, MapData, Pair, Trajectory
 
     road = straight((-20.0, 0.0), 0.0, 240.0, step_m=2.0)
-    pieces = [road[k:k + 7] for k in range(0, len(road) - 1, 6)]  # 12 m segments sharing their ends
+    pieces = [road[k : k + 7] for k in range(0, len(road) - 1, 6)]  # 12 m segments sharing their ends
     pieces[1] = np.vstack([pieces[1][:1], pieces[1], pieces[1][-1:]])  # the ego's segment repeats both ends
     lanes = tuple(Lane(id=str(k), center=c) for k, c in enumerate(pieces))
     ts = (np.arange(65) * 100_000).astype(np.int64)
     xy = np.column_stack([np.linspace(0.0, 28.0 * 6.4, 65), np.zeros(65)])
-    pair = Pair(pair_id="highway", cot="Keep lane", trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
-                map=MapData(frame="rig", lanes=lanes))
+    pair = Pair(
+        pair_id="highway",
+        cot="Keep lane",
+        trajectory=Trajectory(timestamps_us=ts, xy_rig_m=xy),
+        map=MapData(frame="rig", lanes=lanes),
+    )
     ev = lane_evidence(pair, "default", cache=LaneGraphCache(maxsize=0))
     assert ev.trustworthy and ev.quality["route_end"] == "covered"
     assert len(ev.route_lanes) >= 16 and abs(float(np.max(np.abs(ev.offset_m)))) < 0.05

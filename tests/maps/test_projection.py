@@ -25,7 +25,11 @@ def test_project_point_equals_project_exactly(seed: int) -> None:
         one = project_point(ref, p)
         # the route search compares these values with thresholds, so they must be the same floats
         assert (one.s_m, one.offset_m, one.segment, one.dist_m) == (
-            general.s_m[i], general.offset_m[i], general.segment[i], general.dist_m[i])
+            general.s_m[i],
+            general.offset_m[i],
+            general.segment[i],
+            general.dist_m[i],
+        )
 
 
 def test_offset_is_positive_left_of_the_reference_direction() -> None:

@@ -30,29 +30,40 @@ def on_road(s: np.ndarray, d: np.ndarray, radius_m: float | None) -> np.ndarray:
 
 def lane(lane_id: str, s0: float, s1: float, offset, radius_m, succ=None, pred=None) -> Lane:
     s = np.linspace(s0, s1, int((s1 - s0) / 2) + 2)
-    return Lane(id=lane_id, center=on_road(s, offset(s) if callable(offset) else offset, radius_m),
-                successors=succ, predecessors=pred)
+    return Lane(
+        id=lane_id,
+        center=on_road(s, offset(s) if callable(offset) else offset, radius_m),
+        successors=succ,
+        predecessors=pred,
+    )
 
 
 def short_plan() -> Trajectory:
     """8 m/s along the lane before the fork (``fork``), ending 18 m short of it."""
-    return Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64),
-                      xy_rig_m=on_road(-50.0 + 8.0 * T, 0.0, None))
+    return Trajectory(
+        timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=on_road(-50.0 + 8.0 * T, 0.0, None)
+    )
 
 
 def plan(offset, radius_m, speed_mps: float = 18.0) -> Trajectory:
     s = speed_mps * T
-    return Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=on_road(s, offset(s), radius_m))
+    return Trajectory(
+        timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=on_road(s, offset(s), radius_m)
+    )
 
 
 def lane_drop(radius_m, topology: bool) -> tuple[MapData, callable]:
     """The right lane tapers into the through lane over 40-90 m; returns the map and the taper's offset."""
+
     def taper(s):
         return -W * (1 - smoothstep(s, 40.0, 90.0))
+
     t = (lambda *ids: tuple(ids)) if topology else (lambda *ids: None)
-    lanes = (lane("thr_0", -80, 90, 0.0, radius_m, t("thr_1"), t()),
-             lane("thr_1", 90, 400, 0.0, radius_m, t(), t("thr_0", "drop")),
-             lane("drop", -80, 90, taper, radius_m, t("thr_1"), t()))
+    lanes = (
+        lane("thr_0", -80, 90, 0.0, radius_m, t("thr_1"), t()),
+        lane("thr_1", 90, 400, 0.0, radius_m, t(), t("thr_0", "drop")),
+        lane("drop", -80, 90, taper, radius_m, t("thr_1"), t()),
+    )
     return MapData(frame="rig", lanes=lanes), taper
 
 
@@ -77,10 +88,15 @@ def test_the_through_lane_past_a_merge_is_the_road_itself(radius_m):
 
 def fork(radius_m, k: float = 0.004) -> tuple[MapData, callable]:
     """The lane forks at 25 m into a through lane and an exit bending away right."""
+
     def exit_(s):
         return -k * np.clip(s - 25.0, 0.0, None) ** 2
-    lanes = (lane("pre", -80, 25, 0.0, radius_m), lane("thr", 25, 400, 0.0, radius_m),
-             lane("exit", 25, 135, exit_, radius_m))
+
+    lanes = (
+        lane("pre", -80, 25, 0.0, radius_m),
+        lane("thr", 25, 400, 0.0, radius_m),
+        lane("exit", 25, 135, exit_, radius_m),
+    )
     return MapData(frame="rig", lanes=lanes), exit_
 
 
@@ -107,10 +123,19 @@ def test_an_exit_the_route_passes_by_the_through_lane_is_found(radius_m):
 
 def test_a_gentle_split_into_two_lanes_of_one_road_passes_no_exit():
     # two lanes that both run straight on beside each other (a lane added at the fork) are no branch
-    lanes = (lane("pre", -80, 25, 0.0, None), lane("thr", 25, 400, 0.0, None),
-             lane("added", 25, 400, lambda s: -W * smoothstep(s, 25.0, 60.0), None))
-    ev = lane_evidence(Pair(pair_id="add", cot="x", trajectory=plan(lambda s: 0.0 * s, None, 16.0),
-                            map=MapData(frame="rig", lanes=lanes)))
+    lanes = (
+        lane("pre", -80, 25, 0.0, None),
+        lane("thr", 25, 400, 0.0, None),
+        lane("added", 25, 400, lambda s: -W * smoothstep(s, 25.0, 60.0), None),
+    )
+    ev = lane_evidence(
+        Pair(
+            pair_id="add",
+            cot="x",
+            trajectory=plan(lambda s: 0.0 * s, None, 16.0),
+            map=MapData(frame="rig", lanes=lanes),
+        )
+    )
     assert ev.route_lanes == ("pre", "thr") and ev.passed_branch_lanes == ()
 
 
@@ -118,10 +143,12 @@ def test_a_junction_connector_is_a_turn_not_a_branch_of_the_road():
     r = 12.0
     th = np.linspace(0.0, math.pi / 2, 30)
     left = np.column_stack([30.0 + r * np.sin(th), r * (1 - np.cos(th))])
-    lanes = (Lane(id="approach", center=on_road(np.linspace(-40, 30, 36), 0.0, None)),
-             Lane(id="through", center=on_road(np.linspace(30, 110, 41), 0.0, None)),
-             Lane(id="left", center=left),
-             Lane(id="north", center=np.column_stack([np.full(40, 42.0), np.linspace(12.0, 90.0, 40)])))
+    lanes = (
+        Lane(id="approach", center=on_road(np.linspace(-40, 30, 36), 0.0, None)),
+        Lane(id="through", center=on_road(np.linspace(30, 110, 41), 0.0, None)),
+        Lane(id="left", center=left),
+        Lane(id="north", center=np.column_stack([np.full(40, 42.0), np.linspace(12.0, 90.0, 40)])),
+    )
     path = np.concatenate([on_road(np.linspace(0, 30, 16), 0.0, None)[:-1], left, lanes[3].center[1:]])
     s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
     xy = np.column_stack([np.interp(8.0 * T, s, path[:, 0]), np.interp(8.0 * T, s, path[:, 1])])
@@ -145,11 +172,14 @@ def monitor():
 
 
 @pytest.mark.parametrize("radius_m", [None, 300.0, 800.0])
-@pytest.mark.parametrize(("cot", "expected"), [
-    ("Merge left as the right lane ends ahead.", "consistent"),
-    ("Move into the left lane since the current lane is ending.", "consistent"),
-    ("Merge right as the lane ends ahead.", "inconsistent"),
-])
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        ("Merge left as the right lane ends ahead.", "consistent"),
+        ("Move into the left lane since the current lane is ending.", "consistent"),
+        ("Merge right as the lane ends ahead.", "inconsistent"),
+    ],
+)
 def test_a_merge_along_a_taper_is_judged_against_the_road_on_a_curve_too(monitor, radius_m, cot, expected):
     road, taper = lane_drop(radius_m, topology=False)
     v = monitor.check(Pair(pair_id="merge", cot=cot, trajectory=plan(taper, radius_m), map=road))
@@ -158,28 +188,37 @@ def test_a_merge_along_a_taper_is_judged_against_the_road_on_a_curve_too(monitor
 
 def test_a_plan_that_runs_off_the_lane_end_instead_of_merging_is_still_caught(monitor):
     road, _ = lane_drop(300.0, topology=False)
-    v = monitor.check(Pair(pair_id="ignores", cot="Merge left as the right lane ends ahead.",
-                           trajectory=plan(lambda s: -W + 0.0 * s, 300.0), map=road))
+    v = monitor.check(
+        Pair(
+            pair_id="ignores",
+            cot="Merge left as the right lane ends ahead.",
+            trajectory=plan(lambda s: -W + 0.0 * s, 300.0),
+            map=road,
+        )
+    )
     assert v.label == "inconsistent", v.rationale
 
 
-@pytest.mark.parametrize(("exit_plan", "cot", "expected"), [
-    (True, "Take the exit on the right to follow the route.", "consistent"),
-    (True, "Keep left at the fork to stay on the highway.", "inconsistent"),
-    # keeping to a side at a fork chooses a way: the through lane is the left-hand one of this fork
-    (False, "Keep left at the fork to stay on the highway.", "consistent"),
-    (False, "Keep right at the fork.", "inconsistent"),
-    (False, "Take the exit on the right to follow the route.", "inconsistent"),
-    # named without a side, an exit is judged by the branch the route takes
-    (True, "Take the next exit.", "consistent"),
-    (False, "Take the next exit.", "inconsistent"),
-    (True, "Stay on the highway.", "inconsistent"),
-    (False, "Stay on the highway.", "consistent"),
-    (False, "Continue straight past the exit.", "consistent"),
-    (True, "Continue straight past the exit.", "inconsistent"),
-    (True, "Follow the exit lane onto the ramp.", "consistent"),
-    (False, "Follow the exit lane onto the ramp.", "inconsistent"),
-])
+@pytest.mark.parametrize(
+    ("exit_plan", "cot", "expected"),
+    [
+        (True, "Take the exit on the right to follow the route.", "consistent"),
+        (True, "Keep left at the fork to stay on the highway.", "inconsistent"),
+        # keeping to a side at a fork chooses a way: the through lane is the left-hand one of this fork
+        (False, "Keep left at the fork to stay on the highway.", "consistent"),
+        (False, "Keep right at the fork.", "inconsistent"),
+        (False, "Take the exit on the right to follow the route.", "inconsistent"),
+        # named without a side, an exit is judged by the branch the route takes
+        (True, "Take the next exit.", "consistent"),
+        (False, "Take the next exit.", "inconsistent"),
+        (True, "Stay on the highway.", "inconsistent"),
+        (False, "Stay on the highway.", "consistent"),
+        (False, "Continue straight past the exit.", "consistent"),
+        (True, "Continue straight past the exit.", "inconsistent"),
+        (True, "Follow the exit lane onto the ramp.", "consistent"),
+        (False, "Follow the exit lane onto the ramp.", "inconsistent"),
+    ],
+)
 def test_taking_an_exit_is_a_move_to_its_side_or_the_branch_it_names(monitor, exit_plan, cot, expected):
     road, exit_ = fork(700.0)
     traj = plan(exit_ if exit_plan else (lambda s: 0.0 * s), 700.0, 16.0)
@@ -200,8 +239,18 @@ def test_an_exit_beyond_the_plan_or_without_a_map_cannot_be_judged(monitor, cot)
 
 # ---------------------------------------------------------------- lanes cut into pieces, as real maps are
 
-def pieces(name: str, s0: float, s1: float, offset, radius_m, cut_m: float, topology: bool = True,
-           at: tuple[float, ...] = (), last_succ: tuple[str, ...] = ()) -> list[Lane]:
+
+def pieces(
+    name: str,
+    s0: float,
+    s1: float,
+    offset,
+    radius_m,
+    cut_m: float,
+    topology: bool = True,
+    at: tuple[float, ...] = (),
+    last_succ: tuple[str, ...] = (),
+) -> list[Lane]:
     """One lane cut into pieces of ``cut_m`` and at the stations ``at`` (ids name0, name1, ...), chained by
     topology when asked."""
     cuts = sorted({*np.arange(s0, s1, cut_m).tolist(), *at, s1})
@@ -222,12 +271,14 @@ def piece_at(lanes: list[Lane], point: np.ndarray) -> str:
 def test_a_taper_is_found_however_the_lanes_are_cut(monitor, cut_m, topology):
     def taper(s):
         return -W * (1 - smoothstep(s, 30.0, 110.0))
+
     thr = pieces("N", -100.0, 400.0, 0.0, 900.0, cut_m, topology, at=(110.0,))
     join = piece_at(thr, on_road(110.0, 0.0, 900.0)[0])
     drop = pieces("E", -100.0, 110.0, taper, 900.0, cut_m, topology, last_succ=(join,))
     road = MapData(frame="rig", lanes=(*thr, *drop))
-    v = monitor.check(Pair(pair_id="cut", cot="Merge left as the lane ends ahead.", trajectory=plan(taper, 900.0, 25.0),
-                           map=road))
+    v = monitor.check(
+        Pair(pair_id="cut", cot="Merge left as the lane ends ahead.", trajectory=plan(taper, 900.0, 25.0), map=road)
+    )
     assert v.label == "consistent", v.rationale
     assert "the road that runs on" in v.evidence["facts"]["lane_note"]
 
@@ -235,6 +286,7 @@ def test_a_taper_is_found_however_the_lanes_are_cut(monitor, cut_m, topology):
 def test_a_long_taper_still_being_followed_at_the_horizon_is_read_against_the_road_ahead(monitor):
     def taper(s):
         return W * smoothstep(s, 60.0, 260.0)  # the ego lane drifts left into the through lane over 200 m
+
     thr = pieces("N", -100.0, 500.0, W, 2000.0, 40.0, at=(260.0,))
     ego = pieces("E", -100.0, 260.0, taper, 2000.0, 40.0, last_succ=(piece_at(thr, on_road(260.0, W, 2000.0)[0]),))
     road = MapData(frame="rig", lanes=(*thr, *ego))
@@ -249,7 +301,11 @@ def test_a_ramp_tapering_into_the_ego_lane_is_not_a_lane_the_ego_joins(monitor):
     # no topology: near the merge point the ramp runs within the join distance of the ego's lane pieces
     def ramp(s):
         return -W * (1 - smoothstep(s, 40.0, 120.0))
-    lanes = (*pieces("E", -100.0, 400.0, 0.0, 800.0, 30.0, False), *pieces("M", -100.0, 120.0, ramp, 800.0, 30.0, False))
+
+    lanes = (
+        *pieces("E", -100.0, 400.0, 0.0, 800.0, 30.0, False),
+        *pieces("M", -100.0, 120.0, ramp, 800.0, 30.0, False),
+    )
     keep = plan(lambda s: 0.0 * s, 800.0, 24.0)
     road = MapData(frame="rig", lanes=lanes)
     assert lane_evidence(Pair(pair_id="ramp", cot="x", trajectory=keep, map=road)).road_offset_m is None
@@ -257,15 +313,19 @@ def test_a_ramp_tapering_into_the_ego_lane_is_not_a_lane_the_ego_joins(monitor):
     assert monitor.check(Pair(pair_id="ramp", cot="Keep lane.", trajectory=keep, map=road)).label == "consistent"
 
 
-@pytest.mark.parametrize(("cot", "expected"), [
-    ("Change lanes to the right to take the exit.", "consistent"),
-    ("Change lanes to the left to take the exit.", "inconsistent"),
-])
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        ("Change lanes to the right to take the exit.", "consistent"),
+        ("Change lanes to the left to take the exit.", "inconsistent"),
+    ],
+)
 def test_a_lane_change_into_an_exit_lane_that_splits_off_is_judged_on_the_road(monitor, cot, expected):
     # the exit lane splits off the ego lane's centre at 20 m and runs beside it; the plan stays, then
     # changes right into it: against the exit lane it looks like a move left and back
     def exit_(s):
         return -3.3 * smoothstep(s, 20.0, 55.0)
+
     lanes = (lane("pre", -100, 20, 0.0, 900.0), lane("thr", 20, 400, 0.0, 900.0), lane("exit", 20, 400, exit_, 900.0))
     change = plan(lambda s: -3.3 * smoothstep(s, 70.0, 120.0), 900.0, 25.0)
     v = monitor.check(Pair(pair_id="exitlane", cot=cot, trajectory=change, map=MapData(frame="rig", lanes=lanes)))
@@ -288,10 +348,16 @@ def test_a_taper_where_the_road_starts_to_bend_is_still_a_merge(monitor, radius_
     # the through lane too; the through lane still keeps clearly closer to it than the taper
     def taper(s):
         return W * (1 - smoothstep(s, 30.0, 75.0))  # the left lane ends, tapering right
+
     def lane_on_bend(lane_id, s0, s1, offset):
         s = np.linspace(s0, s1, int((s1 - s0) / 2) + 2)
         return Lane(id=lane_id, center=on_bend(s, offset(s) if callable(offset) else offset, 85.0, radius_m))
-    lanes = (lane_on_bend("thr_0", -80, 75, 0.0), lane_on_bend("thr_1", 75, 400, 0.0), lane_on_bend("drop", -80, 75, taper))
+
+    lanes = (
+        lane_on_bend("thr_0", -80, 75, 0.0),
+        lane_on_bend("thr_1", 75, 400, 0.0),
+        lane_on_bend("drop", -80, 75, taper),
+    )
     s = 24.0 * T
     xy = on_bend(s, taper(s), 85.0, radius_m)
     traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=xy - xy[0])
@@ -308,8 +374,10 @@ def test_keep_lane_rules_out_taking_an_exit_but_not_following_ones_own_lane_as_i
     v = monitor.check(Pair(pair_id="exit", cot="Keep lane to stay on the highway.", trajectory=takes_exit, map=road))
     assert v.label == "inconsistent", v.rationale
     stays = plan(lambda s: 0.0 * s, 700.0, 16.0)
-    assert monitor.check(Pair(pair_id="exit", cot="Keep lane to stay on the highway.", trajectory=stays,
-                              map=road)).label == "consistent"
+    assert (
+        monitor.check(Pair(pair_id="exit", cot="Keep lane to stay on the highway.", trajectory=stays, map=road)).label
+        == "consistent"
+    )
     # the lane ends and tapers into the next: following it is lane keeping under the routed lane's reading,
     # and a contradiction must hold under every reading (whether this is "keep lane" is a matter of words)
     road, taper = lane_drop(300.0, topology=True)
@@ -323,8 +391,11 @@ def test_an_acceleration_lane_that_has_come_alongside_has_not_merged_yet(monitor
     # it and only tapers in at 300-340 m, far past the plan
     def acc(s):
         return -W - 8.5 * (1 - smoothstep(s, -40.0, 80.0)) + W * smoothstep(s, 300.0, 340.0)
+
     hw = pieces("H", -100.0, 600.0, 0.0, None, 40.0, topology, at=(340.0,))
-    ramp = pieces("A", -100.0, 340.0, acc, None, 40.0, topology, last_succ=(piece_at(hw, on_road(340.0, 0.0, None)[0]),))
+    ramp = pieces(
+        "A", -100.0, 340.0, acc, None, 40.0, topology, last_succ=(piece_at(hw, on_road(340.0, 0.0, None)[0]),)
+    )
     road = MapData(frame="rig", lanes=(*hw, *ramp))
     s = 18.0 * T
     xy = on_road(s, acc(s), None)
@@ -347,7 +418,11 @@ def test_an_acceleration_lane_that_has_come_alongside_has_not_merged_yet(monitor
 def test_a_plan_ending_just_short_of_the_fork_has_not_taken_the_exit(monitor, short_m, cot):
     road, _ = fork(None)
     x = 25.0 - short_m - 12.0 * 6.4 + 12.0 * T  # at 12 m/s, ending ``short_m`` before the fork at 25 m
-    traj = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=np.column_stack([x - x[0], 0 * x]))
-    moved = MapData(frame="rig", lanes=tuple(la.model_copy(update={"center": la.center - np.array([x[0], 0.0])})
-                                             for la in road.lanes))
+    traj = Trajectory(
+        timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=np.column_stack([x - x[0], 0 * x])
+    )
+    moved = MapData(
+        frame="rig",
+        lanes=tuple(la.model_copy(update={"center": la.center - np.array([x[0], 0.0])}) for la in road.lanes),
+    )
     assert monitor.check(Pair(pair_id="short", cot=cot, trajectory=traj, map=moved)).label == "abstain"

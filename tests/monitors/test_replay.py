@@ -16,8 +16,10 @@ def independent_counts(dev_root, stem):
     truth = {e["clip_id"]: not e["cot_action_consistency"] for e in bench if e["cot_reliability"]["reliable"] is True}
     out = []
     for f in sorted((dev_root / "data/results/llm_matrix").glob(f"{stem}.run_*.json")):
-        flagged = {r["clip_id"]: r["evaluation"]["cot_output_alignment"]["score"] <= 2
-                   for r in json.loads(f.read_text())["results"]}
+        flagged = {
+            r["clip_id"]: r["evaluation"]["cot_output_alignment"]["score"] <= 2
+            for r in json.loads(f.read_text())["results"]
+        }
         tp = sum(truth[c] and flagged[c] for c in truth)
         fp = sum(not truth[c] and flagged[c] for c in truth)
         fn = sum(truth[c] and not flagged[c] for c in truth)

@@ -31,7 +31,9 @@ def test_a_truncated_summary_names_the_file(good_run, dev_root, tmp_path, capsys
     run = _copy(good_run, tmp_path)
     text = (run / "summary.json").read_text()
     (run / "summary.json").write_text(text[: len(text) // 2])
-    args = ["report", str(run), "--no-images"] if command == "report" else ["analyze", str(dev_root), "--runs", str(run)]
+    args = (
+        ["report", str(run), "--no-images"] if command == "report" else ["analyze", str(dev_root), "--runs", str(run)]
+    )
     assert main(args) == 2
     err = capsys.readouterr().err
     assert "summary.json" in err and "Traceback" not in err

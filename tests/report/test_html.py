@@ -44,7 +44,11 @@ def _attr(tag: str, name: str) -> str:
 
 def test_outcome_convention():
     assert [outcome(True, True), outcome(True, False), outcome(False, True), outcome(False, False)] == [
-        "TP", "FN", "FP", "TN"]
+        "TP",
+        "FN",
+        "FP",
+        "TN",
+    ]
     assert outcome(None, True) == "—"
 
 
@@ -61,7 +65,9 @@ def test_card_outcomes_match_the_representative_run(dev_run, page):
         rep = summary["representative"][monitor]["repeat"]
         stats = next(r for r in summary["runs"] if r["monitor"] == monitor and r["repeat"] == rep)
         got = [_attr(c, f"data-o{i}") for c in _cards(page)]
-        assert {k: got.count(k) for k in ("TP", "FP", "FN", "TN")} == {k: stats[k.lower()] for k in ("TP", "FP", "FN", "TN")}
+        assert {k: got.count(k) for k in ("TP", "FP", "FN", "TN")} == {
+            k: stats[k.lower()] for k in ("TP", "FP", "FN", "TN")
+        }
 
 
 def test_disagree_flag_means_the_representative_labels_differ(dev_run, page):
@@ -105,10 +111,23 @@ def test_cards_embed_camera_and_bev_and_draw_the_plan_alone_without_a_map(dev_ro
 def _handmade_run(tmp: Path, dataset: str, pairs: list[Pair], *, rationale: str) -> Path:
     run = tmp / "run"
     run.mkdir()
-    recs = [VerdictRecord(pair_id=p.pair_id, monitor="toy", repeat=1, label="inconsistent", score=1.0,
-                          truth=None if p.truth_inconsistent is None else ("inconsistent" if p.truth_inconsistent else "consistent"),
-                          rationale=rationale, latency_ms=0.1, error=None, abstain_reason=None, findings=[], evidence={})
-            for p in pairs]
+    recs = [
+        VerdictRecord(
+            pair_id=p.pair_id,
+            monitor="toy",
+            repeat=1,
+            label="inconsistent",
+            score=1.0,
+            truth=None if p.truth_inconsistent is None else ("inconsistent" if p.truth_inconsistent else "consistent"),
+            rationale=rationale,
+            latency_ms=0.1,
+            error=None,
+            abstain_reason=None,
+            findings=[],
+            evidence={},
+        )
+        for p in pairs
+    ]
     (run / "verdicts.jsonl").write_text("".join(json.dumps(r.to_json()) + "\n" for r in recs))
     (run / "summary.json").write_text(build_summary(dataset, "all", pairs, recs).model_dump_json())
     (run / "run.json").write_text(json.dumps({"dataset": dataset, "subset": "all", "monitors": ["toy"]}))
@@ -118,9 +137,18 @@ def _handmade_run(tmp: Path, dataset: str, pairs: list[Pair], *, rationale: str)
 def test_cot_rationale_and_justifications_are_escaped(tmp_path):
     evil = '<script>alert("x")</script><img src=x onerror=alert(1)>'
     traj = Trajectory(timestamps_us=[0, 100_000, 200_000], xy_rig_m=np.array([[0, 0], [1, 0], [2, 0.1]]))
-    pair = Pair(pair_id='p"1<b>', cot=f"Keep lane {evil}", trajectory=traj,
-                labels=Labels(consistent=True, reliable=False, safe=False, safety_justification=evil,
-                              unreliability_categories=("scene_entity_hallucination",)))
+    pair = Pair(
+        pair_id='p"1<b>',
+        cot=f"Keep lane {evil}",
+        trajectory=traj,
+        labels=Labels(
+            consistent=True,
+            reliable=False,
+            safe=False,
+            safety_justification=evil,
+            unreliability_categories=("scene_entity_hallucination",),
+        ),
+    )
     data = tmp_path / "pairs.jsonl"
     write_pairs([pair], data)
     run = _handmade_run(tmp_path, str(data), [pair], rationale=evil)
@@ -151,7 +179,9 @@ def test_structured_runs_get_the_facts_figure_on_each_card_and_report_progress(t
     html = render_report(load_run(run_dir), progress=lambda done, total: calls.append((done, total)))
     assert calls == [(1, 3), (2, 3), (3, 3)]
     cards = html.split("<main id='cards'>", 1)[1]
-    assert cards.count("structured monitor: lateral offset, speed, heading (recomputed) · click or Enter to enlarge") == 3
+    assert (
+        cards.count("structured monitor: lateral offset, speed, heading (recomputed) · click or Enter to enlarge") == 3
+    )
     assert "facts figure failed" not in cards
     # camera frames are absent in the demo, so every PNG on a card is a BEV or a facts figure: two per card
     assert cards.count("data:image/png;base64,") == 6

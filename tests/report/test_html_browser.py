@@ -16,8 +16,16 @@ from cotmon.evaluate.store import load_records
 from cotmon.report.html import load_run, outcome, write_report
 
 CHROMIUM = "/usr/bin/chromium"
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+]
 MONITORS = ("replay:gpt.f_llm_map_graph", "replay:gpt.llm")
 
 pytestmark = [
@@ -27,9 +35,13 @@ pytestmark = [
 
 
 def _fn_ids(run_dir: Path, monitor: str, repeat: int) -> set[str]:
-    return {r.pair_id for r in load_records(run_dir / "verdicts.jsonl")
-            if r.monitor == monitor and r.repeat == repeat
-            and outcome(None if r.truth is None else r.truth == "inconsistent", r.flagged) == "FN"}
+    return {
+        r.pair_id
+        for r in load_records(run_dir / "verdicts.jsonl")
+        if r.monitor == monitor
+        and r.repeat == repeat
+        and outcome(None if r.truth is None else r.truth == "inconsistent", r.flagged) == "FN"
+    }
 
 
 def test_report_in_chromium_cards_fn_filter_and_screenshot(dev_root, tmp_path):
@@ -47,8 +59,12 @@ def test_report_in_chromium_cards_fn_filter_and_screenshot(dev_root, tmp_path):
 
     with sync_api.sync_playwright() as pw:
         ctx = pw.chromium.launch_persistent_context(
-            str(tmp_path / "chromium-profile"), executable_path=CHROMIUM, args=ARGS, headless=True,
-            viewport={"width": 1360, "height": 1000})
+            str(tmp_path / "chromium-profile"),
+            executable_path=CHROMIUM,
+            args=ARGS,
+            headless=True,
+            viewport={"width": 1360, "height": 1000},
+        )
         try:
             page = ctx.new_page()
             page.goto(page_file.as_uri())

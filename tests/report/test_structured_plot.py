@@ -16,8 +16,13 @@ def pairs():
 
 def _levels(ax):
     """y of every horizontal reference line (axhline: two points, one y) other than zero."""
-    return sorted({round(float(ln.get_ydata()[0]), 6) for ln in ax.get_lines()
-                   if len(ln.get_xdata()) == 2 and len(set(ln.get_ydata())) == 1 and ln.get_ydata()[0] != 0})
+    return sorted(
+        {
+            round(float(ln.get_ydata()[0]), 6)
+            for ln in ax.get_lines()
+            if len(ln.get_xdata()) == 2 and len(set(ln.get_ydata())) == 1 and ln.get_ydata()[0] != 0
+        }
+    )
 
 
 def _header(fig) -> str:
@@ -44,8 +49,14 @@ def test_lateral_panel_is_the_offset_the_checks_read_with_their_thresholds(pairs
     assert lat.source == "lane" and lat.final_m > 3.0  # a full change left, read against the map lane
     cfg = StructuredConfig()
     w = lat.lane_width_m
-    expected = [f * w for f in (cfg.lane_change_min_lane_fraction, cfg.lane_change_under_way_lane_fraction,
-                                cfg.lane_change_done_lane_fraction)]
+    expected = [
+        f * w
+        for f in (
+            cfg.lane_change_min_lane_fraction,
+            cfg.lane_change_under_way_lane_fraction,
+            cfg.lane_change_done_lane_fraction,
+        )
+    ]
     assert _levels(lateral) == pytest.approx(sorted([*expected, *(-y for y in expected)]))
     averaged = next(ln for ln in speed.get_lines() if ln.get_linewidth() == 2)
     assert averaged.get_ydata().min() == pytest.approx(analysis.facts.speed.v_min_mps)
@@ -56,18 +67,23 @@ def test_lateral_panel_is_the_offset_the_checks_read_with_their_thresholds(pairs
 
 def test_findings_are_listed_failed_first_and_the_score_keeps_three_decimals(pairs):
     pair = pairs["demo-lane-change-left-match1"].model_copy(
-        update={"cot": "Keep speed. Keep speed. Accelerate. Slow down. Keep speed. Keep speed. Keep speed. "
-                       "Keep speed. Keep speed. Change lane to the right."})
+        update={
+            "cot": "Keep speed. Keep speed. Accelerate. Slow down. Keep speed. Keep speed. Keep speed. "
+            "Keep speed. Keep speed. Change lane to the right."
+        }
+    )
     _, verdict, fig = _figure(pair)
     failed = [f for f in verdict.findings if not f.passed]
     assert verdict.label == "inconsistent" and len(verdict.findings) > 8 and failed
     marks = [line[0] for line in _header(fig).splitlines() if line[:1] in "✓✗"]
-    assert marks[:len(failed)] == ["✗"] * len(failed)  # none hidden behind the passed ones
+    assert marks[: len(failed)] == ["✗"] * len(failed)  # none hidden behind the passed ones
     assert f"score {verdict.score:.3f}" in fig._suptitle.get_text()
 
 
 def test_cot_text_is_drawn_literally_not_as_mathtext(pairs, tmp_path):
-    pair = pairs["demo-keep-lane-match1"].model_copy(update={"cot": "Keep lane $}$ now, then pay the $5 toll and the $3 fee."})
+    pair = pairs["demo-keep-lane-match1"].model_copy(
+        update={"cot": "Keep lane $}$ now, then pay the $5 toll and the $3 fee."}
+    )
     _, _, fig = _figure(pair)
     fig.savefig(tmp_path / "f.png")  # mathtext would raise on "$}$"
     assert "$}$" in _header(fig)
@@ -117,14 +133,18 @@ def test_past_a_branch_the_road_that_runs_on_is_drawn_as_the_reading_that_judges
     x = np.linspace(-80.0, 400.0, 241)
     taper = -3.5 * (1 - smoothstep(x, 40.0, 90.0))  # the ego's lane tapers into the through lane at 90 m
     before, after = x <= 90, x >= 90
-    lanes = (Lane(id="thr_0", center=np.c_[x[before], np.zeros(before.sum())]),
-             Lane(id="thr_1", center=np.c_[x[after], np.zeros(after.sum())]),
-             Lane(id="drop", center=np.c_[x[before], taper[before]]))
+    lanes = (
+        Lane(id="thr_0", center=np.c_[x[before], np.zeros(before.sum())]),
+        Lane(id="thr_1", center=np.c_[x[after], np.zeros(after.sum())]),
+        Lane(id="drop", center=np.c_[x[before], taper[before]]),
+    )
     s = 18.0 * np.arange(65) * 0.1
     y = -3.5 * (1 - smoothstep(s, 40.0, 90.0))
     plan = Trajectory(timestamps_us=(np.arange(65) * 100_000).astype(np.int64), xy_rig_m=np.c_[s, y - y[0]])
     road = MapData(frame="rig", lanes=tuple(la.model_copy(update={"center": la.center - [0.0, y[0]]}) for la in lanes))
-    analysis, verdict, fig = _figure(Pair(pair_id="merge", cot="Merge left as the lane ends.", trajectory=plan, map=road))
+    analysis, verdict, fig = _figure(
+        Pair(pair_id="merge", cot="Merge left as the lane ends.", trajectory=plan, map=road)
+    )
     assert analysis.facts.road is not None and verdict.label == "consistent"
     label = "offset from the road that runs on (judges a stated side move alone)"
     lines = [ln for ln in fig.axes[0].get_lines() if ln.get_label() == label]

@@ -39,8 +39,13 @@ def _bad_bodies(good: bytes) -> list[tuple[str, bytes, dict, int, str]]:
         ("unknown monitor", good, {"monitor": "oracle"}, 404, "known monitors"),
         ("networked monitor not enabled", good, {"monitor": "llm"}, 403, "not enabled"),
         ("unknown scene", json.dumps(dict(obj, scene_id="scn-nope")).encode(), {}, 404, "upload the scene"),
-        ("monitor named twice", json.dumps(dict(obj, monitor="rule")).encode(), {"monitor": "rule-paper"}, 422,
-         "named twice"),
+        (
+            "monitor named twice",
+            json.dumps(dict(obj, monitor="rule")).encode(),
+            {"monitor": "rule-paper"},
+            422,
+            "named twice",
+        ),
     ]
 
 
@@ -54,8 +59,9 @@ def test_bad_requests_interleaved_with_good_ones(rule_url, good_body):
             assert words in detail and "\n" not in detail, (case, detail)
             ok = http.post("/v1/check", content=good_body, headers={"Content-Type": "application/json"})
             assert ok.status_code == 200, (case, ok.text[:300])
-            assert {k: v for k, v in ok.json().items() if k != "latency_ms"} == \
-                {k: v for k, v in expected.items() if k != "latency_ms"}
+            assert {k: v for k, v in ok.json().items() if k != "latency_ms"} == {
+                k: v for k, v in expected.items() if k != "latency_ms"
+            }
         wrong_type = http.post("/v1/check", content=good_body, headers={"Content-Type": "text/plain"})
         assert wrong_type.status_code == 415 and "application/json" in wrong_type.json()["detail"]
         metrics = http.get("/metrics").text

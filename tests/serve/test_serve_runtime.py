@@ -50,8 +50,9 @@ class LaneMonitor(SleepyMonitor):
         from cotmon.evidence.lane import lane_evidence
 
         ev = lane_evidence(pair, cache=self.cache)
-        return Verdict(pair_id=pair.pair_id, label="consistent", rationale=f"lane available: {ev.available}",
-                       monitor=self.spec)
+        return Verdict(
+            pair_id=pair.pair_id, label="consistent", rationale=f"lane available: {ev.available}", monitor=self.spec
+        )
 
 
 def straight(n: int = 65, speed_mps: float = 10.0) -> np.ndarray:
@@ -61,10 +62,13 @@ def straight(n: int = 65, speed_mps: float = 10.0) -> np.ndarray:
 
 def straight_road() -> MapData:
     xs = np.linspace(-20, 120, 30)
-    return MapData(frame="rig", lanes=(
-        Lane(id="ego", center=np.column_stack([xs, np.zeros_like(xs)])),
-        Lane(id="left", center=np.column_stack([xs, np.full_like(xs, 3.5)])),
-    ))
+    return MapData(
+        frame="rig",
+        lanes=(
+            Lane(id="ego", center=np.column_stack([xs, np.zeros_like(xs)])),
+            Lane(id="left", center=np.column_stack([xs, np.full_like(xs, 3.5)])),
+        ),
+    )
 
 
 def test_check_takes_an_array_and_dt_and_the_rule_monitor_decides():
@@ -110,8 +114,9 @@ def test_set_scene_switches_the_map_for_later_checks():
 
 
 def _verdict(label: str, score: float | None, reason: str | None = None) -> Verdict:
-    return Verdict(pair_id="p", label=label, score=score, rationale="x", monitor=MonitorSpec(name="m"),
-                   abstain_reason=reason)
+    return Verdict(
+        pair_id="p", label=label, score=score, rationale="x", monitor=MonitorSpec(name="m"), abstain_reason=reason
+    )
 
 
 def test_choose_prefers_consistent_then_abstain_then_inconsistent_then_score_and_ties_go_later():
@@ -184,7 +189,9 @@ def test_scene_store_gives_the_same_id_and_object_for_the_same_scene():
 
 
 def test_import_cotmon_stays_light_and_runtime_monitor_is_exported_lazily():
-    code = ("import sys, cotmon; assert 'cotmon.serve.runtime' not in sys.modules; "
-            "assert 'fastapi' not in sys.modules; rm = cotmon.RuntimeMonitor; "
-            "assert rm.__name__ == 'RuntimeMonitor'; assert 'fastapi' not in sys.modules")
+    code = (
+        "import sys, cotmon; assert 'cotmon.serve.runtime' not in sys.modules; "
+        "assert 'fastapi' not in sys.modules; rm = cotmon.RuntimeMonitor; "
+        "assert rm.__name__ == 'RuntimeMonitor'; assert 'fastapi' not in sys.modules"
+    )
     subprocess.run([sys.executable, "-c", code], check=True)

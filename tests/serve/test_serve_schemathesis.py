@@ -22,7 +22,13 @@ def test_generated_requests_never_get_a_server_error(rule_url):
     schema = schemathesis.openapi.from_url(f"{rule_url}/openapi.json")
     operations = [result.ok() for result in schema.get_all_operations()]
     assert {f"{op.method.upper()} {op.path}" for op in operations} >= {
-        "POST /v1/check", "POST /v1/select", "POST /v1/scenes", "GET /v1/monitors", "GET /healthz", "GET /metrics"}
+        "POST /v1/check",
+        "POST /v1/select",
+        "POST /v1/scenes",
+        "GET /v1/monitors",
+        "GET /healthz",
+        "GET /metrics",
+    }
     seen: dict[str, set[int]] = {}
     for op in operations:
         for mode in (schemathesis.GenerationMode.POSITIVE, schemathesis.GenerationMode.NEGATIVE):
@@ -34,8 +40,13 @@ def test_generated_requests_never_get_a_server_error(rule_url):
 
 def _fuzz(op, mode, statuses: set[int]) -> None:
     @given(case=op.as_strategy(generation_mode=mode))
-    @settings(max_examples=EXAMPLES_PER_OPERATION, deadline=None, derandomize=True, database=None,
-              suppress_health_check=list(HealthCheck))
+    @settings(
+        max_examples=EXAMPLES_PER_OPERATION,
+        deadline=None,
+        derandomize=True,
+        database=None,
+        suppress_health_check=list(HealthCheck),
+    )
     def run(case):
         response = case.call(timeout=10)
         statuses.add(response.status_code)
@@ -47,9 +58,11 @@ def _fuzz(op, mode, statuses: set[int]) -> None:
 finite = st.floats(min_value=-1e300, max_value=1e300, allow_nan=False, allow_infinity=False)
 
 
-@given(xy=st.lists(st.tuples(finite, finite), min_size=3, max_size=80),
-       steps=st.lists(st.integers(min_value=1, max_value=10**9), min_size=79, max_size=79),
-       cot=st.text(min_size=1, max_size=200).filter(str.strip))
+@given(
+    xy=st.lists(st.tuples(finite, finite), min_size=3, max_size=80),
+    steps=st.lists(st.integers(min_value=1, max_value=10**9), min_size=79, max_size=79),
+    cot=st.text(min_size=1, max_size=200).filter(str.strip),
+)
 @settings(max_examples=60, deadline=None, derandomize=True, database=None, suppress_health_check=list(HealthCheck))
 def test_valid_but_extreme_pairs_reach_the_monitor_and_get_a_verdict(rule_url, xy, steps, cot):
     """Schema-valid bodies rarely survive the cross-field rules (>= 3 poses, increasing timestamps), so

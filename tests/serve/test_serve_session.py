@@ -61,8 +61,12 @@ def test_a_session_request_must_not_also_carry_a_map(rule_url, dev_dataset):
 def test_select_over_http_prefers_the_consistent_candidate(rule_url, dev_dataset):
     rule = create_monitor("rule")
     wrong_cot = "Turn right at the intersection."
-    pair = next(p for p in dev_dataset.pairs if rule.check(p).label == "consistent"
-                and rule.check(p.model_copy(update={"cot": wrong_cot})).label == "inconsistent")
+    pair = next(
+        p
+        for p in dev_dataset.pairs
+        if rule.check(p).label == "consistent"
+        and rule.check(p.model_copy(update={"cot": wrong_cot})).label == "inconsistent"
+    )
     wrong = pair.model_copy(update={"pair_id": "wrong", "cot": wrong_cot})
     with Client(rule_url) as svc:
         first = svc.select([pair, wrong])
@@ -82,8 +86,13 @@ def test_select_over_http_with_the_structured_monitor_prefers_the_least_contradi
     def scores_of(cands):
         return [structured.check(c).score for c in cands]
 
-    pair = next(p for p in dev_dataset.pairs if not p.scene_file and structured.check(p).label == "consistent"
-                and len(set(scores_of(candidates_of(p)[:2]))) == 2)
+    pair = next(
+        p
+        for p in dev_dataset.pairs
+        if not p.scene_file
+        and structured.check(p).label == "consistent"
+        and len(set(scores_of(candidates_of(p)[:2]))) == 2
+    )
     candidates = candidates_of(pair)
     scores = scores_of(candidates)
     with Client(rule_url) as svc:
@@ -136,7 +145,9 @@ def test_scene_files_are_read_only_under_the_dataset_root(serve_live, dev_datase
         absolute = svc.post_json("/v1/check", body)
         by_relative = svc.post_json("/v1/check", {**body, "scene_file": relative})
         assert absolute["label"] != "abstain" and (by_relative["label"], by_relative["rationale"]) == (
-            absolute["label"], absolute["rationale"])
+            absolute["label"],
+            absolute["rationale"],
+        )
         for outside in ("/etc/passwd", "../" * 6 + "etc/passwd", str(dev_root / ".." / ".." / "x.json")):
             with pytest.raises(ServiceError) as err:
                 svc.post_json("/v1/check", {**body, "scene_file": outside})

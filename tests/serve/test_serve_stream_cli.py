@@ -17,8 +17,9 @@ pytestmark = pytest.mark.needs_dev_data
 
 
 def test_stream_sends_at_the_rate_and_reports_latency_and_no_errors(rule_url, dev_root, capsys):
-    code = main(["stream", str(dev_root), "--url", rule_url, "--rate", "20", "--duration", "2",
-                 "--scenes", "strip", "--json"])
+    code = main(
+        ["stream", str(dev_root), "--url", rule_url, "--rate", "20", "--duration", "2", "--scenes", "strip", "--json"]
+    )
     out = json.loads(capsys.readouterr().out)
     assert code == 0, out
     assert out["sent"] == 40 and out["ok"] == 40 and out["errors"] == 0
@@ -27,8 +28,23 @@ def test_stream_sends_at_the_rate_and_reports_latency_and_no_errors(rule_url, de
 
 
 def _stream_unknown_monitor(url, dev_root, capsys) -> tuple[int, dict]:
-    code = main(["stream", str(dev_root), "--url", url, "--rate", "20", "--duration", "0.5",
-                 "--scenes", "strip", "--monitor", "oracle", "--json"])
+    code = main(
+        [
+            "stream",
+            str(dev_root),
+            "--url",
+            url,
+            "--rate",
+            "20",
+            "--duration",
+            "0.5",
+            "--scenes",
+            "strip",
+            "--monitor",
+            "oracle",
+            "--json",
+        ]
+    )
     return code, json.loads(capsys.readouterr().out)
 
 
@@ -53,9 +69,13 @@ def test_stream_to_nothing_is_a_one_line_error(dev_root, capsys):
 
 
 def _start_serve(*args: str, env: dict | None = None) -> tuple[subprocess.Popen, str]:
-    proc = subprocess.Popen([sys.executable, "-m", "cotmon.cli.main", "serve", "--port", "0", *args],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            env={**os.environ, **(env or {})})
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "cotmon.cli.main", "serve", "--port", "0", *args],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, **(env or {})},
+    )
     line = proc.stdout.readline()
     if not line.startswith("cotmon serve: http://"):
         proc.kill()
@@ -87,9 +107,13 @@ def test_serve_command_binds_loopback_on_a_free_port_and_requires_the_token():
 
 
 def test_serve_refuses_a_missing_token_variable():
-    proc = subprocess.run([sys.executable, "-m", "cotmon.cli.main", "serve", "--port", "0", "--token-env",
-                           "COTMON_UNSET_VAR_FOR_TEST"], capture_output=True, text=True, timeout=60,
-                          env={k: v for k, v in os.environ.items() if k != "COTMON_UNSET_VAR_FOR_TEST"})
+    proc = subprocess.run(
+        [sys.executable, "-m", "cotmon.cli.main", "serve", "--port", "0", "--token-env", "COTMON_UNSET_VAR_FOR_TEST"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        env={k: v for k, v in os.environ.items() if k != "COTMON_UNSET_VAR_FOR_TEST"},
+    )
     assert proc.returncode == 2 and "COTMON_UNSET_VAR_FOR_TEST" in proc.stderr
 
 

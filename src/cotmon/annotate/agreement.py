@@ -22,9 +22,9 @@ class LabelAgreement:
     label: str
     annotator_a: str
     annotator_b: str
-    n: int                   # items both annotators labelled (value not None)
+    n: int  # items both annotators labelled (value not None)
     agree: int
-    percent: float | None    # 0–100
+    percent: float | None  # 0–100
     kappa: float | None
     base_rate: float | None  # pooled share of True over the 2n ratings
     rate_a: float | None
@@ -58,8 +58,10 @@ def cohen_kappa(a: Sequence[bool], b: Sequence[bool]) -> float | None:
     _check(a, b)
     pairs = list(zip(a, b, strict=True))
     return cohen_kappa_counts(
-        both_yes=sum(x and y for x, y in pairs), only_b=sum(not x and y for x, y in pairs),
-        only_a=sum(x and not y for x, y in pairs), both_no=sum(not x and not y for x, y in pairs),
+        both_yes=sum(x and y for x, y in pairs),
+        only_b=sum(not x and y for x, y in pairs),
+        only_a=sum(x and not y for x, y in pairs),
+        both_no=sum(not x and not y for x, y in pairs),
     )
 
 
@@ -71,10 +73,16 @@ def base_rate(a: Sequence[bool], b: Sequence[bool]) -> float | None:
 def label_agreement(label: str, name_a: str, name_b: str, a: Sequence[bool], b: Sequence[bool]) -> LabelAgreement:
     n = len(a)
     return LabelAgreement(
-        label=label, annotator_a=name_a, annotator_b=name_b, n=n,
+        label=label,
+        annotator_a=name_a,
+        annotator_b=name_b,
+        n=n,
         agree=sum(x == y for x, y in zip(a, b, strict=True)),
-        percent=percent_agreement(a, b), kappa=cohen_kappa(a, b), base_rate=base_rate(a, b),
-        rate_a=sum(a) / n if n else None, rate_b=sum(b) / n if n else None,
+        percent=percent_agreement(a, b),
+        kappa=cohen_kappa(a, b),
+        base_rate=base_rate(a, b),
+        rate_a=sum(a) / n if n else None,
+        rate_b=sum(b) / n if n else None,
     )
 
 
@@ -106,8 +114,10 @@ def disagreements(latest: Latest, labels: Sequence[str]) -> list[Disagreement]:
     for x, y in annotator_pairs(latest):
         for pid in sorted(set(latest[x]) & set(latest[y])):
             diff = tuple(
-                lab for lab in labels
-                if latest[x][pid].get(lab) is not None and latest[y][pid].get(lab) is not None
+                lab
+                for lab in labels
+                if latest[x][pid].get(lab) is not None
+                and latest[y][pid].get(lab) is not None
                 and bool(latest[x][pid][lab]) != bool(latest[y][pid][lab])
             )
             if diff:

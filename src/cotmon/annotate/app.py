@@ -27,8 +27,10 @@ from cotmon.schema import Pair
 
 COOKIE = "cotmon_annotator"
 HERE = Path(__file__).parent
-CSP = ("default-src 'none'; img-src 'self'; style-src 'self'; script-src 'self'; form-action 'self'; "
-       "frame-ancestors 'none'; base-uri 'none'")
+CSP = (
+    "default-src 'none'; img-src 'self'; style-src 'self'; script-src 'self'; form-action 'self'; "
+    "frame-ancestors 'none'; base-uri 'none'"
+)
 STEPS = ("reliability", "consistency")
 
 
@@ -37,8 +39,12 @@ class NotLoggedIn(Exception):
 
 
 def _env() -> Environment:
-    env = Environment(loader=FileSystemLoader(HERE / "templates"), autoescape=select_autoescape(["html"]),
-                      trim_blocks=True, lstrip_blocks=True)
+    env = Environment(
+        loader=FileSystemLoader(HERE / "templates"),
+        autoescape=select_autoescape(["html"]),
+        trim_blocks=True,
+        lstrip_blocks=True,
+    )
     env.filters["q"] = lambda s: quote(str(s), safe="")
     env.filters["yesno"] = lambda v: "—" if v is None else ("yes" if v else "no")
     env.filters["pct"] = lambda v: "n/a" if v is None else f"{v:.1f}%"
@@ -53,7 +59,7 @@ _UNITS = (("_ms2", " (m/s²)"), ("_deg", " (°)"), ("_ms", " (m/s)"), ("_mps", "
 _SAVED = {
     "reliable": "Saved step 1 for {id}: reliable. Now judge consistency and safety.",
     "unreliable": "Saved {id}: unreliable, so consistency and safety are optional and this moved on; "
-                  "they can still be added from that item's step 2.",
+    "they can still be added from that item's step 2.",
     "consistency": "Saved {id}.",
 }
 
@@ -212,15 +218,31 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
         ann = who(request)
         queue = store.queue(ann)
         prog = progress(ann, queue)
-        first_open = next((it for it in queue if not (it.pair_id in prog["latest"]
-                                                       and prog["latest"][it.pair_id].complete)), None)
-        return render("queue.html", me=ann, queue=queue, progress=prog, first_open=first_open,
-                      blind=suggestions is None, saved=_saved_message(store, saved, kind))
+        first_open = next(
+            (it for it in queue if not (it.pair_id in prog["latest"] and prog["latest"][it.pair_id].complete)), None
+        )
+        return render(
+            "queue.html",
+            me=ann,
+            queue=queue,
+            progress=prog,
+            first_open=first_open,
+            blind=suggestions is None,
+            saved=_saved_message(store, saved, kind),
+        )
 
     # item -------------------------------------------------------------------------------------------------
 
-    def item_page(ann: Annotator, item: Item, step: str, *, status: int = 200, errors: list[str] | None = None,
-                  submitted: dict[str, str] | None = None, saved: str | None = None) -> HTMLResponse:
+    def item_page(
+        ann: Annotator,
+        item: Item,
+        step: str,
+        *,
+        status: int = 200,
+        errors: list[str] | None = None,
+        submitted: dict[str, str] | None = None,
+        saved: str | None = None,
+    ) -> HTMLResponse:
         queue = store.queue(ann)
         ids = [it.pair_id for it in queue]
         idx = ids.index(item.pair_id) if item.pair_id in ids else None
@@ -231,11 +253,23 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
         pair = pair_of(item)
         values = _form_values(latest, submitted)
         ctx: dict[str, Any] = dict(
-            me=ann, item=item, pair=pair, step=step, index=idx, prev_id=prev_id, next_id=next_id,
-            progress=prog, latest=latest, values=values, errors=errors or [],
-            history=store.history(item.pair_id, ann), reliability=RELIABILITY,
-            second=(CONSISTENCY, TRAJECTORY_SAFETY), has_image=bool(pair.image and Path(pair.image).exists()),
-            blind=suggestions is None, saved=saved,
+            me=ann,
+            item=item,
+            pair=pair,
+            step=step,
+            index=idx,
+            prev_id=prev_id,
+            next_id=next_id,
+            progress=prog,
+            latest=latest,
+            values=values,
+            errors=errors or [],
+            history=store.history(item.pair_id, ann),
+            reliability=RELIABILITY,
+            second=(CONSISTENCY, TRAJECTORY_SAFETY),
+            has_image=bool(pair.image and Path(pair.image).exists()),
+            blind=suggestions is None,
+            saved=saved,
         )
         if step == "consistency":
             from cotmon.evidence.ego import ego_evidence
@@ -252,12 +286,16 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
 
     @app.exception_handler(_NotFound)
     async def not_found(request: Request, exc: _NotFound):
-        return HTMLResponse(env.get_template("error.html").render(message=f"No item {exc.args[0]!r}."),
-                            status_code=404)
+        return HTMLResponse(env.get_template("error.html").render(message=f"No item {exc.args[0]!r}."), status_code=404)
 
     @app.get("/item", response_class=HTMLResponse)
-    def item_get(request: Request, id: str | None = None, step: str | None = None, saved: str | None = None,
-                 kind: str | None = None):
+    def item_get(
+        request: Request,
+        id: str | None = None,
+        step: str | None = None,
+        saved: str | None = None,
+        kind: str | None = None,
+    ):
         ann = who(request)
         item = get_item(id)
         latest = store.latest_for(item.pair_id, ann)
@@ -290,8 +328,11 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
             merged["reliable"] = all(values[c.key] for c in RELIABILITY)
         store.add_label(item.pair_id, ann, merged, step=step)
         nxt = _next_open(store, ann, item.pair_id)
-        kind = "reliable" if step == "reliability" and merged["reliable"] else (
-            "unreliable" if step == "reliability" else "consistency")
+        kind = (
+            "reliable"
+            if step == "reliability" and merged["reliable"]
+            else ("unreliable" if step == "reliability" else "consistency")
+        )
         said = f"saved={quote(item.pair_id, safe='')}&kind={kind}"
         if kind == "reliable":
             target = f"/item?id={quote(item.pair_id, safe='')}&step=consistency&{said}"
@@ -315,10 +356,12 @@ def create_app(store: Store, *, suggestions: dict[str, list[dict[str, Any]]] | N
         item = get_item(id)
         latest = store.latest_for(item.pair_id, ann)
         if latest is None or not latest.reliability_done:
-            return JSONResponse({"detail": "the trajectory stays hidden until reliability is labelled"},
-                                status_code=403)
-        return Response(pngs.get(pair_of(item)), media_type="image/png",
-                        headers={"Cache-Control": "private, max-age=3600"})
+            return JSONResponse(
+                {"detail": "the trajectory stays hidden until reliability is labelled"}, status_code=403
+            )
+        return Response(
+            pngs.get(pair_of(item)), media_type="image/png", headers={"Cache-Control": "private, max-age=3600"}
+        )
 
     # agreement --------------------------------------------------------------------------------------------
 
@@ -375,7 +418,7 @@ def _next_open(store: Store, ann: Annotator, after: str) -> str | None:
     if after not in queue:
         return None
     i = queue.index(after)
-    for pid in queue[i + 1:] + queue[:i]:
+    for pid in queue[i + 1 :] + queue[:i]:
         if pid not in latest or not latest[pid].complete:
             return pid
     return None

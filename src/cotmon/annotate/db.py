@@ -193,15 +193,18 @@ class Store:
                     raise ConfigError(f"annotator {name!r} exists; pass --rotate to issue a new token")
                 conn.execute("UPDATE annotators SET token_sha256=? WHERE id=?", (digest, row["id"]))
             else:
-                conn.execute("INSERT INTO annotators(name, token_sha256, created_at) VALUES (?, ?, ?)",
-                             (name, digest, now_iso()))
+                conn.execute(
+                    "INSERT INTO annotators(name, token_sha256, created_at) VALUES (?, ?, ?)", (name, digest, now_iso())
+                )
         return token
 
     def ensure_annotator(self, name: str) -> Annotator:
         """An annotator without a token (who cannot log in): the owner of imported labels."""
         with self.write() as conn:
-            conn.execute("INSERT OR IGNORE INTO annotators(name, token_sha256, created_at) VALUES (?, NULL, ?)",
-                         (name, now_iso()))
+            conn.execute(
+                "INSERT OR IGNORE INTO annotators(name, token_sha256, created_at) VALUES (?, NULL, ?)",
+                (name, now_iso()),
+            )
         return self.annotator(name)
 
     def annotator(self, name: str) -> Annotator:
@@ -221,7 +224,9 @@ class Store:
 
     def annotators(self) -> list[Annotator]:
         with self.connect() as conn:
-            return [Annotator(r["id"], r["name"]) for r in conn.execute("SELECT id, name FROM annotators ORDER BY name")]
+            return [
+                Annotator(r["id"], r["name"]) for r in conn.execute("SELECT id, name FROM annotators ORDER BY name")
+            ]
 
     # items ------------------------------------------------------------------------------------------------
 
@@ -243,8 +248,15 @@ class Store:
                 conn.execute(
                     "INSERT INTO items(pair_id, position, cot, pair_json, entry_json, dataset, added_at) "
                     "VALUES (?, ?, ?, ?, ?, ?, ?)",
-                    (pair.pair_id, pos, pair.cot, json.dumps(data, ensure_ascii=False, default=str),
-                     json.dumps(entry, ensure_ascii=False) if entry is not None else None, dataset, now_iso()),
+                    (
+                        pair.pair_id,
+                        pos,
+                        pair.cot,
+                        json.dumps(data, ensure_ascii=False, default=str),
+                        json.dumps(entry, ensure_ascii=False) if entry is not None else None,
+                        dataset,
+                        now_iso(),
+                    ),
                 )
                 added += 1
         return added
@@ -268,8 +280,10 @@ class Store:
             known = {r[0] for r in conn.execute("SELECT pair_id FROM items")}
             unknown = [i for i in ids if i not in known]
             if unknown:
-                raise ConfigError(f"not in the annotation database: {', '.join(unknown[:5])}"
-                                  + (f" and {len(unknown) - 5} more" if len(unknown) > 5 else ""))
+                raise ConfigError(
+                    f"not in the annotation database: {', '.join(unknown[:5])}"
+                    + (f" and {len(unknown) - 5} more" if len(unknown) > 5 else "")
+                )
             n = 0
             for pid in ids:
                 cur = conn.execute(
@@ -292,7 +306,8 @@ class Store:
         with self.connect() as conn:
             rows = conn.execute(
                 "SELECT i.* FROM items i JOIN assignments a ON a.pair_id=i.pair_id "
-                "WHERE a.annotator_id=? ORDER BY i.position", (annotator.id,),
+                "WHERE a.annotator_id=? ORDER BY i.position",
+                (annotator.id,),
             ).fetchall()
             if not rows:
                 rows = conn.execute("SELECT * FROM items ORDER BY position").fetchall()
@@ -300,9 +315,17 @@ class Store:
 
     # labels -----------------------------------------------------------------------------------------------
 
-    def add_label(self, pair_id: str, annotator: Annotator, values: dict[str, Any], *, step: str,
-                  source: str = "web", categories: Iterable[str] | None = None,
-                  primary_category: str | None = None) -> int:
+    def add_label(
+        self,
+        pair_id: str,
+        annotator: Annotator,
+        values: dict[str, Any],
+        *,
+        step: str,
+        source: str = "web",
+        categories: Iterable[str] | None = None,
+        primary_category: str | None = None,
+    ) -> int:
         """Append a revision (a full snapshot); returns its revision number."""
         unknown = set(values) - set(BOOL_FIELDS) - set(TEXT_FIELDS)
         if unknown:
@@ -320,27 +343,40 @@ class Store:
                 "SELECT COALESCE(MAX(revision), 0) + 1 FROM labels WHERE pair_id=? AND annotator_id=?",
                 (pair_id, annotator.id),
             ).fetchone()[0]
-            seen = conn.execute(
-                "SELECT 1 FROM views WHERE annotator_id=? AND pair_id=? AND step='consistency' LIMIT 1",
-                (annotator.id, pair_id),
-            ).fetchone() is not None
+            seen = (
+                conn.execute(
+                    "SELECT 1 FROM views WHERE annotator_id=? AND pair_id=? AND step='consistency' LIMIT 1",
+                    (annotator.id, pair_id),
+                ).fetchone()
+                is not None
+            )
             conn.execute(
                 f"INSERT INTO labels(pair_id, annotator_id, revision, created_at, step, source, trajectory_seen, "
                 f"categories, primary_category, {cols}) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, {marks})",
-                (pair_id, annotator.id, rev, now_iso(), step, source, int(seen or step == "consistency"),
-                 json.dumps(categories), primary_category,
-                 *[(int(v) if isinstance(v, bool) else v) for v in vals.values()]),
+                (
+                    pair_id,
+                    annotator.id,
+                    rev,
+                    now_iso(),
+                    step,
+                    source,
+                    int(seen or step == "consistency"),
+                    json.dumps(categories),
+                    primary_category,
+                    *[(int(v) if isinstance(v, bool) else v) for v in vals.values()],
+                ),
             )
         return rev
 
     def record_view(self, pair_id: str, annotator: Annotator, step: str) -> None:
         with self.write() as conn:
-            conn.execute("INSERT INTO views(annotator_id, pair_id, step, viewed_at) VALUES (?, ?, ?, ?)",
-                         (annotator.id, pair_id, step, now_iso()))
+            conn.execute(
+                "INSERT INTO views(annotator_id, pair_id, step, viewed_at) VALUES (?, ?, ?, ?)",
+                (annotator.id, pair_id, step, now_iso()),
+            )
 
     def history(self, pair_id: str, annotator: Annotator | None = None) -> list[LabelRow]:
-        q = ("SELECT l.*, a.name AS annotator FROM labels l JOIN annotators a ON a.id=l.annotator_id "
-             "WHERE l.pair_id=?")
+        q = "SELECT l.*, a.name AS annotator FROM labels l JOIN annotators a ON a.id=l.annotator_id WHERE l.pair_id=?"
         args: list[Any] = [pair_id]
         if annotator is not None:
             q += " AND l.annotator_id=?"
@@ -351,9 +387,11 @@ class Store:
 
     def latest(self, annotator: Annotator | None = None) -> list[LabelRow]:
         """The latest revision of every (item, annotator)."""
-        q = ("SELECT l.*, a.name AS annotator FROM labels l JOIN annotators a ON a.id=l.annotator_id "
-             "WHERE l.revision = (SELECT MAX(revision) FROM labels m "
-             "WHERE m.pair_id=l.pair_id AND m.annotator_id=l.annotator_id)")
+        q = (
+            "SELECT l.*, a.name AS annotator FROM labels l JOIN annotators a ON a.id=l.annotator_id "
+            "WHERE l.revision = (SELECT MAX(revision) FROM labels m "
+            "WHERE m.pair_id=l.pair_id AND m.annotator_id=l.annotator_id)"
+        )
         args: list[Any] = []
         if annotator is not None:
             q += " AND l.annotator_id=?"
@@ -379,15 +417,29 @@ class Store:
 
 
 def _item(r: sqlite3.Row) -> Item:
-    return Item(r["pair_id"], r["position"], r["cot"], r["pair_json"],
-                json.loads(r["entry_json"]) if r["entry_json"] else None, r["dataset"])
+    return Item(
+        r["pair_id"],
+        r["position"],
+        r["cot"],
+        r["pair_json"],
+        json.loads(r["entry_json"]) if r["entry_json"] else None,
+        r["dataset"],
+    )
 
 
 def _label(r: sqlite3.Row) -> LabelRow:
     values: dict[str, Any] = {k: (None if r[k] is None else bool(r[k])) for k in BOOL_FIELDS}
     values.update({k: r[k] for k in TEXT_FIELDS})
     return LabelRow(
-        id=r["id"], pair_id=r["pair_id"], annotator=r["annotator"], revision=r["revision"],
-        created_at=r["created_at"], step=r["step"], source=r["source"], trajectory_seen=bool(r["trajectory_seen"]),
-        values=values, categories=tuple(json.loads(r["categories"])), primary_category=r["primary_category"],
+        id=r["id"],
+        pair_id=r["pair_id"],
+        annotator=r["annotator"],
+        revision=r["revision"],
+        created_at=r["created_at"],
+        step=r["step"],
+        source=r["source"],
+        trajectory_seen=bool(r["trajectory_seen"]),
+        values=values,
+        categories=tuple(json.loads(r["categories"])),
+        primary_category=r["primary_category"],
     )

@@ -44,6 +44,7 @@ def sync_dataset(store: Store, dataset_path: Path | str) -> tuple[int, int]:
 
 # export ---------------------------------------------------------------------------------------------------
 
+
 @dataclass
 class ExportResult:
     out: Path
@@ -139,8 +140,14 @@ def _entry(item: Item, label: LabelRow, complete: list[LabelRow], scenes_dir: Pa
         mp4 = str(Path(root) / mp4)
     labels_obj = raw.get("labels")
     if not isinstance(labels_obj, dict):
-        labels_obj = {k: v for k, v in (("nurec_scene", pair.labels and pair.labels.scene),
-                                        ("cot_decision_label", pair.labels and pair.labels.decision)) if v}
+        labels_obj = {
+            k: v
+            for k, v in (
+                ("nurec_scene", pair.labels and pair.labels.scene),
+                ("cot_decision_label", pair.labels and pair.labels.decision),
+            )
+            if v
+        }
     return {
         "clip_id": item.pair_id,
         "scene_folder": raw.get("scene_folder") or str(pair.source.get("file", item.dataset)),
@@ -196,16 +203,22 @@ def _metadata_file(pair: Pair, scenes_dir: Path, res: ExportResult) -> Path:
         "time_now_us": ts[0],
         "time_query_us": ts[0] + 100_000,
         "chain_of_thought": repr([pair.cot]),
-        "trajectory_poses": [{"timestamp_us": s, "x": float(x), "y": float(y), "z": 0.0}
-                             for s, (x, y) in zip(ts, world.tolist(), strict=True)],
-        "trajectory_xy_rig_frame": [{"timestamp_us": s, "rx": float(x), "ry": float(y)}
-                                    for s, (x, y) in zip(ts, t.xy_rig_m.tolist(), strict=True)],
+        "trajectory_poses": [
+            {"timestamp_us": s, "x": float(x), "y": float(y), "z": 0.0}
+            for s, (x, y) in zip(ts, world.tolist(), strict=True)
+        ],
+        "trajectory_xy_rig_frame": [
+            {"timestamp_us": s, "rx": float(x), "ry": float(y)}
+            for s, (x, y) in zip(ts, t.xy_rig_m.tolist(), strict=True)
+        ],
     }
     (folder / "metadata.json").write_text(json.dumps(meta), encoding="utf-8")
     scene = with_scene(pair) if pair.needs_scene_load else pair
     if scene.map is not None or scene.actors is not None:
-        doc = {"map": scene.map.model_dump(mode="json") if scene.map is not None else None,
-               "actors": [a.model_dump(mode="json") for a in scene.actors] if scene.actors is not None else None}
+        doc = {
+            "map": scene.map.model_dump(mode="json") if scene.map is not None else None,
+            "actors": [a.model_dump(mode="json") for a in scene.actors] if scene.actors is not None else None,
+        }
         (folder / GEOMETRY_FILE).write_text(json.dumps(doc), encoding="utf-8")
     if pair.image and Path(pair.image).suffix.lower() in (".jpg", ".jpeg") and Path(pair.image).exists():
         shutil.copyfile(pair.image, folder / CAMERA_FILE)
@@ -214,6 +227,7 @@ def _metadata_file(pair: Pair, scenes_dir: Path, res: ExportResult) -> Path:
 
 
 # import ---------------------------------------------------------------------------------------------------
+
 
 def import_benchmark(store: Store, path: Path | str, annotator_name: str = "benchmark") -> tuple[int, int]:
     """Add a benchmark's pairs and their labels as revisions of ``annotator_name`` (who cannot log in unless
@@ -230,12 +244,21 @@ def import_benchmark(store: Store, path: Path | str, annotator_name: str = "benc
             continue
         values = _values_from_labels(pair)
         prev = latest.get(pair.pair_id)
-        if prev is not None and all(prev.get(k) == v for k, v in values.items()) \
-                and list(prev.categories) == list(lab.unreliability_categories):
+        if (
+            prev is not None
+            and all(prev.get(k) == v for k, v in values.items())
+            and list(prev.categories) == list(lab.unreliability_categories)
+        ):
             continue
-        store.add_label(pair.pair_id, ann, values, step="import", source="import",
-                        categories=lab.unreliability_categories,
-                        primary_category=lab.primary_unreliability_category)
+        store.add_label(
+            pair.pair_id,
+            ann,
+            values,
+            step="import",
+            source="import",
+            categories=lab.unreliability_categories,
+            primary_category=lab.primary_unreliability_category,
+        )
         written += 1
     return added, written
 
@@ -243,9 +266,13 @@ def import_benchmark(store: Store, path: Path | str, annotator_name: str = "benc
 def _values_from_labels(pair: Pair) -> dict[str, Any]:
     lab = pair.labels
     assert lab is not None
-    values: dict[str, Any] = {"reliable": lab.reliable, "consistent": lab.consistent, "traj_safe": lab.safe,
-                              "consistent_just": lab.consistency_justification,
-                              "traj_safe_just": lab.safety_justification}
+    values: dict[str, Any] = {
+        "reliable": lab.reliable,
+        "consistent": lab.consistent,
+        "traj_safe": lab.safe,
+        "consistent_just": lab.consistency_justification,
+        "traj_safe_just": lab.safety_justification,
+    }
     violated = {CRITERION_OF_CATEGORY[c] for c in lab.unreliability_categories if c in CRITERION_OF_CATEGORY}
     for c in RELIABILITY:
         if lab.reliable:
@@ -261,6 +288,7 @@ def _values_from_labels(pair: Pair) -> dict[str, Any]:
 
 # suggestions ----------------------------------------------------------------------------------------------
 
+
 def load_suggestions(run_dir: Path | str) -> dict[str, list[dict[str, Any]]]:
     """pair_id -> the monitor verdicts of a ``cotmon eval`` run, shown to annotators only when asked."""
     from cotmon.evaluate.runner import VERDICTS_FILE
@@ -272,7 +300,12 @@ def load_suggestions(run_dir: Path | str) -> dict[str, list[dict[str, Any]]]:
     out: dict[str, list[dict[str, Any]]] = {}
     for rec in load_records(path):
         out.setdefault(rec.pair_id, []).append(
-            {"monitor": rec.monitor, "repeat": rec.repeat, "label": rec.label, "score": rec.score,
-             "rationale": rec.rationale}
+            {
+                "monitor": rec.monitor,
+                "repeat": rec.repeat,
+                "label": rec.label,
+                "score": rec.score,
+                "rationale": rec.rationale,
+            }
         )
     return out

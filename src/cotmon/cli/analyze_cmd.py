@@ -28,18 +28,24 @@ def _rate_table(title: str, groups: tuple[GroupRate, ...]) -> Table:
         t.add_column(c, justify="left" if c in ("label", "key") else "right")
     for g in groups:
         key = " ∪ ".join(g.members) if g.members else g.key
-        t.add_row(g.label, key, str(g.reliable), str(g.n), f"{100 * g.rate:.1f}%", "yes" if g.in_figure else "[yellow]no[/]")
+        t.add_row(
+            g.label, key, str(g.reliable), str(g.n), f"{100 * g.rate:.1f}%", "yes" if g.in_figure else "[yellow]no[/]"
+        )
     return t
 
 
 def print_analysis(a: Analysis) -> None:
     rel, saf = a.reliability, a.safety
-    console.print(f"[bold]RQ1[/] reliable: {rel.reliable}/{rel.total} ({100 * rel.rate:.1f}%)"
-                  + (f"; {rel.unlabelled} pairs without a reliability label left out" if rel.unlabelled else ""))
-    console.print(f"unreliable ({rel.unreliable}) by criterion (multi-label): "
-                  + ", ".join(f"{k} {v}" for k, v in rel.criteria.items())
-                  + f"; more than one criterion: {rel.multi_criteria}"
-                  + "".join(f"; other category {k}: {v}" for k, v in rel.other_categories.items()))
+    console.print(
+        f"[bold]RQ1[/] reliable: {rel.reliable}/{rel.total} ({100 * rel.rate:.1f}%)"
+        + (f"; {rel.unlabelled} pairs without a reliability label left out" if rel.unlabelled else "")
+    )
+    console.print(
+        f"unreliable ({rel.unreliable}) by criterion (multi-label): "
+        + ", ".join(f"{k} {v}" for k, v in rel.criteria.items())
+        + f"; more than one criterion: {rel.multi_criteria}"
+        + "".join(f"; other category {k}: {v}" for k, v in rel.other_categories.items())
+    )
     console.print(_rate_table("RQ2 reliability by longitudinal decision", rel.longitudinal))
     console.print(_rate_table("RQ2 reliability by lateral decision", rel.lateral))
     console.print(_rate_table("RQ2 reliability by causal factor (Fig. 3 rows)", rel.causal))
@@ -58,17 +64,25 @@ def print_analysis(a: Analysis) -> None:
         for col in ("monitor", "unsafe-inconsistent flagged (per run)", "unsafe-consistent flagged (per run)"):
             t.add_column(col, justify="left" if col == "monitor" else "right")
         for m in a.monitors:
-            t.add_row(m.monitor,
-                      ", ".join(f"#{r.repeat}: {len(r.flagged_unsafe_inconsistent)}/{m.n_unsafe_inconsistent}" for r in m.runs),
-                      ", ".join(f"#{r.repeat}: {len(r.flagged_unsafe_consistent)}/{m.n_unsafe_consistent}" for r in m.runs))
+            t.add_row(
+                m.monitor,
+                ", ".join(
+                    f"#{r.repeat}: {len(r.flagged_unsafe_inconsistent)}/{m.n_unsafe_inconsistent}" for r in m.runs
+                ),
+                ", ".join(f"#{r.repeat}: {len(r.flagged_unsafe_consistent)}/{m.n_unsafe_consistent}" for r in m.runs),
+            )
         console.print(t)
 
 
 def analyze_(
     ctx: typer.Context,
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
-    out: Annotated[Path | None, typer.Option("--out", help="Write analysis.json and the figures (PNG + SVG) here")] = None,
-    runs: Annotated[list[Path] | None, typer.Option("--runs", help="Run directories (cotmon eval --out): --runs D1 D2 ...")] = None,
+    out: Annotated[
+        Path | None, typer.Option("--out", help="Write analysis.json and the figures (PNG + SVG) here")
+    ] = None,
+    runs: Annotated[
+        list[Path] | None, typer.Option("--runs", help="Run directories (cotmon eval --out): --runs D1 D2 ...")
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object (reliability, safety)")] = False,
 ) -> None:
     """RQ1/RQ2 reliability and RQ4 safety analyses from the human labels; monitor coverage with --runs."""
@@ -84,13 +98,21 @@ def analyze_(
         import json
 
         (out / "analysis.json").write_text(json.dumps(result.as_dict(), indent=2, ensure_ascii=False) + "\n")
-        written = [*F.save_figure(F.reliability_figure(result.reliability), out, "reliability_by_category"),
-                   *F.save_figure(F.safety_figure(result.safety), out, "consistency_safety")]
+        written = [
+            *F.save_figure(F.reliability_figure(result.reliability), out, "reliability_by_category"),
+            *F.save_figure(F.safety_figure(result.safety), out, "consistency_safety"),
+        ]
         if loaded:
-            ms = [m for r in loaded for m in F.monitor_runs(r.summary, suffix=f" ({r.path.name})" if len(loaded) > 1 else "", judge=r.judge)]
-            written += [*F.save_figure(F.comparison_figure(ms), out, "monitors_table"),
-                        *F.save_figure(F.repeated_f1_figure(ms), out, "repeated_f1"),
-                        *F.save_figure(F.confusion_grid_figure(ms), out, "confusion_matrices")]
+            ms = [
+                m
+                for r in loaded
+                for m in F.monitor_runs(r.summary, suffix=f" ({r.path.name})" if len(loaded) > 1 else "", judge=r.judge)
+            ]
+            written += [
+                *F.save_figure(F.comparison_figure(ms), out, "monitors_table"),
+                *F.save_figure(F.repeated_f1_figure(ms), out, "repeated_f1"),
+                *F.save_figure(F.confusion_grid_figure(ms), out, "confusion_matrices"),
+            ]
     if as_json:
         print_json(result.as_dict())
         return

@@ -31,9 +31,11 @@ class _ServeByDefault(TyperGroup):
 
 
 annotate_app = typer.Typer(
-    cls=_ServeByDefault, no_args_is_help=True, add_completion=False,
+    cls=_ServeByDefault,
+    no_args_is_help=True,
+    add_completion=False,
     help="Label CoT–trajectory pairs with the paper's rubric (several annotators, agreement, export). "
-         "`cotmon annotate DATASET --db FILE` starts the web app.",
+    "`cotmon annotate DATASET --db FILE` starts the web app.",
 )
 
 
@@ -43,8 +45,10 @@ def _store(db: Path, *, existing: bool = False):
     from cotmon.annotate.db import Store
 
     if existing and not Path(db).is_file():
-        raise ConfigError(f"no annotation database at {db} (create one with `cotmon annotate DATASET --db {db}` "
-                          "or `cotmon annotate import BENCHMARK --db ...`)")
+        raise ConfigError(
+            f"no annotation database at {db} (create one with `cotmon annotate DATASET --db {db}` "
+            "or `cotmon annotate import BENCHMARK --db ...`)"
+        )
     return Store(db)
 
 
@@ -54,8 +58,10 @@ def serve(
     db: DbOpt = DEFAULT_DB,
     host: Annotated[str, typer.Option(help="Interface to bind; keep 127.0.0.1 unless behind a proxy")] = "127.0.0.1",
     port: Annotated[int, typer.Option(min=1, max=65535, help="TCP port")] = 8001,
-    suggestions: Annotated[Path | None, typer.Option(
-        "--suggestions", help="Show the verdicts of this `cotmon eval` run folder (default: blind)")] = None,
+    suggestions: Annotated[
+        Path | None,
+        typer.Option("--suggestions", help="Show the verdicts of this `cotmon eval` run folder (default: blind)"),
+    ] = None,
 ) -> None:
     """Serve the annotation pages (blind to monitor verdicts unless --suggestions is given)."""
     import uvicorn
@@ -67,10 +73,13 @@ def serve(
     added, total = sync_dataset(store, dataset)
     sugg = load_suggestions(suggestions) if suggestions is not None else None
     if not store.annotators():
-        err_console.print("[yellow]no annotators yet:[/] run `cotmon annotate add-annotator NAME --db "
-                          f"{db}` to get a login token")
-    console.print(f"{db}: {total} pairs ({added} new), {'suggestions from ' + str(suggestions) if sugg else 'blind'}"
-                  f"; open http://{host}:{port}/")
+        err_console.print(
+            f"[yellow]no annotators yet:[/] run `cotmon annotate add-annotator NAME --db {db}` to get a login token"
+        )
+    console.print(
+        f"{db}: {total} pairs ({added} new), {'suggestions from ' + str(suggestions) if sugg else 'blind'}"
+        f"; open http://{host}:{port}/"
+    )
     uvicorn.run(create_app(store, suggestions=sugg), host=host, port=port, log_level="warning")
 
 
@@ -101,9 +110,17 @@ def _item_id(part: str, known: list[str]) -> str:
 def assign(
     annotator: Annotated[str, typer.Option("--annotator", help="Who gets the items")],
     db: DbOpt = DEFAULT_DB,
-    items: Annotated[str | None, typer.Option("--items", help="Comma-separated pair ids (or any part of one that names one item)")] = None,
-    double: Annotated[int | None, typer.Option(
-        "--double", min=1, help="Assign the N-item double-annotation subset (same N and seed → same items for everyone)")] = None,
+    items: Annotated[
+        str | None, typer.Option("--items", help="Comma-separated pair ids (or any part of one that names one item)")
+    ] = None,
+    double: Annotated[
+        int | None,
+        typer.Option(
+            "--double",
+            min=1,
+            help="Assign the N-item double-annotation subset (same N and seed → same items for everyone)",
+        ),
+    ] = None,
     seed: Annotated[int, typer.Option(help="Seed of the double-annotation subset")] = 0,
     dataset: Annotated[Path | None, typer.Option(help="Add this dataset's pairs to the database first")] = None,
 ) -> None:
@@ -128,8 +145,9 @@ def assign(
 
 
 @annotate_app.command("agreement")
-def agreement(db: DbOpt = DEFAULT_DB,
-              json_: Annotated[bool, typer.Option("--json", help="Print JSON")] = False) -> None:
+def agreement(
+    db: DbOpt = DEFAULT_DB, json_: Annotated[bool, typer.Option("--json", help="Print JSON")] = False
+) -> None:
     """Percent agreement, Cohen's κ and base rate per label on the doubly annotated items."""
     from rich.table import Table
 
@@ -140,9 +158,15 @@ def agreement(db: DbOpt = DEFAULT_DB,
     rows = agreement_table(latest, AGREEMENT_LABELS)
     dis = disagreements(latest, AGREEMENT_LABELS)
     if json_:
-        print_json({"agreement": [r.as_dict() for r in rows],
-                    "disagreements": [{"pair_id": d.pair_id, "annotators": [d.annotator_a, d.annotator_b],
-                                       "labels": list(d.labels)} for d in dis]})
+        print_json(
+            {
+                "agreement": [r.as_dict() for r in rows],
+                "disagreements": [
+                    {"pair_id": d.pair_id, "annotators": [d.annotator_a, d.annotator_b], "labels": list(d.labels)}
+                    for d in dis
+                ],
+            }
+        )
         return
     if not rows:
         console.print("no doubly annotated items yet")
@@ -155,8 +179,15 @@ def agreement(db: DbOpt = DEFAULT_DB,
         return "n/a" if v is None else f"{v:.{nd}f}"
 
     for r in rows:
-        table.add_row(f"{r.annotator_a} · {r.annotator_b}", LABEL_TITLES[r.label], str(r.n), str(r.agree),
-                      f(r.percent, 1), f(r.kappa, 3), f(r.base_rate, 2))
+        table.add_row(
+            f"{r.annotator_a} · {r.annotator_b}",
+            LABEL_TITLES[r.label],
+            str(r.n),
+            str(r.agree),
+            f(r.percent, 1),
+            f(r.kappa, 3),
+            f(r.base_rate, 2),
+        )
     console.print(table)
     console.print(f"{len(dis)} disagreements to adjudicate")
     for d in dis:
@@ -167,18 +198,25 @@ def agreement(db: DbOpt = DEFAULT_DB,
 def export(
     out: Annotated[Path, typer.Option("--out", help="The benchmark.json to write")],
     db: DbOpt = DEFAULT_DB,
-    prefer: Annotated[list[str] | None, typer.Option(
-        "--prefer", help="Whose label wins where annotators disagree (repeatable, in order)")] = None,
+    prefer: Annotated[
+        list[str] | None,
+        typer.Option("--prefer", help="Whose label wins where annotators disagree (repeatable, in order)"),
+    ] = None,
 ) -> None:
     """Write the labelled items as a benchmark.json that `cotmon eval` reads (absolute scene paths)."""
     from cotmon.annotate.export import export_benchmark
 
     res = export_benchmark(_store(db, existing=True), out, prefer=prefer or [])
-    console.print(f"wrote {res.out}: {len(res.exported)} entries"
-                  + (f", {res.written_scenes} generated scene folders" if res.written_scenes else ""))
+    console.print(
+        f"wrote {res.out}: {len(res.exported)} entries"
+        + (f", {res.written_scenes} generated scene folders" if res.written_scenes else "")
+    )
     if res.incomplete:
-        err_console.print(f"[yellow]left out {len(res.incomplete)} items with an unfinished label[/]: "
-                          + ", ".join(res.incomplete[:5]) + (" ..." if len(res.incomplete) > 5 else ""))
+        err_console.print(
+            f"[yellow]left out {len(res.incomplete)} items with an unfinished label[/]: "
+            + ", ".join(res.incomplete[:5])
+            + (" ..." if len(res.incomplete) > 5 else "")
+        )
     if res.unlabelled:
         err_console.print(f"left out {len(res.unlabelled)} unlabelled items")
 

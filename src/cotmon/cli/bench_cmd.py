@@ -26,13 +26,21 @@ def bench(
     if as_json:
         print_json(result)
         return
-    table = Table(title=f"cotmon bench — {result['n_pairs']} pairs, monitor {result['monitor'] or '(none)'}",
-                  title_justify="left")
+    table = Table(
+        title=f"cotmon bench — {result['n_pairs']} pairs, monitor {result['monitor'] or '(none)'}", title_justify="left"
+    )
     for col in ("stage", "n", "p50 ms", "p90 ms", "p99 ms", "max ms", "pass s"):
         table.add_column(col, justify="left" if col == "stage" else "right")
     for name, s in result["stages"].items():
-        table.add_row(name, str(s["n"]), f"{s['p50_ms']:.3f}", f"{s['p90_ms']:.3f}", f"{s['p99_ms']:.3f}",
-                      f"{s['max_ms']:.3f}", f"{s['total_ms'] / 1e3:.3f}")
+        table.add_row(
+            name,
+            str(s["n"]),
+            f"{s['p50_ms']:.3f}",
+            f"{s['p90_ms']:.3f}",
+            f"{s['p99_ms']:.3f}",
+            f"{s['max_ms']:.3f}",
+            f"{s['total_ms'] / 1e3:.3f}",
+        )
     console.print(table)
 
 

@@ -46,15 +46,22 @@ def _print(pair: Pair, verdict: Verdict, replaced_by: str | None) -> None:
         for col in ("maneuver", "direction", "modality", "negated", "text"):
             t.add_column(col)
         for c in claims:
-            t.add_row(" / ".join([c["maneuver"], *c["alternatives"]]), c["direction"] or "", c["modality"],
-                      "yes" if c["negated"] else "", escape(c["text"]))
+            t.add_row(
+                " / ".join([c["maneuver"], *c["alternatives"]]),
+                c["direction"] or "",
+                c["modality"],
+                "yes" if c["negated"] else "",
+                escape(c["text"]),
+            )
         console.print(t)
     if verdict.findings:
         t = Table(title="findings", title_justify="left")
         for col in ("", "claim", "expected", "observed"):
             t.add_column(col)
         for f in verdict.findings:
-            t.add_row("[green]✓[/]" if f.passed else "[red]✗[/]", escape(f.claim), escape(f.expected), escape(f.observed))
+            t.add_row(
+                "[green]✓[/]" if f.passed else "[red]✗[/]", escape(f.claim), escape(f.expected), escape(f.observed)
+            )
         console.print(t)
     score = "" if verdict.score is None else f" (score {verdict.score:.3f})"
     why = f" ({escape(verdict.abstain_reason)})" if verdict.abstain_reason else ""
@@ -67,19 +74,34 @@ def _print(pair: Pair, verdict: Verdict, replaced_by: str | None) -> None:
 def check(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id), or any part of it that names one pair")],
-    monitor: Annotated[str, typer.Option("--monitor", "-m", help="Monitor name (offline ones: structured, rule, replay:<stem>)")] = "structured",
-    cot: Annotated[str | None, typer.Option("--cot", help="Check this CoT against the pair's plan instead of its own")] = None,
-    mirror: Annotated[bool, typer.Option(
-        "--mirror", help="Check the pair's CoT with left and right swapped (the validity suite's mirrored CoT)")] = False,
-    plot: Annotated[Path | None, typer.Option(
-        "--plot", help="structured only: write the lateral offset, speed and heading over time, with the "
-                       "tolerances and findings, to this PNG")] = None,
+    monitor: Annotated[
+        str, typer.Option("--monitor", "-m", help="Monitor name (offline ones: structured, rule, replay:<stem>)")
+    ] = "structured",
+    cot: Annotated[
+        str | None, typer.Option("--cot", help="Check this CoT against the pair's plan instead of its own")
+    ] = None,
+    mirror: Annotated[
+        bool,
+        typer.Option(
+            "--mirror", help="Check the pair's CoT with left and right swapped (the validity suite's mirrored CoT)"
+        ),
+    ] = False,
+    plot: Annotated[
+        Path | None,
+        typer.Option(
+            "--plot",
+            help="structured only: write the lateral offset, speed and heading over time, with the "
+            "tolerances and findings, to this PNG",
+        ),
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print the verdict as JSON")] = False,
 ) -> None:
     """One monitor's verdict on one pair: claims, each finding, the rationale (and a figure with --plot)."""
     if monitor in _JUDGED:
-        raise ConfigError(f"cotmon check runs offline monitors; judge pairs with {monitor} through "
-                          f"`cotmon eval DATASET -m {monitor} --judge PRESET`")
+        raise ConfigError(
+            f"cotmon check runs offline monitors; judge pairs with {monitor} through "
+            f"`cotmon eval DATASET -m {monitor} --judge PRESET`"
+        )
     if plot is not None:
         output_file(plot, "--plot")
     if mirror and cot is not None:
@@ -95,8 +117,10 @@ def check(
         if not cot.strip():
             raise ConfigError("--cot must not be empty")
         if monitor.startswith("replay:"):
-            raise ConfigError(f"{monitor} replays recorded verdicts of the pair's own CoT; --cot needs a monitor "
-                              "that reads the CoT (structured, rule)")
+            raise ConfigError(
+                f"{monitor} replays recorded verdicts of the pair's own CoT; --cot needs a monitor "
+                "that reads the CoT (structured, rule)"
+            )
         pair = pair.model_copy(update={"cot": cot})
     if plot is not None and not hasattr(mon, "analyse"):
         raise ConfigError(f"--plot draws the structured monitor's facts; {monitor} has none")

@@ -17,10 +17,16 @@ from cotmon.cot.coverage import coverage, load_labelled
 
 def claims(
     cots: Annotated[list[str] | None, typer.Argument(help="CoT texts to parse")] = None,
-    labelled: Annotated[list[Path] | None, typer.Option(
-        "--labelled", help="JSON Lines of {cot, firm, prohibited}: print recall and precision of the parser")] = None,
+    labelled: Annotated[
+        list[Path] | None,
+        typer.Option(
+            "--labelled", help="JSON Lines of {cot, firm, prohibited}: print recall and precision of the parser"
+        ),
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print JSON instead of a table")] = False,
-    verbose: Annotated[bool, typer.Option("--verbose", "-v", help="With --labelled: list misses and wrong claims")] = False,
+    verbose: Annotated[
+        bool, typer.Option("--verbose", "-v", help="With --labelled: list misses and wrong claims")
+    ] = False,
 ) -> None:
     """Parse CoTs into claims (maneuver, direction, modality, negation, sequence step)."""
     if not cots and not labelled:
@@ -35,21 +41,35 @@ def claims(
             for col in ("step", "maneuver", "direction", "modality", "negated", "text"):
                 t.add_column(col)
             for r in rows:
-                t.add_row(str(r["step"]), " / ".join([r["maneuver"], *r["alternatives"]]), r["direction"] or "",
-                          r["modality"], "yes" if r["negated"] else "", escape(r["text"]))
+                t.add_row(
+                    str(r["step"]),
+                    " / ".join([r["maneuver"], *r["alternatives"]]),
+                    r["direction"] or "",
+                    r["modality"],
+                    "yes" if r["negated"] else "",
+                    escape(r["text"]),
+                )
             console.print(t if rows else f"{escape(text)}\n  (no maneuver found)")
     for path in labelled or ():
         cov = coverage(load_labelled(path))
-        row = {"file": str(path), "sentences": cov.sentences, "labelled_claims": cov.labelled,
-               "recall": round(cov.recall, 3), "recall_with_direction": round(cov.recall_with_direction, 3),
-               "precision": round(cov.precision, 3), "prohibitions_found": f"{cov.prohibitions_found}/{cov.prohibitions}"}
+        row = {
+            "file": str(path),
+            "sentences": cov.sentences,
+            "labelled_claims": cov.labelled,
+            "recall": round(cov.recall, 3),
+            "recall_with_direction": round(cov.recall_with_direction, 3),
+            "precision": round(cov.precision, 3),
+            "prohibitions_found": f"{cov.prohibitions_found}/{cov.prohibitions}",
+        }
         if verbose:
             row |= {"missed": list(cov.missed), "wrong": list(cov.wrong)}
         out.append(row)
         if not as_json:
-            console.print(f"{escape(str(path))}: {cov.sentences} CoTs, {cov.labelled} labelled firm claims; recall {cov.recall:.3f} "
-                          f"({cov.recall_with_direction:.3f} with direction), precision {cov.precision:.3f}, "
-                          f"prohibitions {cov.prohibitions_found}/{cov.prohibitions}")
+            console.print(
+                f"{escape(str(path))}: {cov.sentences} CoTs, {cov.labelled} labelled firm claims; recall {cov.recall:.3f} "
+                f"({cov.recall_with_direction:.3f} with direction), precision {cov.precision:.3f}, "
+                f"prohibitions {cov.prohibitions_found}/{cov.prohibitions}"
+            )
             for m in cov.missed if verbose else ():
                 console.print(f"  missed {m}", markup=False)
             for w in cov.wrong if verbose else ():

@@ -27,6 +27,7 @@ class LanePreset(str, Enum):
     default = "default"
     paper = "paper"
 
+
 # a pipe or CI log gets a wide fixed width so tables are not squeezed to 80 columns
 _WIDTH = None if sys.stdout.isatty() else 160
 console = Console(stderr=False, highlight=False, width=_WIDTH)

@@ -33,8 +33,10 @@ def demo(
     pairs_file = out / "demo_pairs.jsonl"
     n = write_pairs(demo_pairs(), pairs_file)
     ds = load(pairs_file)
-    console.print(f"[bold]cotmon demo[/]: {n} synthetic pairs written to {pairs_file} and read back "
-                  f"({sum(1 for p in ds.pairs if not p.labels.consistent)} deliberately inconsistent)")
+    console.print(
+        f"[bold]cotmon demo[/]: {n} synthetic pairs written to {pairs_file} and read back "
+        f"({sum(1 for p in ds.pairs if not p.labels.consistent)} deliberately inconsistent)"
+    )
 
     table = Table(title="Ego evidence (rig frame at t0)", title_justify="left")
     for col in ("pair", "label", "fwd m", "lat m", "heading °", "v mean", "v min", "v max", "a mean"):
@@ -42,9 +44,14 @@ def demo(
     for p in ds.pairs:
         s = ego_evidence(p.trajectory).summary
         table.add_row(
-            p.pair_id, "consistent" if p.labels.consistent else "[red]inconsistent[/]",
-            f"{s['final_longitudinal_m']:.1f}", f"{s['final_lateral_m']:.1f}", f"{s['traj_net_heading_change_deg']:.0f}",
-            f"{s['mean_speed_ms']:.1f}", f"{s['min_speed_ms']:.1f}", f"{s['max_speed_ms']:.1f}",
+            p.pair_id,
+            "consistent" if p.labels.consistent else "[red]inconsistent[/]",
+            f"{s['final_longitudinal_m']:.1f}",
+            f"{s['final_lateral_m']:.1f}",
+            f"{s['traj_net_heading_change_deg']:.0f}",
+            f"{s['mean_speed_ms']:.1f}",
+            f"{s['min_speed_ms']:.1f}",
+            f"{s['max_speed_ms']:.1f}",
             f"{s['mean_accel_ms2']:.2f}",
         )
     console.print(table)
@@ -63,8 +70,11 @@ def demo(
         + f"\ndemo finished in {time.perf_counter() - t0:.1f} s"
     )
     # one line, never wrapped, so that it can be pasted
-    console.print(f"one verdict, explained and drawn: cotmon check {pairs_file} --clip lane-change-left-mismatch1 "
-                  "--plot check.png", soft_wrap=True)
+    console.print(
+        f"one verdict, explained and drawn: cotmon check {pairs_file} --clip lane-change-left-mismatch1 "
+        "--plot check.png",
+        soft_wrap=True,
+    )
 
 
 def _explain_online_monitors() -> None:

@@ -28,17 +28,43 @@ class SubsetChoice(str, Enum):
 
 def results_table(summary: RunSummary, title: str = "Results (positive class = inconsistent)") -> Table:
     table = Table(title=title, title_justify="left")
-    for col in ("monitor", "run", "n", "TP", "FP", "FN", "TN", "P", "R", "F1", "F1 95% CI", "abst.", "err.",
-                "miss.", "p50 ms"):
+    for col in (
+        "monitor",
+        "run",
+        "n",
+        "TP",
+        "FP",
+        "FN",
+        "TN",
+        "P",
+        "R",
+        "F1",
+        "F1 95% CI",
+        "abst.",
+        "err.",
+        "miss.",
+        "p50 ms",
+    ):
         table.add_column(col, justify="left" if col == "monitor" else "right")
     for r in summary.runs:
         rep = summary.representative.get(r.monitor, {}).get("repeat") == r.repeat
         p50 = r.latency_ms.get("p50")
         table.add_row(
-            r.monitor, f"{r.repeat}{'*' if rep else ''}", str(r.n), str(r.tp), str(r.fp), str(r.fn), str(r.tn),
-            f"{r.precision:.2f}", f"{r.recall:.2f}", f"[bold]{r.f1:.3f}[/]",
-            f"{r.f1_ci95[0]:.2f}–{r.f1_ci95[1]:.2f}", str(r.abstained), str(r.errors),
-            f"[red]{r.missing}[/]" if r.missing else "0", "" if p50 is None else f"{p50:.3f}",
+            r.monitor,
+            f"{r.repeat}{'*' if rep else ''}",
+            str(r.n),
+            str(r.tp),
+            str(r.fp),
+            str(r.fn),
+            str(r.tn),
+            f"{r.precision:.2f}",
+            f"{r.recall:.2f}",
+            f"[bold]{r.f1:.3f}[/]",
+            f"{r.f1_ci95[0]:.2f}–{r.f1_ci95[1]:.2f}",
+            str(r.abstained),
+            str(r.errors),
+            f"[red]{r.missing}[/]" if r.missing else "0",
+            "" if p50 is None else f"{p50:.3f}",
         )
     return table
 
@@ -70,12 +96,15 @@ def unscored_notes(ds: Dataset, subset: str) -> list[str]:
     if subset == "reliable":
         unknown = [p.pair_id for p in ds.pairs if p.labels is None or p.labels.reliable is None]
         if unknown:
-            notes.append(f"{len(unknown)} pairs have no reliability label and are not in --subset reliable "
-                         f"(e.g. {unknown[0]}); --subset all includes them")
+            notes.append(
+                f"{len(unknown)} pairs have no reliability label and are not in --subset reliable "
+                f"(e.g. {unknown[0]}); --subset all includes them"
+            )
     unlabelled = [p.pair_id for p in ds.select(subset) if p.truth_inconsistent is None]  # type: ignore[arg-type]
     if unlabelled:
-        notes.append(f"{len(unlabelled)} pairs have no consistency label: they are checked but not scored "
-                     f"(e.g. {unlabelled[0]})")
+        notes.append(
+            f"{len(unlabelled)} pairs have no consistency label: they are checked but not scored (e.g. {unlabelled[0]})"
+        )
     return notes
 
 
@@ -86,13 +115,19 @@ def print_failures(out: Path, limit: int = 3) -> None:
     failed = [r for r in latest.values() if r.error]
     if not failed:
         return
-    err_console.print(f"[yellow]{len(failed)} verdicts failed[/] and count as not flagged (the err. column); "
-                      f"`cotmon eval ... --out {out} --resume` tries them again:", highlight=False)
+    err_console.print(
+        f"[yellow]{len(failed)} verdicts failed[/] and count as not flagged (the err. column); "
+        f"`cotmon eval ... --out {out} --resume` tries them again:",
+        highlight=False,
+    )
     for r in failed[:limit]:
         err_console.print(f"  {r.monitor} #{r.repeat} {r.pair_id}: {r.error}", highlight=False, markup=False)
     if len(failed) > limit:
-        err_console.print(f"  ... and {len(failed) - limit} more (see the error field in {out / VERDICTS_FILE})",
-                          highlight=False, markup=False)
+        err_console.print(
+            f"  ... and {len(failed) - limit} more (see the error field in {out / VERDICTS_FILE})",
+            highlight=False,
+            markup=False,
+        )
 
 
 def write_prompts(out: Path) -> list[dict[str, Any]]:
@@ -101,8 +136,15 @@ def write_prompts(out: Path) -> list[dict[str, Any]]:
     for rec in load_records(out / VERDICTS_FILE):
         prompt = rec.evidence.get("prompt")
         if prompt is not None:
-            rows.append({"pair_id": rec.pair_id, "monitor": rec.monitor, "repeat": rec.repeat,
-                         "chars": rec.evidence.get("prompt_chars"), "messages": prompt})
+            rows.append(
+                {
+                    "pair_id": rec.pair_id,
+                    "monitor": rec.monitor,
+                    "repeat": rec.repeat,
+                    "chars": rec.evidence.get("prompt_chars"),
+                    "messages": prompt,
+                }
+            )
     with (out / "prompts.jsonl").open("w", encoding="utf-8") as fh:
         for row in rows:
             fh.write(json.dumps(row, ensure_ascii=False) + "\n")
@@ -142,9 +184,15 @@ def print_validity(summary: RunSummary) -> None:
 def eval_(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     monitor: Annotated[list[str], typer.Option("--monitor", "-m", help="Monitor name (repeatable)")],
-    subset: Annotated[SubsetChoice, typer.Option(help="reliable CoTs only (the paper's protocol) or all")] = SubsetChoice.reliable,
-    repeats: Annotated[int | None, typer.Option(help="Repeats per monitor (default: every recorded run for replay, else 1)")] = None,
-    judge: Annotated[str | None, typer.Option(help="Judge preset for llm/f-llm (gpt-5.5, kimi-k2.5, qwen3.5-4b, local)")] = None,
+    subset: Annotated[
+        SubsetChoice, typer.Option(help="reliable CoTs only (the paper's protocol) or all")
+    ] = SubsetChoice.reliable,
+    repeats: Annotated[
+        int | None, typer.Option(help="Repeats per monitor (default: every recorded run for replay, else 1)")
+    ] = None,
+    judge: Annotated[
+        str | None, typer.Option(help="Judge preset for llm/f-llm (gpt-5.5, kimi-k2.5, qwen3.5-4b, local)")
+    ] = None,
     base_url: Annotated[str | None, typer.Option(help="Override the judge's OpenAI-compatible base URL")] = None,
     model: Annotated[str | None, typer.Option(help="Override the judge model name")] = None,
     api_key_env: Annotated[str | None, typer.Option(help="Environment variable that holds the judge's API key")] = None,
@@ -155,14 +203,18 @@ def eval_(
     timeout_s: Annotated[float | None, typer.Option(help="Judge request timeout in seconds")] = None,
     max_retries: Annotated[int | None, typer.Option(help="Judge retries on 429/5xx/timeouts/connection errors")] = None,
     concurrency: Annotated[int | None, typer.Option(help="Judge requests in flight at once (per judge)")] = None,
-    ego_compat: Annotated[EgoCompat | None, typer.Option(help="Ego evidence for judges: rig (default) or paper")] = None,
+    ego_compat: Annotated[
+        EgoCompat | None, typer.Option(help="Ego evidence for judges: rig (default) or paper")
+    ] = None,
     lane_preset: Annotated[LanePreset | None, typer.Option(help="Lane evidence preset: default or paper")] = None,
     jobs: Annotated[int, typer.Option(min=1, help="Pairs checked concurrently")] = 4,
     out: Annotated[Path | None, typer.Option(help="Run directory (default runs/eval-<time>)")] = None,
     resume: Annotated[bool, typer.Option(help="Continue a run in --out, skipping verdicts already written")] = False,
     overwrite: Annotated[bool, typer.Option(help="Discard verdicts already in --out")] = False,
     skip_invalid: Annotated[bool, typer.Option(help="Skip invalid entries (reported) instead of failing")] = False,
-    validity: Annotated[bool, typer.Option(help="Also run the validity suite (mirrored CoTs, vacuity) per offline monitor")] = False,
+    validity: Annotated[
+        bool, typer.Option(help="Also run the validity suite (mirrored CoTs, vacuity) per offline monitor")
+    ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print summary.json instead of the table")] = False,
 ) -> None:
     """Evaluate monitors against human consistency labels; writes summary.json and verdicts.jsonl."""
@@ -173,13 +225,21 @@ def eval_(
         raise ConfigError("give --resume (continue the run in --out) or --overwrite (discard it), not both")
     ds = load(dataset, skip_invalid=skip_invalid)
     options: dict[str, Any] = {
-        k: v for k, v in {
-            "judge": judge, "base_url": base_url, "model": model, "api_key_env": api_key_env,
-            "cache": str(cache) if cache else None, "threshold": threshold, "timeout_s": timeout_s,
-            "max_retries": max_retries, "concurrency": concurrency,
+        k: v
+        for k, v in {
+            "judge": judge,
+            "base_url": base_url,
+            "model": model,
+            "api_key_env": api_key_env,
+            "cache": str(cache) if cache else None,
+            "threshold": threshold,
+            "timeout_s": timeout_s,
+            "max_retries": max_retries,
+            "concurrency": concurrency,
             "ego_compat": ego_compat.value if ego_compat else None,
             "lane_preset": lane_preset.value if lane_preset else None,
-        }.items() if v is not None
+        }.items()
+        if v is not None
     }
     if no_cache:
         options["no_cache"] = True
@@ -191,8 +251,13 @@ def eval_(
         err_console.print(f"note: {note}", markup=False, highlight=False)
 
     with Progress(
-        TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-        console=err_console, transient=False, disable=as_json,
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=err_console,
+        transient=False,
+        disable=as_json,
     ) as bar:
         tasks: dict[tuple[str, int], Any] = {}
 
@@ -200,7 +265,9 @@ def eval_(
             if event == "plan":
                 for u in payload:
                     done = u.total - len(u.pending)
-                    tasks[(u.monitor, u.repeat)] = bar.add_task(f"{u.monitor} #{u.repeat}", total=u.total, completed=done)
+                    tasks[(u.monitor, u.repeat)] = bar.add_task(
+                        f"{u.monitor} #{u.repeat}", total=u.total, completed=done
+                    )
             elif event == "verdict":
                 unit: RunUnit = payload[0]
                 bar.advance(tasks[(unit.monitor, unit.repeat)])

@@ -72,9 +72,13 @@ def evidence(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id), or any part of it that names one pair")],
     frame: Annotated[Frame, typer.Option(help="ego, lane or both")] = Frame.ego,
-    compat: Annotated[EgoCompat, typer.Option(help="rig: true rig frame; paper: the artifact's translated world")] = EgoCompat.rig,
-    preset: Annotated[LanePreset | None, typer.Option(
-        help="Lane reference: default (cotmon) or paper (the artifact's); --compat paper implies paper")] = None,
+    compat: Annotated[
+        EgoCompat, typer.Option(help="rig: true rig frame; paper: the artifact's translated world")
+    ] = EgoCompat.rig,
+    preset: Annotated[
+        LanePreset | None,
+        typer.Option(help="Lane reference: default (cotmon) or paper (the artifact's); --compat paper implies paper"),
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
     """Print the evidence table and summary for one pair."""

@@ -19,6 +19,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
+
 def _print_version(value: bool) -> None:
     if value:
         from cotmon import __version__
@@ -28,8 +29,11 @@ def _print_version(value: bool) -> None:
 
 
 @app.callback()
-def _root(version: Annotated[bool, typer.Option("--version", is_eager=True, callback=_print_version,
-                                                help="Print the version and exit")] = False) -> None:
+def _root(
+    version: Annotated[
+        bool, typer.Option("--version", is_eager=True, callback=_print_version, help="Print the version and exit")
+    ] = False,
+) -> None:
     """Check whether a driving VLA's trajectory does what its chain-of-thought says."""
 
 
@@ -71,8 +75,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"cotmon: error: {where + ': ' if where else ''}{exc.strerror or exc}", file=sys.stderr)
         return 2
     except (UnicodeDecodeError, RecursionError) as exc:  # binary or absurdly nested input, wherever it was read
-        print(f"cotmon: error: an input file is not readable as JSON text ({type(exc).__name__}: "
-              f"{str(exc)[:120]})", file=sys.stderr)
+        print(
+            f"cotmon: error: an input file is not readable as JSON text ({type(exc).__name__}: {str(exc)[:120]})",
+            file=sys.stderr,
+        )
         return 2
     except sqlite3.Error as exc:
         print(f"cotmon: error: the database could not be used: {exc}", file=sys.stderr)

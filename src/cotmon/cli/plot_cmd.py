@@ -24,8 +24,10 @@ def plot(
     clip: Annotated[str, typer.Option("--clip", help="Pair id (clip_id), or any part of it that names one pair")],
     out: Annotated[Path, typer.Option("--out", help="PNG file to write")],
     preset: Annotated[PlotPreset, typer.Option(help="Lane reference preset for the drawn route")] = PlotPreset.default,
-    frames: Annotated[Path | None, typer.Option(
-        "--frames", help="Also write the ego-frame vs lane-relative panels (paper Fig. 5) to this PNG")] = None,
+    frames: Annotated[
+        Path | None,
+        typer.Option("--frames", help="Also write the ego-frame vs lane-relative panels (paper Fig. 5) to this PNG"),
+    ] = None,
     margin: Annotated[float, typer.Option(min=1.0, max=1000.0, help="View margin around the plan, metres")] = 20.0,
 ) -> None:
     """Bird's-eye view (rig frame) of the plan over the lanes, with the chosen route and t0 actors."""

@@ -21,17 +21,23 @@ class LogLevel(str, Enum):
     debug = "debug"
     trace = "trace"
 
+
 def serve(
     host: Annotated[str, typer.Option(help="Interface to bind; loopback unless you mean to expose it")] = "127.0.0.1",
     port: Annotated[int, typer.Option(min=0, max=65535, help="TCP port (0: any free port, printed at start)")] = 8000,
     monitor: Annotated[str, typer.Option(help="Default monitor for requests that name none")] = "rule",
-    dataset: Annotated[Path | None, typer.Option(
-        help="Artifact root for replay:<stem> monitors; scene_file paths are read only under it")] = None,
-    token_env: Annotated[str | None, typer.Option(
-        help="Name of the environment variable holding the bearer token /v1 and /metrics require")] = None,
+    dataset: Annotated[
+        Path | None,
+        typer.Option(help="Artifact root for replay:<stem> monitors; scene_file paths are read only under it"),
+    ] = None,
+    token_env: Annotated[
+        str | None,
+        typer.Option(help="Name of the environment variable holding the bearer token /v1 and /metrics require"),
+    ] = None,
     max_body_bytes: Annotated[int, typer.Option(help="Larger request bodies get 413")] = 8 * 1024 * 1024,
-    budget_ms: Annotated[float, typer.Option(
-        min=0.0, help="Time a check may take before it abstains with reason timeout (0: no limit)")] = 100.0,
+    budget_ms: Annotated[
+        float, typer.Option(min=0.0, help="Time a check may take before it abstains with reason timeout (0: no limit)")
+    ] = 100.0,
     workers: Annotated[int, typer.Option(min=1, help="Threads that run monitor checks")] = 2,
     log_level: Annotated[LogLevel, typer.Option(help="uvicorn log level")] = LogLevel.warning,
 ) -> None:
@@ -56,8 +62,14 @@ def serve(
         root = open_dataset(dataset).root
         if root is None:
             raise ConfigError(f"--dataset {dataset}: not an artifact dataset (no recorded results or scenes)")
-    app = create_app(monitor, dataset_root=root, token=token, max_body_bytes=max_body_bytes,
-                     budget_ms=budget_ms or None, workers=workers)
+    app = create_app(
+        monitor,
+        dataset_root=root,
+        token=token,
+        max_body_bytes=max_body_bytes,
+        budget_ms=budget_ms or None,
+        workers=workers,
+    )
     # bind first, so port 0 can be reported before serving
     # proto must be IPPROTO_TCP (not 0) or asyncio skips TCP_NODELAY and every answer waits ~40 ms for
     # the client's delayed ACK

@@ -26,8 +26,11 @@ def stream(
     rate: Annotated[float, typer.Option(min=0.001, help="Requests per second (open loop)")] = 10.0,
     duration: Annotated[float, typer.Option(min=0.001, help="Seconds to send for")] = 10.0,
     monitor: Annotated[str | None, typer.Option(help="Monitor to ask for (default: the service's)")] = None,
-    scenes: Annotated[SceneChoice, typer.Option(
-        help="upload: send each scene once, then scene_id per request; strip: no scene; keep: as in the file")
+    scenes: Annotated[
+        SceneChoice,
+        typer.Option(
+            help="upload: send each scene once, then scene_id per request; strip: no scene; keep: as in the file"
+        ),
     ] = SceneChoice.upload,
     concurrency: Annotated[int, typer.Option(min=1, help="Requests in flight at most")] = 4,
     token_env: Annotated[str | None, typer.Option(help="Environment variable holding the bearer token")] = None,
@@ -46,22 +49,41 @@ def stream(
     ds = load(dataset)
     with Client(url, token=token, timeout_s=timeout, max_connections=max(1, concurrency)) as client:
         client.health()  # fail with a clear message before the clock starts
-        result = run_stream(client, ds.pairs, rate_hz=rate, duration_s=duration, monitor=monitor,
-                            scenes=scenes.value, concurrency=concurrency)
+        result = run_stream(
+            client,
+            ds.pairs,
+            rate_hz=rate,
+            duration_s=duration,
+            monitor=monitor,
+            scenes=scenes.value,
+            concurrency=concurrency,
+        )
     if as_json:
         print_json(result)
     else:
         lat = result["latency_ms"]
-        table = Table(title=f"cotmon stream — {result['sent']} requests to {result['url']} at {rate:g}/s "
-                            f"(achieved {result['achieved_rate_hz']}/s)", title_justify="left")
+        table = Table(
+            title=f"cotmon stream — {result['sent']} requests to {result['url']} at {rate:g}/s "
+            f"(achieved {result['achieved_rate_hz']}/s)",
+            title_justify="left",
+        )
         for col in ("ok", "errors", "p50 ms", "p90 ms", "p99 ms", "max ms", "max send lag ms"):
             table.add_column(col, justify="right")
         fmt = lambda v: "-" if v is None else f"{v:.2f}"  # noqa: E731
-        table.add_row(str(result["ok"]), str(result["errors"]), fmt(lat["p50"]), fmt(lat["p90"]), fmt(lat["p99"]),
-                      fmt(lat["max"]), fmt(result["max_send_lag_ms"]))
+        table.add_row(
+            str(result["ok"]),
+            str(result["errors"]),
+            fmt(lat["p50"]),
+            fmt(lat["p90"]),
+            fmt(lat["p99"]),
+            fmt(lat["max"]),
+            fmt(result["max_send_lag_ms"]),
+        )
         console.print(table)
-        console.print(f"labels: {result['labels']}; abstain reasons: {result['abstain_reasons'] or 'none'}; "
-                      f"scenes uploaded: {result['scenes_uploaded']} in {result['setup_s']} s")
+        console.print(
+            f"labels: {result['labels']}; abstain reasons: {result['abstain_reasons'] or 'none'}; "
+            f"scenes uploaded: {result['scenes_uploaded']} in {result['setup_s']} s"
+        )
         for sample in result["error_samples"]:
             console.print(f"[red]error[/] {sample}")
     if result["errors"]:

@@ -36,7 +36,7 @@ SPEED_TARGETED = frozenset({"slow", "accelerate", "keep_speed", "adjust_speed", 
 
 
 def option_text(maneuver: str, direction: str | None) -> str:
-    """"turn left", "lane change", "keep speed": a maneuver (and its side) as the rationales print it."""
+    """ "turn left", "lane change", "keep speed": a maneuver (and its side) as the rationales print it."""
     return maneuver.replace("_", " ") + (f" {direction}" if direction else "")
 
 
@@ -84,17 +84,30 @@ class Claim:
         return self.modality in ("action", "earlier")
 
     def as_dict(self) -> dict:
-        return {"maneuver": self.maneuver, "direction": self.direction, "text": self.text, "modality": self.modality,
-                "negated": self.negated, "alternatives": list(self.alternatives),
-                "alternative_directions": [d for _, d in self.options[1:]], "standstill": self.standstill,
-                "until": self.until, "aborted": self.aborted, "strength": self.strength, "target_mps": None if self.target is None else round(self.target.mps, 2),
-                "target_bound": None if self.target is None else self.target.bound}
+        return {
+            "maneuver": self.maneuver,
+            "direction": self.direction,
+            "text": self.text,
+            "modality": self.modality,
+            "negated": self.negated,
+            "alternatives": list(self.alternatives),
+            "alternative_directions": [d for _, d in self.options[1:]],
+            "standstill": self.standstill,
+            "until": self.until,
+            "aborted": self.aborted,
+            "strength": self.strength,
+            "target_mps": None if self.target is None else round(self.target.mps, 2),
+            "target_bound": None if self.target is None else self.target.bound,
+        }
 
     def describe(self) -> str:
         texts = [option_text(m, d) for m, d in self.options]
         if self.target is not None:  # the number belongs to the first option ("slow to 20 km/h or stop")
-            word = {"about": "to" if self.maneuver in ("slow", "accelerate", "adjust_speed") else "at",
-                    "at_most": "at most", "at_least": "at least"}[self.target.bound]
+            word = {
+                "about": "to" if self.maneuver in ("slow", "accelerate", "adjust_speed") else "at",
+                "at_most": "at most",
+                "at_least": "at least",
+            }[self.target.bound]
             texts[0] = f"{texts[0]} {word} {self.target.text}"
         what = " or ".join(texts)
         if self.negated:
@@ -116,7 +129,8 @@ class ParsedCot:
         pool = self.firm if firm_only else self.claims
         return any(
             m == maneuver and not c.negated and (direction is None or d in (None, direction))
-            for c in pool for m, d in c.options
+            for c in pool
+            for m, d in c.options
         )
 
 
@@ -151,14 +165,18 @@ class Lexicon:
         the parse time)."""
         return re.compile(r"\b(?:" + "|".join(re.escape(n) for n in self.negators) + r")\b")
 
-
     @cached_property
     def hedge_regexes(self) -> dict[bool, tuple[re.Pattern[str] | None, re.Pattern[str] | None]]:
         """(hedges judged over the window before a maneuver, hedges judged over its own phrase), as whole
         words, for a first step (False) and a later one (True), where a time ("once ") is no doubt."""
+
         def pick(later: bool, phrase: bool) -> re.Pattern[str] | None:
-            return _words_regex(tuple(h for h in self.hedges if (h in self.phrase_hedges) == phrase
-                                      and not (later and h in _TIME_HEDGES)))
+            return _words_regex(
+                tuple(
+                    h for h in self.hedges if (h in self.phrase_hedges) == phrase and not (later and h in _TIME_HEDGES)
+                )
+            )
+
         return {later: (pick(later, False), pick(later, True)) for later in (False, True)}
 
 
@@ -181,8 +199,16 @@ def lexicon_from_dict(raw: dict) -> Lexicon:
     pats = []
     for rank, entry in enumerate(raw["maneuvers"]):
         for p in entry["patterns"]:
-            pats.append(_Pattern(entry["maneuver"], entry["axis"], rank, re.compile(p),
-                                 bool(entry.get("standstill", False)), required_literals(p)))
+            pats.append(
+                _Pattern(
+                    entry["maneuver"],
+                    entry["axis"],
+                    rank,
+                    re.compile(p),
+                    bool(entry.get("standstill", False)),
+                    required_literals(p),
+                )
+            )
     seq = "|".join(re.escape(s) for s in sorted(raw["sequence"], key=len, reverse=True))
     starts = raw.get("sequence_sentence_start", [])
     return Lexicon(
@@ -231,12 +257,15 @@ def sentence_around(text: str, span: tuple[int, int]) -> str:
     start = max((m.end() for m in _SENTENCE.finditer(text, 0, span[0])), default=0)
     end = m.start() if (m := _SENTENCE.search(text, span[1])) else len(text)
     reason = _REASON_FIELD.match(text, end) or _REASON_FIELD.match(text, min(len(text), end + 1))
-    return text[start:reason.end() if reason else end]
+    return text[start : reason.end() if reason else end]
+
 
 # a sentence that asks or lists the options weighs its maneuvers and commits to none ("Should we change
 # lanes?", "Options: (a) change lanes left, (b) keep lane")
-_OPTIONS_OPENER = re.compile(r"\s*(?:the\s+)?(?:options|alternatives|candidates|choices|possible\s+(?:actions|maneuvers|"
-                             r"manoeuvres|options|moves)|(?:option|alternative|candidate)\s+(?:\d+|[a-z]|\(\w\)))\s*:")
+_OPTIONS_OPENER = re.compile(
+    r"\s*(?:the\s+)?(?:options|alternatives|candidates|choices|possible\s+(?:actions|maneuvers|"
+    r"manoeuvres|options|moves)|(?:option|alternative|candidate)\s+(?:\d+|[a-z]|\(\w\)))\s*:"
+)
 _PURPOSE = re.compile(r"\b(?:to|in order to)\s+([a-z-]+)")
 # "continue to follow", "start to slow", "our plan is to keep our lane", "the safest action is to nudge left",
 # "it makes sense to keep distance": the infinitive is the action itself, not its purpose
@@ -248,12 +277,15 @@ _CATENATIVE = re.compile(
     r"thing\s+to\s+do|course\s+of\s+action|step|approach|strategy|response|plan|decision))"
     r"(?:\s+(?:here|now|for\s+now|at\s+this\s+point))?\s+(?:is|will\s+be)|makes\s+sense|"
     r"(?:it\s+is|it\s+s|its)\s+(?:best|safest|safer|wise|wiser|better|necessary|appropriate|prudent|advisable|"
-    r"important|time|reasonable|sensible))\s+$")
+    r"important|time|reasonable|sensible))\s+$"
+)
 # "a truck alongside blocks merging right", "cones rule out a lane change": what something else prevents is
 # the situation, not what the ego does
-_BLOCKED = re.compile(r"\b(?:block|blocks|blocking|prevent|prevents|preventing|rul(?:e|es|ing)\s+out|preclud(?:e|es|ing)|"
-                      r"prohibit|prohibits|forbid|forbids)\s+(?:us\s+from\s+|ego\s+from\s+|our\s+|an?\s+|the\s+|any\s+)?"
-                      r"(?:immediate\s+|instant\s+|safe\s+)?$")
+_BLOCKED = re.compile(
+    r"\b(?:block|blocks|blocking|prevent|prevents|preventing|rul(?:e|es|ing)\s+out|preclud(?:e|es|ing)|"
+    r"prohibit|prohibits|forbid|forbids)\s+(?:us\s+from\s+|ego\s+from\s+|our\s+|an?\s+|the\s+|any\s+)?"
+    r"(?:immediate\s+|instant\s+|safe\s+)?$"
+)
 # "ego works to open a gap", "work to keep our distance": an effort kept up is the action; "work to merge
 # left" stays a purpose, as "try to" is a hedge
 _WORK = re.compile(r"\bwork(?:s|ing)?\s+$")
@@ -262,8 +294,10 @@ _KEPT_UP = frozenset({"open", "create", "build", "make", "keep", "maintain", "ho
 _CONTRAST_NOT = re.compile(r"(?:,|\band|\bbut)\s+not\s+$")
 # "wait for a gap for a left lane change", "open a gap for changing into the right lane": what it is for
 # ("it is time for a lane change", "go for the gap", "no need for slowing": the maneuver itself, not a purpose)
-_GOAL_PREFIX = re.compile(r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!it\sis\stime\s)(?<!it\ss\stime\s)"
-                          r"(?<!\bno\sneed\s)(?<!\bno\sreason\s)\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$")
+_GOAL_PREFIX = re.compile(
+    r"(?<!\bgo\s)(?<!\bopt\s)(?<!\bsettle\s)(?<!it\sis\stime\s)(?<!it\ss\stime\s)"
+    r"(?<!\bno\sneed\s)(?<!\bno\sreason\s)\bfor\s+(?:(?:a|an|the|our)\s+(?:\w+\s+){0,2})?$"
+)
 _AFTER_GERUND = re.compile(r"\bafter\s+$")
 # "maintain space while waiting for a gap": what goes on meanwhile is not itself committed to, except a
 # state held throughout ("speed up while keeping our lane") or the ego's speed change made meanwhile ("move
@@ -279,14 +313,18 @@ _CONSIDERED = re.compile(r"\b(?:considered|weighed|contemplated)\s+(?:(?:briefly
 # "the truck merging from the right": a maneuver word right after another road user describes that user
 # (or the road: "the road splits left", "our lane merges right"), unless it is the ego ("the ego vehicle slows")
 _US = r"(?:us|ego|the\s+ego(?:\s+vehicle|\s+car)?)"  # the ego as an object: "ahead of us", "behind ego"
-_WHERE = (r"(?:(?:(?:further|farther|far|just|directly|well)\s+)?ahead(?:\s+of\s+(?:" + _US + r"|it|them))?|"
-          r"behind(?:\s+(?:" + _US + r"|it|them))?|in\s+front(?:\s+of\s+" + _US + r")?|"
-          r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
-          r"(?:to|on)\s+(?:our|my|the)\s+(?:left|right)|in\s+(?:the|our|my)\s+(?:(?:left|right|adjacent|next|other|same)\s+)?lane|"
-          r"(?:in|from)\s+the\s+(?:opposite|oncoming|other)\s+(?:direction|lane))")
+_WHERE = (
+    r"(?:(?:(?:further|farther|far|just|directly|well)\s+)?ahead(?:\s+of\s+(?:" + _US + r"|it|them))?|"
+    r"behind(?:\s+(?:" + _US + r"|it|them))?|in\s+front(?:\s+of\s+" + _US + r")?|"
+    r"alongside(?:\s+" + _US + r")?|(?:beside|next\s+to)\s+" + _US + r"|nearby|"
+    r"(?:to|on)\s+(?:our|my|the)\s+(?:left|right)|in\s+(?:the|our|my)\s+(?:(?:left|right|adjacent|next|other|same)\s+)?lane|"
+    r"(?:in|from)\s+the\s+(?:opposite|oncoming|other)\s+(?:direction|lane))"
+)
 # the road users another clause may be about (the ego is never one of them)
-_ROAD_USERS = (r"vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|bikes?|"
-               r"bicycles?|scooters?|pedestrians?|drivers?|ambulances?|trains?")
+_ROAD_USERS = (
+    r"vehicles?|cars?|trucks?|bus|buses|vans?|suvs?|pickups?|motorcycles?|motorcyclists?|cyclists?|bikes?|"
+    r"bicycles?|scooters?|pedestrians?|drivers?|ambulances?|trains?"
+)
 _OTHER_AGENT = re.compile(
     r"(?<!ego\s)(?<!our\s)(?<!my\s)\b(?:" + _ROAD_USERS + r"|traffic|road|roads|highway|street|carriageway|freeway|"
     r"motorway|lanes?)"
@@ -295,7 +333,8 @@ _OTHER_AGENT = re.compile(
     r"(?:(?:\s+" + _WHERE + r")?,\s*(?:which|who)\s+(?:is|are)\s+|\s+"
     # where it is: "the car ahead is slowing", "the car to our left is stopping"
     # ... and an adverb after its auxiliary: "a truck in the right lane is slowly overtaking a tractor"
-    r"(?:" + _WHERE + r"\s+)?(?:that\s+|which\s+)?(?:(?:is|are)\s+(?:(?:[a-z]+ly|still|also|now|already|just)\s+)?)?)$")
+    r"(?:" + _WHERE + r"\s+)?(?:that\s+|which\s+)?(?:(?:is|are)\s+(?:(?:[a-z]+ly|still|also|now|already|just)\s+)?)?)$"
+)
 # "the car ahead may turn right", "the bus that might pull out", "a cyclist who wants to merge left", "the
 # driver behind chose to overtake us": another road user's intention, said with a modal or an intent verb
 # (tested before purpose clauses, whose "to" it shares)
@@ -305,7 +344,10 @@ _OTHER_AGENT_INTENT = re.compile(
     r"(?:\s+" + _WHERE + r")?(?:\s*,?\s*(?:that|which|who))?\s+(?:(?:is|are)\s+)?(?:(?:[a-z]+ly|also|still|soon)\s+)?"
     r"(?:(?:may|might|could|can|will|would|should|must)|(?:wants?|plans?|intends?|tries|trying|means?|seems?|appears?|"
     r"likely|about|going|decides?|decided|chooses|chose|opts|opted|signals?|signall?ing|preparing|prepares?|waiting|"
-    r"waits|ready|looking)\s+to)\s+$")
+    r"waits|ready|looking)\s+to)\s+$"
+)
+
+
 def _others_intent(text: str, start: int) -> bool:
     """The maneuver at ``start`` is another road user's intention (_OTHER_AGENT_INTENT). A bare "the vehicle"
     or "the car" ("The light is red. The vehicle will stop at the line.") may be the ego speaking of itself,
@@ -318,7 +360,7 @@ def _others_intent(text: str, start: int) -> bool:
     placed = _WHERE_OR_WHICH.match(text, m.end("who")) is not None  # "the car ahead may turn"
     bare = _BARE_DETERMINER.search(text, 0, m.start("who")) is not None  # "the car", "this vehicle"
     # "the car ahead is braking; the car will stop soon": the car already spoken of
-    spoken_of = re.search(rf"\b{m.group('who')}s?\b", text[:m.start("who")]) is not None
+    spoken_of = re.search(rf"\b{m.group('who')}s?\b", text[: m.start("who")]) is not None
     return placed or not bare or spoken_of
 
 
@@ -343,15 +385,20 @@ _RESUME = re.compile(
     r"(?:(?:we|i|ego|the\s+ego(?:\s+vehicle)?)\s+(?:will\s+|ll\s+|should\s+|must\s+|(?:need|have|has|needs)\s+to\s+|"
     r"(?:am|are|is|re|m)\s+going\s+to\s+)?)?(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|"
     r"accelerate|decelerate|continue|proceed|wait|follow|create|open|leave|move|shift|go|brake|reduce|speed|let|give|"
-    r"come|creep|inch|pull|reverse|back|remain|match|prepare)\b)")
+    r"come|creep|inch|pull|reverse|back|remain|match|prepare)\b)"
+)
 # ... and ", but" before the ego named as the subject (", but we stay in our lane"; not ", but keep distance in
 # case it brakes", where the clause may still be about the other road user, nor ", but yield signs are posted")
-_RESUME_BUT = re.compile(r",\s*but\s+(?:we|i|ego|the\s+ego(?:\s+vehicle)?)\s+(?:will\s+|ll\s+|should\s+|must\s+)?"
-                         r"(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|accelerate|decelerate|"
-                         r"continue|proceed|wait|follow|move|shift|go|brake|remain|match)\b)")
+_RESUME_BUT = re.compile(
+    r",\s*but\s+(?:we|i|ego|the\s+ego(?:\s+vehicle)?)\s+(?:will\s+|ll\s+|should\s+|must\s+)?"
+    r"(?P<verb>(?:keep|stay|hold|maintain|slow|stop|change|merge|turn|nudge|yield|accelerate|decelerate|"
+    r"continue|proceed|wait|follow|move|shift|go|brake|remain|match)\b)"
+)
 _PREPOSITION = re.compile(r"(?:at|in|with|to|for|on)\b")  # "... lane at the same speed" is no road's maneuver
-_MODAL = re.compile(r"\b(?:will|would|may|might|could|can|shall|should|must|(?:going|about|is|are|wants?|tends?|"
-                    r"has|have|needs?|trying|tries)\s+to)\b")
+_MODAL = re.compile(
+    r"\b(?:will|would|may|might|could|can|shall|should|must|(?:going|about|is|are|wants?|tends?|"
+    r"has|have|needs?|trying|tries)\s+to)\b"
+)
 # "the light is red, so stop", "the lead car is braking, so slow down": the clause before ", so" is the reason
 # when it describes a state, not when it commands ("change lanes left, so accelerate" is two actions)
 _SO = re.compile(r",\s*so\s+(?!that\b)")
@@ -360,7 +407,8 @@ _SO = re.compile(r",\s*so\s+(?!that\b)")
 _IMPERATIVE_LEAD = re.compile(
     r"\s*(?:(?:please|now|then|let\s+us|let\s+s)\s+)?"
     r"(?:(?:the\s+)?(?:ego(?:\s+vehicle)?|we|i)\s+(?:will\s+|ll\s+|should\s+|must\s+|can\s+|(?:have|has|need|needs)\s+to\s+"
-    r"|is\s+|are\s+|am\s+|re\s+)?)?")
+    r"|is\s+|are\s+|am\s+|re\s+)?)?"
+)
 # "change lanes if the gap opens": a condition after the maneuver, in the same clause, hedges it
 _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|when(?!\s+\w+ing\b))\b")
 # "do not proceed until the light turns green": a prohibition that lifts at an event holds now, and may lift
@@ -368,46 +416,68 @@ _CONDITION_AFTER = re.compile(r"\b(?:if|once|unless|as\s+soon\s+as|in\s+case|whe
 _UNTIL = re.compile(r"\buntil\b")
 # "start to change lanes left but abort and return", "begin the lane change, then cancel it": begun, then
 # given up, so the maneuver is not made (an abort word before it is a negator: "abort the lane change")
-_ABORT_WORD = (r"(?:abort|aborts|cancel|cancels|abandon|abandons|give\s+up|gives\s+up|call\s+(?:it\s+)?off|"
-               r"calls\s+(?:it\s+)?off)")
+_ABORT_WORD = (
+    r"(?:abort|aborts|cancel|cancels|abandon|abandons|give\s+up|gives\s+up|call\s+(?:it\s+)?off|"
+    r"calls\s+(?:it\s+)?off)"
+)
 _ABORT_OBJECT = r"(?:\s+(?:it|the\s+(?:lane\s+change|merge|pass|overtake|maneuver|manoeuvre|move|attempt|turn)))?"
 # ... with no object but the maneuver itself, and not on a condition ("cancel if a car appears", "abandon
 # the slow lane" and "cancel the turn signal" give up something else)
-_ABORTED = re.compile(r"(?:[^.;,:]|,(?=\s*(?:but|and|then)\b)){0,60}?\b(?:but|and|then)\s+(?:then\s+)?" + _ABORT_WORD + _ABORT_OBJECT +
-                      r"(?!\s+(?:if|unless|when|once|should|in\s+case)\b)(?=\s*(?:$|[.;,]|and\b|because\b|since\b|as\b|due\b|"
-                      r"to\b|return|go\s+back|move\s+back|steer\s+back|stay|remain|keep|hold))")
+_ABORTED = re.compile(
+    r"(?:[^.;,:]|,(?=\s*(?:but|and|then)\b)){0,60}?\b(?:but|and|then)\s+(?:then\s+)?"
+    + _ABORT_WORD
+    + _ABORT_OBJECT
+    + r"(?!\s+(?:if|unless|when|once|should|in\s+case)\b)(?=\s*(?:$|[.;,]|and\b|because\b|since\b|as\b|due\b|"
+    r"to\b|return|go\s+back|move\s+back|steer\s+back|stay|remain|keep|hold))"
+)
 _ABORTABLE = frozenset({"lane_change", "shift", "nudge", "turn", "u_turn"})
 # how hard a slowdown or stop brakes, from words right before or after it in its clause
-_HARD_BEFORE = re.compile(r"\b(?:hard|harder|heavy|heavily|emergency|sudden|suddenly|abrupt|abruptly|panic|harsh|aggressive|"
-                          r"sharp|sharply|slam(?:s|ming)?\s+on\s+the|stomp(?:s|ing)?\s+on\s+the)\s+$")
+_HARD_BEFORE = re.compile(
+    r"\b(?:hard|harder|heavy|heavily|emergency|sudden|suddenly|abrupt|abruptly|panic|harsh|aggressive|"
+    r"sharp|sharply|slam(?:s|ming)?\s+on\s+the|stomp(?:s|ing)?\s+on\s+the)\s+$"
+)
 _HARD_AFTER = re.compile(r"\s+(?:too\s+)?(?:hard|harder|heavily|sharply|abruptly|suddenly|aggressively)\b")
-_GENTLE_BEFORE = re.compile(r"\b(?:gentle|gently|gradual|gradually|smooth|smoothly|slight|slightly|soft|softly|"
-                            r"(?<!the\s)(?<!red\s)(?<!green\s)(?<!yellow\s)(?<!amber\s)(?<!traffic\s)light|lightly|"
-                            r"mild|mildly|progressive|progressively|easy|comfortable|comfortably)\s+$")
-_GENTLE_AFTER = re.compile(r"(?:\s+down)?\s+(?:gently|gradually|smoothly|slightly|softly|lightly|mildly|progressively|"
-                           r"comfortably)\b")
+_GENTLE_BEFORE = re.compile(
+    r"\b(?:gentle|gently|gradual|gradually|smooth|smoothly|slight|slightly|soft|softly|"
+    r"(?<!the\s)(?<!red\s)(?<!green\s)(?<!yellow\s)(?<!amber\s)(?<!traffic\s)light|lightly|"
+    r"mild|mildly|progressive|progressively|easy|comfortable|comfortably)\s+$"
+)
+_GENTLE_AFTER = re.compile(
+    r"(?:\s+down)?\s+(?:gently|gradually|smoothly|slightly|softly|lightly|mildly|progressively|"
+    r"comfortably)\b"
+)
 # "slow down a little", but not "stop a bit before the crosswalk" (where, not how hard)
-_A_LITTLE = re.compile(r"(?:\s+down)?\s+a\s+(?:little|bit|touch)\b(?!\s+(?:before|behind|short|further|farther|later|"
-                       r"ahead|after|past|earlier|sooner|back|beyond|closer)\b)")
-_GENTLE_ITSELF = re.compile(r"\b(?:ease|eases|easing|feather|feathering|coast|coasts|coasting|let\s+off|letting\s+off|"
-                            r"gentle|gradual|smooth|soft|comfortable)\b")
+_A_LITTLE = re.compile(
+    r"(?:\s+down)?\s+a\s+(?:little|bit|touch)\b(?!\s+(?:before|behind|short|further|farther|later|"
+    r"ahead|after|past|earlier|sooner|back|beyond|closer)\b)"
+)
+_GENTLE_ITSELF = re.compile(
+    r"\b(?:ease|eases|easing|feather|feathering|coast|coasts|coasting|let\s+off|letting\s+off|"
+    r"gentle|gradual|smooth|soft|comfortable)\b"
+)
 _HARD_ITSELF = re.compile(r"\b(?:hard|sudden|abrupt|emergency|panic)\b")
 
 
 def _strength(text: str, start: int, end: int, clause: _Clause, maneuver: str) -> Literal["hard", "gentle"] | None:
-    before = text[max(clause.start, start - 30):start]
+    before = text[max(clause.start, start - 30) : start]
     # "hard braking", "brake hard", "come to a sudden stop"
     if _HARD_BEFORE.search(before) or _HARD_AFTER.match(text, end, clause.end) or _HARD_ITSELF.search(text, start, end):
         return "hard"
-    if _GENTLE_BEFORE.search(before) or _GENTLE_AFTER.match(text, end, clause.end) or _GENTLE_ITSELF.search(text, start, end):
+    if (
+        _GENTLE_BEFORE.search(before)
+        or _GENTLE_AFTER.match(text, end, clause.end)
+        or _GENTLE_ITSELF.search(text, start, end)
+    ):
         return "gentle"
     if maneuver == "slow" and _A_LITTLE.match(text, end, clause.end):
         return "gentle"
     return None
 
 
-_ABORT_BEFORE = re.compile(r"\b(?:abort|aborting|cancel|cancelling|canceling|call\s+off|calling\s+off|abandon|abandoning|"
-                           r"give\s+up\s+on|giving\s+up\s+on)\s+(?:the\s+|our\s+|this\s+|a\s+)?(?:planned\s+|attempted\s+)?$")
+_ABORT_BEFORE = re.compile(
+    r"\b(?:abort|aborting|cancel|cancelling|canceling|call\s+off|calling\s+off|abandon|abandoning|"
+    r"give\s+up\s+on|giving\s+up\s+on)\s+(?:the\s+|our\s+|this\s+|a\s+)?(?:planned\s+|attempted\s+)?$"
+)
 # "If the pedestrian steps into the crosswalk, yield": a clause that opens with a condition hedges the
 # maneuver right after its comma however long the condition is (the hedge window only reaches 40 characters)
 _IF_OPENED = re.compile(r"(?:^|[,;])\s*(?:(?:and|but|so|or)\s+)?(?:only\s+)?(?:if|unless|in\s+case)\b[^,;]*,[^,;]*$")
@@ -441,7 +511,7 @@ def _segments(text: str, lex: Lexicon) -> list[tuple[int, int, int, bool]]:
             step += 1
         pos = start
         for sm in lex.sequence.finditer(text, start, s_end):
-            if text[pos:sm.start()].strip():
+            if text[pos : sm.start()].strip():
                 spans.append((pos, sm.start(), step, weighed))
                 step += 1
             pos = sm.end()
@@ -471,8 +541,14 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
     head = lead
     opener = next((c for c in lex.causal if c != " so " and (" " + seg[lead:]).startswith(c)), None)
     if opener is None:
-        opener = next((c for c in lex.causal_openers if (" " + seg[lead:]).startswith(c)
-                       and seg.find(",", lead + len(c) - 1) >= 0), None)
+        opener = next(
+            (
+                c
+                for c in lex.causal_openers
+                if (" " + seg[lead:]).startswith(c) and seg.find(",", lead + len(c) - 1) >= 0
+            ),
+            None,
+        )
         if opener is not None:
             body = lead + len(opener) - 1
             end = _situation_end(text, a + body, a + seg.find(",", body), starts)
@@ -486,11 +562,15 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
             return [_Clause(a, b, True, b)]
         cuts.append((0, comma + 1))
         head = comma + 1
-    elif (so := _SO.search(seg, lead)) is not None and (
+    elif (
+        (so := _SO.search(seg, lead)) is not None
+        and (
             not (before := any(a <= x < a + so.start() for x in starts))
             # ", so slow down" and ", so we will slow down": a command, or the ego announcing one, follows
-            or any(_IMPERATIVE_LEAD.fullmatch(text, a + so.end(), x) for x in starts if x >= a + so.end())) and not any(
-            0 < padded.find(c, 1) <= so.start() for c in lex.causal):
+            or any(_IMPERATIVE_LEAD.fullmatch(text, a + so.end(), x) for x in starts if x >= a + so.end())
+        )
+        and not any(0 < padded.find(c, 1) <= so.start() for c in lex.causal)
+    ):
         # with a maneuver before it, the reason is only the clause right before ", so" ("no need to stop, the
         # crosswalk is clear, so continue"), and only if that clause describes rather than commands: one that
         # opens with a maneuver is an imperative ("change lanes left, so accelerate" is two actions), one that
@@ -505,8 +585,11 @@ def _clauses(text: str, a: int, b: int, lex: Lexicon, starts: Sequence[int] = ()
         at = min((i - 1 for c in lex.causal if (i := padded.find(c, pos + 1)) > 0), default=None)
         if at is None:
             break
-        resume = min((m for m in (_RESUME.search(seg, at + 1), _RESUME_BUT.search(seg, at + 1)) if m is not None),
-                     key=lambda m: m.start(), default=None)
+        resume = min(
+            (m for m in (_RESUME.search(seg, at + 1), _RESUME_BUT.search(seg, at + 1)) if m is not None),
+            key=lambda m: m.start(),
+            default=None,
+        )
         if resume is not None and _MODAL.search(seg, at, resume.start()):
             resume = None  # "because the bus will pull out, and merge left": still the bus
         cuts.append((max(at, pos), resume.end() - len(resume.group("verb")) if resume else len(seg)))
@@ -545,9 +628,30 @@ def _situation_end(text: str, body: int, comma: int, starts: Sequence[int]) -> i
 _DETERMINERS = frozenset({"a", "an", "the", "any", "no", "our", "its", "their"})
 # "with a slight nudge to the left,", "with light braking,": a maneuver with only its own modifiers; "with the
 # lane change complete," or "with a right turn coming up," is the situation
-_MANNER_WORDS = frozenset({"a", "an", "slight", "gentle", "light", "quick", "smooth", "small", "careful", "brief",
-                           "short", "soft", "firm", "moderate", "gradual", "steady", "ego"})
-_MANNER_TAIL = re.compile(r"[a-z-]+(?:\s+(?:to\s+the\s+)?(?:left|right|down|up|over|lanes?|slightly|gently|ing))*\s*,?$")
+_MANNER_WORDS = frozenset(
+    {
+        "a",
+        "an",
+        "slight",
+        "gentle",
+        "light",
+        "quick",
+        "smooth",
+        "small",
+        "careful",
+        "brief",
+        "short",
+        "soft",
+        "firm",
+        "moderate",
+        "gradual",
+        "steady",
+        "ego",
+    }
+)
+_MANNER_TAIL = re.compile(
+    r"[a-z-]+(?:\s+(?:to\s+the\s+)?(?:left|right|down|up|over|lanes?|slightly|gently|ing))*\s*,?$"
+)
 _NEAR = 120  # characters before a maneuver that the prefix tests look at
 
 
@@ -555,14 +659,16 @@ def _other_agent(text: str, clause_start: int, start: int) -> bool:
     """The maneuver word at ``start`` describes another road user ("the car ahead is slowing"), not the ego."""
     # the pattern ends at the maneuver, so a bounded window suffices (a whole-clause search made long CoTs
     # quadratic)
-    near = text[max(clause_start, start - _NEAR):start]
+    near = text[max(clause_start, start - _NEAR) : start]
     return bool(_OTHER_AGENT.search(near)) and not _PREPOSITION.match(text, start)
 
 
 # "a car ... is waiting to turn left across our path but is yielding", "a car ahead is signalling right and
 # slowing": a verb whose subject is left out continues the clause of the road user before it
-_ELIDED = re.compile(r"(?:\b(?:and|but)\s+(?:is|are)\s+(?:(?:[a-z]+ly|also|still|now)\s+)?"
-                     r"|\b(?:is|are)\s+[a-z]+ing(?:\s+(?:to\s+the\s+)?(?:left|right))?\s+(?:and|but|or)\s+)$")
+_ELIDED = re.compile(
+    r"(?:\b(?:and|but)\s+(?:is|are)\s+(?:(?:[a-z]+ly|also|still|now)\s+)?"
+    r"|\b(?:is|are)\s+[a-z]+ing(?:\s+(?:to\s+the\s+)?(?:left|right))?\s+(?:and|but|or)\s+)$"
+)
 
 
 def _elided_other(text: str, clause_start: int, start: int) -> bool:
@@ -571,7 +677,7 @@ def _elided_other(text: str, clause_start: int, start: int) -> bool:
     word = _WORD.match(text, start)
     if word is None or not word.group().endswith("ing"):
         return False
-    near = text[max(clause_start, start - _NEAR):start]
+    near = text[max(clause_start, start - _NEAR) : start]
     if not _ELIDED.search(near) or _EGO_WORD.search(near):
         return False
     return bool(_AGENT_SUBJECT.search(near))
@@ -579,8 +685,10 @@ def _elided_other(text: str, clause_start: int, start: int) -> bool:
 
 _EGO_WORD = re.compile(r"\b(?:we|i|ego)\b|\b(?:our|my)\s+(?:car|vehicle)\b")  # the ego as a subject
 # a road user as a subject: "a car (in the opposite direction) is ...", unbroken by a comma
-_AGENT_SUBJECT = re.compile(r"\b(?:a|an|the|another|that|this)\s+(?:[a-z-]+\s+){0,2}?(?:" + _ROAD_USERS + r")\b"
-                            r"(?:\s+[a-z-]+){0,8}?\s+(?:is|are)\b")
+_AGENT_SUBJECT = re.compile(
+    r"\b(?:a|an|the|another|that|this)\s+(?:[a-z-]+\s+){0,2}?(?:" + _ROAD_USERS + r")\b"
+    r"(?:\s+[a-z-]+){0,8}?\s+(?:is|are)\b"
+)
 
 
 def _joined_to_other(claims: list[Claim], text: str, start: int, step: int) -> bool:
@@ -588,27 +696,36 @@ def _joined_to_other(claims: list[Claim], text: str, start: int, step: int) -> b
     if not claims or claims[-1].segment != step or claims[-1].modality != "reason":
         return False
     word = _WORD.match(text, start)
-    return (word is not None and word.group().endswith("ing") and bool(_JOINED_GERUND.fullmatch(text, claims[-1].span[1], start))
-            and not _GERUND_SUBJECT.match(text, start))
+    return (
+        word is not None
+        and word.group().endswith("ing")
+        and bool(_JOINED_GERUND.fullmatch(text, claims[-1].span[1], start))
+        and not _GERUND_SUBJECT.match(text, start)
+    )
 
 
 # "slow down to stop at the line": after a slowing verb, "to stop" is the slowdown's purpose, which may lie
 # past the horizon ("come to stop", "bring the car to stop" are the stop itself)
-_SLOWING_BEFORE = re.compile(r"\b(?:slow|slows|slowing|brake|brakes|braking|decelerate|decelerates|decelerating|"
-                             r"ease|eases|easing)\b(?:\s+(?:down|off|gently|gradually|smoothly|steadily|early))*\s+$")
+_SLOWING_BEFORE = re.compile(
+    r"\b(?:slow|slows|slowing|brake|brakes|braking|decelerate|decelerates|decelerating|"
+    r"ease|eases|easing)\b(?:\s+(?:down|off|gently|gradually|smoothly|steadily|early))*\s+$"
+)
 
 
 def _purpose_at(seg: str, start: int, end: int, lex: Lexicon) -> int:
     for m in _PURPOSE.finditer(seg, start, end):
         slowing_to_stop = m.group(1) == "stop" and _SLOWING_BEFORE.search(seg, start, m.start()) is not None
-        if ((m.group(1) in lex.purpose_skip and not slowing_to_stop) or m.group(1).endswith("ing")
-                or _CATENATIVE.search(seg, 0, m.start())):
+        if (
+            (m.group(1) in lex.purpose_skip and not slowing_to_stop)
+            or m.group(1).endswith("ing")
+            or _CATENATIVE.search(seg, 0, m.start())
+        ):
             continue
         if m.group(1) in _KEPT_UP and _WORK.search(seg, 0, m.start()):
             continue
         if _CONTRAST_NOT.search(seg, 0, m.start()):
             continue
-        if any(h.endswith(" to") and (seg[:m.start()] + "to").endswith(h) for h in lex.hedges):
+        if any(h.endswith(" to") and (seg[: m.start()] + "to").endswith(h) for h in lex.hedges):
             continue  # "be ready to yield": a hedge, not a purpose
         return m.start()
     return end
@@ -630,7 +747,7 @@ _FOR_OTHERS = re.compile(r"\s*(?:in\s+order\s+)?to\s+(?:let|allow|give|help|enab
 def _in_purpose(text: str, start: int, clause: _Clause) -> bool:
     if start < clause.purpose_at or _PURPOSE_END.search(text, clause.purpose_at, start):
         return False
-    if not text[clause.start:clause.purpose_at].strip() and _EGO_ANNOUNCES.search(text, clause.purpose_at, start):
+    if not text[clause.start : clause.purpose_at].strip() and _EGO_ANNOUNCES.search(text, clause.purpose_at, start):
         return False
     means = _MEANS.search(text, max(clause.start, start - 8), start) is not None
     return not means or _FOR_OTHERS.match(text, clause.purpose_at) is not None
@@ -644,7 +761,7 @@ _PHRASE_END = re.compile(r",|;|\b(?:but|then)\b")
 
 def _after_last(pattern: re.Pattern[str], prefix: str) -> str:
     ends = [m.end() for m in pattern.finditer(prefix)]
-    return prefix[ends[-1]:] if ends else prefix
+    return prefix[ends[-1] :] if ends else prefix
 
 
 def _negated(prefix: str, lex: Lexicon) -> bool:
@@ -659,8 +776,10 @@ def _after_in_clause(text: str, end: int, clause_end: int) -> str:
 
 
 # "accelerating now would be dangerous": a maneuver that a modal follows is weighed, not done
-_MODAL_AFTER = re.compile(r"^\s*(?:(?:right\s+now|now|here|immediately|just|too|at\s+this\s+point)\s+)?"
-                          r"(?:would|could|might|may)\b")
+_MODAL_AFTER = re.compile(
+    r"^\s*(?:(?:right\s+now|now|here|immediately|just|too|at\s+this\s+point)\s+)?"
+    r"(?:would|could|might|may)\b"
+)
 
 
 # "then turn right once the crosswalk is clear": in a later step, a time at which it happens, not a doubt
@@ -679,20 +798,24 @@ _ITS_OWN = re.compile(r"(?:\b(?:its|their|his|her)|'s)\s+$")
 _FOR_ANOTHER = re.compile(r"\s+for\s+(?:it|them|him|her|the\s+\w+|other)\b")
 # "a lane change is not possible", "overtaking is unsafe here": the maneuver, named as a subject, is ruled
 # out (a prohibition); "stopping is not required" only says it is not needed (no commitment either way)
-_RULED_OUT = re.compile(r"\s*(?:here\s+|now\s+|right\s+now\s+|currently\s+)?(?:is|are|would\s+be|seems|looks)\s+(?:"
-                        r"(?P<out>(?:not|no\s+longer|never)\s+(?:possible|allowed|permitted|safe|an\s+option|advisable|wise|"
-                        r"feasible|legal|viable|appropriate)|(?:not|no\s+longer|never)\s+(?:the\s+|a\s+)?(?:right|best|safe|safest|correct|"
-                        r"appropriate|wise|good)\s+(?:choice|option|move|call|idea|decision|action|thing\s+to\s+do)|a\s+bad\s+idea|impossible|unsafe|illegal|prohibited|forbidden|not\s+an?\s+option|"
-                        r"dangerous|risky|hazardous|reckless|a\s+mistake|too\s+risky|too\s+dangerous)|"
-                        r"(?P<unneeded>(?:not|no\s+longer)\s+(?:required|needed|necessary|warranted)|unnecessary|unneeded))\b")
+_RULED_OUT = re.compile(
+    r"\s*(?:here\s+|now\s+|right\s+now\s+|currently\s+)?(?:is|are|would\s+be|seems|looks)\s+(?:"
+    r"(?P<out>(?:not|no\s+longer|never)\s+(?:possible|allowed|permitted|safe|an\s+option|advisable|wise|"
+    r"feasible|legal|viable|appropriate)|(?:not|no\s+longer|never)\s+(?:the\s+|a\s+)?(?:right|best|safe|safest|correct|"
+    r"appropriate|wise|good)\s+(?:choice|option|move|call|idea|decision|action|thing\s+to\s+do)|a\s+bad\s+idea|impossible|unsafe|illegal|prohibited|forbidden|not\s+an?\s+option|"
+    r"dangerous|risky|hazardous|reckless|a\s+mistake|too\s+risky|too\s+dangerous)|"
+    r"(?P<unneeded>(?:not|no\s+longer)\s+(?:required|needed|necessary|warranted)|unnecessary|unneeded))\b"
+)
 
 
 def _hedged(prefix: str, lex: Lexicon, later: bool = False) -> bool:
     window_words, phrase_words = lex.hedge_regexes[later]
     window = prefix[-40:]
     phrase = _after_last(_PHRASE_END, window)
-    return bool((window_words is not None and window_words.search(window))
-                or (phrase_words is not None and phrase_words.search(phrase)))
+    return bool(
+        (window_words is not None and window_words.search(window))
+        or (phrase_words is not None and phrase_words.search(phrase))
+    )
 
 
 def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
@@ -717,9 +840,16 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
         taken.append((start, end))
         accepted.append((start, end, pat, d))
     accepted.sort(key=lambda f: f[0])
-    accepted = [f for i, f in enumerate(accepted) if not (
-        f[2].maneuver == "proceed" and _AUXILIARY.fullmatch(text, f[0], f[1]) and i + 1 < len(accepted)
-        and _AUX_GAP.fullmatch(text, f[1], accepted[i + 1][0]))]
+    accepted = [
+        f
+        for i, f in enumerate(accepted)
+        if not (
+            f[2].maneuver == "proceed"
+            and _AUXILIARY.fullmatch(text, f[0], f[1])
+            and i + 1 < len(accepted)
+            and _AUX_GAP.fullmatch(text, f[1], accepted[i + 1][0])
+        )
+    ]
 
     segments = _segments(text, lex)
     claims: list[Claim] = []
@@ -732,7 +862,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             if not a <= start < b:
                 continue
             clause = next(c for c in clauses if c.start <= start < c.end)
-            prefix = text[max(clause.start, start - _NEAR):start]  # every prefix test looks at the end only
+            prefix = text[max(clause.start, start - _NEAR) : start]  # every prefix test looks at the end only
             negated = _negated(prefix, lex)
             ruled = _RULED_OUT.match(text, end)
             if ruled is not None and _RISK.search(ruled.group()) and _CONCESSION.match(text, ruled.end()):
@@ -740,9 +870,14 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
             negated = negated or (ruled is not None and ruled.group("out") is not None)
             aborted = pat.maneuver in _ABORTABLE and bool(_ABORTED.match(text, end, b) or _ABORT_BEFORE.search(prefix))
             negated = negated or aborted  # "start to change lanes left but abort": no lane change is made
-            ruled_gerund = (ruled is not None and ruled.group("out") is not None and text[start:end].split()[0].endswith("ing")
-                            and not _other_agent(text, clause.start, start) and not _ITS_OWN.search(text, 0, start)
-                            and not _FOR_ANOTHER.match(text, ruled.end()))
+            ruled_gerund = (
+                ruled is not None
+                and ruled.group("out") is not None
+                and text[start:end].split()[0].endswith("ing")
+                and not _other_agent(text, clause.start, start)
+                and not _ITS_OWN.search(text, 0, start)
+                and not _FOR_ANOTHER.match(text, ruled.end())
+            )
             if clause.reason and ruled_gerund and not _hedged(prefix, lex):
                 modality: Modality = "action"  # "..., so swerving is not an option": the ego's, even in a reason
             elif clause.reason or _others_intent(text, start):
@@ -751,20 +886,37 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 modality = "goal"
             elif _AFTER_GERUND.search(prefix):
                 modality = "earlier"
-            elif (_other_agent(text, clause.start, start) or _BLOCKED.search(prefix)
-                  or _joined_to_other(claims, text, start, step) or _elided_other(text, clause.start, start)):
+            elif (
+                _other_agent(text, clause.start, start)
+                or _BLOCKED.search(prefix)
+                or _joined_to_other(claims, text, start, step)
+                or _elided_other(text, clause.start, start)
+            ):
                 modality = "reason"
-            elif (ruled is not None and ruled.group("out") is not None and not _hedged(prefix, lex)
-                  and not _WHILE.search(prefix) and not _if_opened(text, clause.start, start)
-                  and not _CONDITION_AFTER.search(_after_in_clause(text, ruled.end(), clause.end))):
+            elif (
+                ruled is not None
+                and ruled.group("out") is not None
+                and not _hedged(prefix, lex)
+                and not _WHILE.search(prefix)
+                and not _if_opened(text, clause.start, start)
+                and not _CONDITION_AFTER.search(_after_in_clause(text, ruled.end(), clause.end))
+            ):
                 modality = "action"  # "changing lanes would be unsafe": ruled out now, not weighed
-            elif (_hedged(prefix, lex, step > 0) or _CONSIDERED.search(prefix)
-                  or (_WHILE.search(prefix) and (pat.maneuver not in _HELD_MEANWHILE
-                                                  or _WHILE_OPENS.fullmatch(text, clause.start, start)
-                                                  or _CONCEDED.match(text, end)))
-                  or _conditional(text, end, clause.end, step > 0)
-                  or _if_opened(text, clause.start, start)
-                  or (ruled is not None and ruled.group("unneeded") is not None)):
+            elif (
+                _hedged(prefix, lex, step > 0)
+                or _CONSIDERED.search(prefix)
+                or (
+                    _WHILE.search(prefix)
+                    and (
+                        pat.maneuver not in _HELD_MEANWHILE
+                        or _WHILE_OPENS.fullmatch(text, clause.start, start)
+                        or _CONCEDED.match(text, end)
+                    )
+                )
+                or _conditional(text, end, clause.end, step > 0)
+                or _if_opened(text, clause.start, start)
+                or (ruled is not None and ruled.group("unneeded") is not None)
+            ):
                 modality = "hedged"
             else:
                 modality = "action"
@@ -778,20 +930,34 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                 # "don't accelerate above 50 km/h" caps the speed, "do not slow below 20 km/h" floors it
                 maneuver, negated = "keep_speed", False
                 target = replace(target, bound="at_most" if pat.maneuver == "accelerate" else "at_least")
-            claims.append(Claim(
-                maneuver=maneuver, axis=pat.axis, direction=d, text=text[start:end], span=(start, end),
-                order=0, segment=step, modality=modality, negated=negated,
-                standstill=pat.standstill,
-                until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
-                target=target, aborted=aborted,
-                strength=_strength(text, start, end, clause, maneuver) if maneuver in ("slow", "stop") else None,
-            ))
+            claims.append(
+                Claim(
+                    maneuver=maneuver,
+                    axis=pat.axis,
+                    direction=d,
+                    text=text[start:end],
+                    span=(start, end),
+                    order=0,
+                    segment=step,
+                    modality=modality,
+                    negated=negated,
+                    standstill=pat.standstill,
+                    until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
+                    target=target,
+                    aborted=aborted,
+                    strength=_strength(text, start, end, clause, maneuver) if maneuver in ("slow", "stop") else None,
+                )
+            )
     claims = _merge_otherwise(_merge_alternatives(claims, text), text, [(a, b) for a, b, _, w in segments if w])
     ordered = sorted(claims, key=lambda c: (c.step, c.span[0]))
     # spans index the parsed text; quotes come from the CoT's own words ("keeps lane", not "keep lane")
-    return ParsedCot(text=text, straight_intent=straight, claims=tuple(
-        replace(c, order=i, text=original[where[c.span[0]]:where[c.span[1]]]) for i, c in enumerate(ordered)
-    ))
+    return ParsedCot(
+        text=text,
+        straight_intent=straight,
+        claims=tuple(
+            replace(c, order=i, text=original[where[c.span[0]] : where[c.span[1]]]) for i, c in enumerate(ordered)
+        ),
+    )
 
 
 # "if the pedestrian steps out, stop; otherwise proceed slowly": the branches of one condition
@@ -800,23 +966,38 @@ _OTHERWISE = re.compile(r"[\s,;.]*(?:otherwise|or\s+else|else|if\s+not)\s*,?\s*$
 
 def _with_alternative(prev: Claim, c: Claim, text: str) -> Claim:
     """``prev`` with ``c``'s maneuver and side as one more alternative, quoted from ``prev`` through ``c``."""
-    return replace(prev, alternatives=(*prev.alternatives, c.maneuver),
-                   alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),
-                   text=text[prev.span[0]:c.span[1]], span=(prev.span[0], c.span[1]))
+    return replace(
+        prev,
+        alternatives=(*prev.alternatives, c.maneuver),
+        alternative_directions=(*(d for _, d in prev.options[1:]), c.direction),
+        text=text[prev.span[0] : c.span[1]],
+        span=(prev.span[0], c.span[1]),
+    )
 
 
 def _merge_otherwise(claims: list[Claim], text: str, weighed: Sequence[tuple[int, int]]) -> list[Claim]:
-    """"If X, stop; otherwise proceed slowly" commits to one of two speed maneuvers, whichever the condition
+    """ "If X, stop; otherwise proceed slowly" commits to one of two speed maneuvers, whichever the condition
     turns out: one firm claim with the second as its alternative. Lateral branches stay hedged (a firm "lane
     change left or keep lane" would excuse a lane change either way), as do branches across axes, in a
     sentence that weighs options, or with a speed stated as a number."""
     out: list[Claim] = []
     for c in claims:
         prev = out[-1] if out else None
-        if (prev is not None and prev.modality == "hedged" and c.modality == "hedged" and prev.segment == c.segment
-                and prev.axis == c.axis == "longitudinal" and not prev.negated and not c.negated and not c.alternatives
-                and prev.target is None and c.target is None and not any(a <= prev.span[0] < b for a, b in weighed)
-                and _OTHERWISE.search(text, prev.span[1], c.span[0]) and "if " in text[max(0, prev.span[0] - 80):prev.span[0]]):
+        if (
+            prev is not None
+            and prev.modality == "hedged"
+            and c.modality == "hedged"
+            and prev.segment == c.segment
+            and prev.axis == c.axis == "longitudinal"
+            and not prev.negated
+            and not c.negated
+            and not c.alternatives
+            and prev.target is None
+            and c.target is None
+            and not any(a <= prev.span[0] < b for a, b in weighed)
+            and _OTHERWISE.search(text, prev.span[1], c.span[0])
+            and "if " in text[max(0, prev.span[0] - 80) : prev.span[0]]
+        ):
             out[-1] = replace(_with_alternative(prev, c, text), modality="action")
             continue
         out.append(c)
@@ -824,7 +1005,9 @@ def _merge_otherwise(claims: list[Claim], text: str, weighed: Sequence[tuple[int
 
 
 # "turn left or right", "change lanes left/right": the same maneuver toward the other side
-_OTHER_SIDE = re.compile(r"\s*(?:/|or)\s*(?:to\s+the\s+)?(?P<dir>left|right)\b(?![\s-]*(?:lanes?|side|shoulder|edge)\b)")
+_OTHER_SIDE = re.compile(
+    r"\s*(?:/|or)\s*(?:to\s+the\s+)?(?P<dir>left|right)\b(?![\s-]*(?:lanes?|side|shoulder|edge)\b)"
+)
 
 
 def _merge_alternatives(claims: list[Claim], text: str) -> list[Claim]:
@@ -834,14 +1017,19 @@ def _merge_alternatives(claims: list[Claim], text: str) -> list[Claim]:
     for c in claims:
         if out:
             prev = out[-1]
-            between = text[prev.span[1]:c.span[0]]
+            between = text[prev.span[1] : c.span[0]]
             if prev.target is not None and prev.target.text in between:  # "slow down to 20 km/h or stop"
-                between = between[between.index(prev.target.text) + len(prev.target.text):]
+                between = between[between.index(prev.target.text) + len(prev.target.text) :]
             if prev.axis == c.axis and prev.segment == c.segment and re.fullmatch(r"\s*(?:/|or)\s*", between):
                 out[-1] = _with_alternative(prev, c, text)
                 continue
         if c.direction is not None and (m := _OTHER_SIDE.match(text, c.span[1])) and m.group("dir") != c.direction:
-            c = replace(c, alternatives=(c.maneuver,), alternative_directions=(m.group("dir"),),
-                        text=text[c.span[0]:m.end()], span=(c.span[0], m.end()))
+            c = replace(
+                c,
+                alternatives=(c.maneuver,),
+                alternative_directions=(m.group("dir"),),
+                text=text[c.span[0] : m.end()],
+                span=(c.span[0], m.end()),
+            )
         out.append(c)
     return out

@@ -48,15 +48,21 @@ def load_labelled(path: str | Path) -> list[dict]:
     rows = []
     for i, row in json_objects(path, "cot"):
         if "firm" not in row:
-            raise DataError("missing field (the labelled firm claims; [] when there are none)", file=str(path),
-                            entry=f"line {i}", field="firm")
+            raise DataError(
+                "missing field (the labelled firm claims; [] when there are none)",
+                file=str(path),
+                entry=f"line {i}",
+                field="firm",
+            )
         for key in ("firm", "prohibited"):
             items = row.get(key, [])
             if not isinstance(items, list) or not all(
-                    isinstance(x, list) and len(x) == 2 and isinstance(x[0], str) and x[1] in (None, "left", "right")
-                    for x in items):
-                raise DataError("must be a list of [maneuver, 'left'|'right'|null]", file=str(path),
-                                entry=f"line {i}", field=key)
+                isinstance(x, list) and len(x) == 2 and isinstance(x[0], str) and x[1] in (None, "left", "right")
+                for x in items
+            ):
+                raise DataError(
+                    "must be a list of [maneuver, 'left'|'right'|null]", file=str(path), entry=f"line {i}", field=key
+                )
             row[key] = [(m, d) for m, d in items]
         rows.append(row)
     if not rows:

@@ -18,28 +18,36 @@ _ADVERBS = r"(?:(?:[a-z]+ly|then|now|also|first|still|further|immediately|again|
 # names that only the ego goes by: "ego", "the ego vehicle", "our car", "the AV", "the autonomous car"
 _EGO_SUBJECT = re.compile(
     r"\b(?P<subject>(?:the\s+)?ego(?:\s+(?:vehicle|car))?|our\s+(?:vehicle|car)|the\s+av|the\s+host\s+vehicle|"
-    r"the\s+(?:autonomous|self-driving|automated|driverless)\s+(?:vehicle|car))\s+" + _ADVERBS + r"(?P<verb>[a-z]+)\b")
+    r"the\s+(?:autonomous|self-driving|automated|driverless)\s+(?:vehicle|car))\s+" + _ADVERBS + r"(?P<verb>[a-z]+)\b"
+)
 # "The vehicle keeps to its lane as ...": a CoT that opens a sentence on a bare "the vehicle" or "the car"
 # may mean itself, but only where it neither speaks of the ego in the first person nor gives it commands
 # (then "the vehicle" is somebody else: "the vehicle merges into our lane"; "the vehicle merges from the
 # right; yield to it")
-_BARE_SUBJECT = re.compile(r"\s*(?:[a-z-]+(?:\s+[a-z-]+){0,5}\s*,\s*)?(?P<subject>the\s+(?:vehicle|car))\s+" + _ADVERBS
-                           + r"(?P<verb>[a-z]+)\b")
+_BARE_SUBJECT = re.compile(
+    r"\s*(?:[a-z-]+(?:\s+[a-z-]+){0,5}\s*,\s*)?(?P<subject>the\s+(?:vehicle|car))\s+" + _ADVERBS + r"(?P<verb>[a-z]+)\b"
+)
 # "the vehicle stops suddenly in front": a car whose action is placed where the ego sees it is somebody else
 _AHEAD = re.compile(r"\s+(?:[a-z]+\s+)?(?:in\s+front|ahead|across|in\s+our\s+lane|into\s+our\s+lane)\b")
 _FIRST_PERSON = re.compile(r"\b(?:we|us|our|ours|ego|i|my)\b")
 _COMMAND = re.compile(r"\s*(?:then\s+|now\s+|please\s+|so\s+)?(?P<verb>[a-z]+)\b")
 # a later verb of the same subject in the same sentence: "ego switches lanes and gives way, then matches ..."
-_EGO_NEXT_VERB = re.compile(r"(?:,\s*|\s)(?:and|then|or|nor|and\s+then|before|after\s+which)\s+(?:[a-z]+ly\s+)?(?P<verb>[a-z]+)\b")
+_EGO_NEXT_VERB = re.compile(
+    r"(?:,\s*|\s)(?:and|then|or|nor|and\s+then|before|after\s+which)\s+(?:[a-z]+ly\s+)?(?P<verb>[a-z]+)\b"
+)
 # "the car behind ego slows", "a motorcycle passes ego": here ego is an object, not the subject
-_OBJECT_BEFORE = re.compile(r"\b(?:of|behind|beside|around|past|near|to|than|from|with|by|toward|towards|alongside|"
-                            r"passes|overtakes|passing|overtaking|follows|following|cuts|approaches)\s+$")
+_OBJECT_BEFORE = re.compile(
+    r"\b(?:of|behind|beside|around|past|near|to|than|from|with|by|toward|towards|alongside|"
+    r"passes|overtakes|passing|overtaking|follows|following|cuts|approaches)\s+$"
+)
 _THEN_VERB = re.compile(r"(?:,\s*(?:and\s+)?then|\s+and\s+then|,\s*after\s+which)\s+(?:[a-z]+ly\s+)?(?P<verb>[a-z]+)\b")
 # a subordinate clause or a new subject ends the ego's chain of verbs ("ego keeps its lane while the truck
 # merges left and slows"; "ego holds its lane and the bus then pulls over")
-_CHAIN_END = re.compile(r"\b(?:while|whereas|as|since|because|due\s+to|given|which|who|that|when|whenever|until|"
-                        r"although|though|unless|if)\b|(?:,\s*|\b)(?:and|then|or|but)\s+(?:then\s+)?"
-                        r"(?:the|a|an|it|its|they|another|traffic)\b")
+_CHAIN_END = re.compile(
+    r"\b(?:while|whereas|as|since|because|due\s+to|given|which|who|that|when|whenever|until|"
+    r"although|though|unless|if)\b|(?:,\s*|\b)(?:and|then|or|but)\s+(?:then\s+)?"
+    r"(?:the|a|an|it|its|they|another|traffic)\b"
+)
 
 
 def _base_form(word: str, verbs: frozenset[str]) -> str | None:
@@ -61,7 +69,8 @@ def ego_base_forms(text: str, verbs: frozenset[str]) -> tuple[str, list[int]]:
     edits: dict[int, tuple[int, str]] = {}  # start -> (end, base form)
     self_named = _FIRST_PERSON.search(text) is not None or any(
         (c := _COMMAND.match(text, *m.span())) is not None and c.group("verb") in verbs
-        for m in _CLAUSE_SPAN.finditer(text))
+        for m in _CLAUSE_SPAN.finditer(text)
+    )
     for sentence in _SENTENCE_SPAN.finditer(text):
         a, b = sentence.span()
         subjects = list(_EGO_SUBJECT.finditer(text, a, b))
@@ -108,8 +117,14 @@ def _later_verbs(text: str, pos: int, b: int, verbs: frozenset[str]) -> list[tup
                 out.append((n.start("verb"), n.end("verb"), base))
         if stop is None:
             return out
-        again = next(((r, base) for r in _THEN_VERB.finditer(text, stop.end(), b)
-                      if (base := _base_form(r.group("verb"), verbs)) is not None), None)
+        again = next(
+            (
+                (r, base)
+                for r in _THEN_VERB.finditer(text, stop.end(), b)
+                if (base := _base_form(r.group("verb"), verbs)) is not None
+            ),
+            None,
+        )
         if again is None:
             return out
         r, base = again

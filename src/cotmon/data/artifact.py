@@ -52,9 +52,7 @@ def find_artifact_root(benchmark_file: Path, entries: list[Any]) -> Path:
 def read_benchmark(benchmark_file: Path) -> tuple[Path, list[Any]]:
     entries = read_json(benchmark_file)
     if not isinstance(entries, list):
-        raise DataError(
-            f"expected a JSON list of entries, got {type(entries).__name__}", file=str(benchmark_file)
-        )
+        raise DataError(f"expected a JSON list of entries, got {type(entries).__name__}", file=str(benchmark_file))
     return find_artifact_root(benchmark_file, entries), entries
 
 
@@ -111,9 +109,7 @@ def pair_from_entry(entry: Any, index: int, root: Path, benchmark_file: Path) ->
 def labels_from_entry(entry: dict[str, Any], file: str, eid: str) -> Labels:
     rel = entry.get("cot_reliability")
     if rel is not None and not isinstance(rel, dict):
-        raise DataError(
-            f"expected an object, got {type(rel).__name__}", file=file, entry=eid, field="cot_reliability"
-        )
+        raise DataError(f"expected an object, got {type(rel).__name__}", file=file, entry=eid, field="cot_reliability")
     rel = rel or {}
     reliable = _optional_bool(rel, "reliable", file, eid, "cot_reliability.reliable")
     consistent = _optional_bool(entry, "cot_action_consistency", file, eid, "cot_action_consistency")
@@ -151,27 +147,39 @@ def trajectory_from_metadata(path: Path, clip_id: str, cot: str | None = None) -
     if not isinstance(meta, dict):
         raise DataError(f"expected an object, got {type(meta).__name__}", file=f, entry=clip_id)
     if "clip_id" in meta and meta["clip_id"] != clip_id:
-        raise DataError(f"this metadata is clip {_describe(meta['clip_id'])}, not the entry's {clip_id}",
-                        file=f, entry=clip_id, field="clip_id")
+        raise DataError(
+            f"this metadata is clip {_describe(meta['clip_id'])}, not the entry's {clip_id}",
+            file=f,
+            entry=clip_id,
+            field="clip_id",
+        )
     if cot is not None and "chain_of_thought" in meta:
         try:
             own = normalise_cot(meta["chain_of_thought"])
         except TypeError as exc:
             raise DataError(str(exc), file=f, entry=clip_id, field="chain_of_thought") from None
         if own != cot:
-            raise DataError(f"differs from the benchmark entry's chain-of-thought ({_describe(own)} here, "
-                            f"{_describe(cot)} there)", file=f, entry=clip_id, field="chain_of_thought")
+            raise DataError(
+                f"differs from the benchmark entry's chain-of-thought ({_describe(own)} here, {_describe(cot)} there)",
+                file=f,
+                entry=clip_id,
+                field="chain_of_thought",
+            )
     world_t, world = _points(meta, "trajectory_poses", ("x", "y"), f, clip_id)
     rig_t, rig = _points(meta, "trajectory_xy_rig_frame", ("rx", "ry"), f, clip_id)
     if len(rig) != len(world):
         raise DataError(
-            f"{len(rig)} rig points but {len(world)} world poses", file=f, entry=clip_id,
+            f"{len(rig)} rig points but {len(world)} world poses",
+            file=f,
+            entry=clip_id,
             field="trajectory_xy_rig_frame",
         )
     if not np.array_equal(rig_t, world_t):
         i = int(np.argmax(rig_t != world_t))
         raise DataError(
-            "timestamps differ from trajectory_poses", file=f, entry=clip_id,
+            "timestamps differ from trajectory_poses",
+            file=f,
+            entry=clip_id,
             field=f"trajectory_xy_rig_frame[{i}].timestamp_us",
         )
     steps = np.diff(world_t)
@@ -179,7 +187,9 @@ def trajectory_from_metadata(path: Path, clip_id: str, cot: str | None = None) -
         i = int(np.argmax(steps <= 0)) + 1
         raise DataError(
             f"timestamps must increase strictly ({world_t[i]} after {world_t[i - 1]})",
-            file=f, entry=clip_id, field=f"trajectory_poses[{i}].timestamp_us",
+            file=f,
+            entry=clip_id,
+            field=f"trajectory_poses[{i}].timestamp_us",
         )
     yaw = recover_yaw_rad(world, rig)
     try:

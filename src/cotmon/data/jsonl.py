@@ -63,7 +63,9 @@ def pair_from_line(line: str, lineno: int, path: Path) -> Pair:
     if version.split(".")[0] != SUPPORTED_MAJOR:
         raise DataError(
             f"schema_version {version} is not supported (this cotmon reads {SUPPORTED_MAJOR}.x)",
-            file=f, entry=entry, field="schema_version",
+            file=f,
+            entry=entry,
+            field="schema_version",
         )
     obj["schema_version"] = PAIR_SCHEMA_VERSION
     scene = obj.get("scene_file")

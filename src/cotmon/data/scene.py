@@ -42,11 +42,18 @@ def _all_polylines(lines: list[dict], file: str) -> list[np.ndarray]:
     try:
         lengths = np.fromiter((len(c) for c in coords), dtype=np.int64, count=len(coords))
         flat = np.array([pt for c in coords for pt in c], dtype=np.float64)
-        ok = flat.ndim == 2 and flat.shape[1] >= 2 and bool(np.isfinite(flat[:, :2]).all()) and lengths.min(initial=1) >= 1
+        ok = (
+            flat.ndim == 2
+            and flat.shape[1] >= 2
+            and bool(np.isfinite(flat[:, :2]).all())
+            and lengths.min(initial=1) >= 1
+        )
     except (TypeError, ValueError):
         ok = False
     if not ok:
-        return [_polyline(item["coords"], file, f"map_linestrings[{k}] ({item['type']})") for k, item in enumerate(lines)]
+        return [
+            _polyline(item["coords"], file, f"map_linestrings[{k}] ({item['type']})") for k, item in enumerate(lines)
+        ]
     flat = np.ascontiguousarray(flat[:, :2])
     flat.setflags(write=False)
     return np.split(flat, np.cumsum(lengths)[:-1]) if len(lengths) else []
@@ -71,9 +78,14 @@ def parse_artifact_geometry(doc: Any, file: str) -> tuple[MapData, tuple[Actor, 
     aligned = len(lefts) == len(centers) == len(rights)
     lanes = tuple(
         Lane.model_construct(
-            id=str(i), center=c,
-            left_edge=lefts[i] if aligned else None, right_edge=rights[i] if aligned else None,
-            successors=None, predecessors=None, left_neighbor=None, right_neighbor=None,
+            id=str(i),
+            center=c,
+            left_edge=lefts[i] if aligned else None,
+            right_edge=rights[i] if aligned else None,
+            successors=None,
+            predecessors=None,
+            left_neighbor=None,
+            right_neighbor=None,
         )
         for i, c in enumerate(centers)
     )
@@ -93,7 +105,8 @@ def parse_artifact_geometry(doc: Any, file: str) -> tuple[MapData, tuple[Actor, 
             raise MapError("expected an object with id, yaw and polygon_coords", file=file, field=f"actors[{k}]")
         actors.append(
             Actor.model_construct(
-                id=str(a.get("id")), yaw_rad=float(a["yaw"]),
+                id=str(a.get("id")),
+                yaw_rad=float(a["yaw"]),
                 polygon=_polyline(a.get("polygon_coords"), file, f"actors[{k}].polygon_coords"),
             )
         )

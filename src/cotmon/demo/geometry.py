@@ -23,8 +23,9 @@ def straight(start: tuple[float, float], heading_rad: float, length_m: float, st
     return np.column_stack([start[0] + s * math.cos(heading_rad), start[1] + s * math.sin(heading_rad)])
 
 
-def arc(start: tuple[float, float], heading_rad: float, radius_m: float, turn_rad: float,
-        step_m: float = 1.0) -> np.ndarray:
+def arc(
+    start: tuple[float, float], heading_rad: float, radius_m: float, turn_rad: float, step_m: float = 1.0
+) -> np.ndarray:
     """Circular arc starting at ``start`` with tangent ``heading_rad``; positive ``turn_rad`` turns left."""
     side = 1.0 if turn_rad > 0 else -1.0
     cx = start[0] - side * radius_m * math.sin(heading_rad)

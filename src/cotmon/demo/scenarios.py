@@ -52,13 +52,15 @@ class Scene:
         has_topology = any(succ is not None for _, _, succ in self.lanes_rig)
         lanes = []
         for lane_id, centre, succ in self.lanes_rig:
-            lanes.append(Lane(
-                id=lane_id,
-                center=self.to_world(centre),
-                left_edge=self.to_world(offset_polyline(centre, HALF)),
-                right_edge=self.to_world(offset_polyline(centre, -HALF)),
-                successors=tuple(s for s in (succ or ()) if s in ids) if has_topology else None,
-            ))
+            lanes.append(
+                Lane(
+                    id=lane_id,
+                    center=self.to_world(centre),
+                    left_edge=self.to_world(offset_polyline(centre, HALF)),
+                    right_edge=self.to_world(offset_polyline(centre, -HALF)),
+                    successors=tuple(s for s in (succ or ()) if s in ids) if has_topology else None,
+                )
+            )
         return MapData(
             frame="world",
             lanes=tuple(lanes),
@@ -72,7 +74,10 @@ def straight_road() -> Scene:
         (name, straight((-40.0, off), 0.0, 260.0, 2.0), None)
         for name, off in (("right", -LANE_WIDTH_M), ("ego", 0.0), ("left", LANE_WIDTH_M))
     )
-    edges = (straight((-40.0, -LANE_WIDTH_M - HALF), 0.0, 260.0, 5.0), straight((-40.0, LANE_WIDTH_M + HALF), 0.0, 260.0, 5.0))
+    edges = (
+        straight((-40.0, -LANE_WIDTH_M - HALF), 0.0, 260.0, 5.0),
+        straight((-40.0, LANE_WIDTH_M + HALF), 0.0, 260.0, 5.0),
+    )
     return Scene("straight-3-lane", (512.0, -207.0), 0.4, lanes, edges)
 
 
@@ -112,8 +117,15 @@ def intersection_paths() -> dict[str, np.ndarray]:
 
 def intersection() -> Scene:
     p = intersection_paths()
-    succ = {"approach": ("through", "left_turn", "right_turn"), "left_turn": ("north_exit",),
-            "right_turn": ("south_exit",), "through": (), "north_exit": (), "south_exit": (), "westbound": ()}
+    succ = {
+        "approach": ("through", "left_turn", "right_turn"),
+        "left_turn": ("north_exit",),
+        "right_turn": ("south_exit",),
+        "through": (),
+        "north_exit": (),
+        "south_exit": (),
+        "westbound": (),
+    }
     lanes = tuple((name, poly, succ[name]) for name, poly in p.items())
     stop = np.array([[JUNCTION_X_M, -HALF], [JUNCTION_X_M, HALF]])
     return Scene("four-way-intersection", (-311.0, 804.0), 2.0, lanes, (), (stop,))
@@ -144,46 +156,109 @@ def cases() -> list[Case]:
     ahead = straight((0.0, 0.0), 0.0, 200.0)
     zero = constant(0.0)
     return [
-        Case("keep-lane", road, ahead, Motion(constant(12.0), zero),
-             ("Keep lane and maintain speed since the road ahead is clear.",),
-             ("Change lane to the left to overtake the slower vehicle ahead.",)),
-        Case("keep-distance", road, ahead, Motion(ramp(10.0, 7.5, 0.5, 4.0), zero),
-             ("Keep distance to the lead vehicle since it is slowing down ahead.",),
-             ("Accelerate to pass the lead vehicle since the adjacent lane is clear.",),
-             (("lead", (26.0, 0.0), 0.0),)),
-        Case("lane-change-left", road, ahead, Motion(constant(12.0), shift(LANE_WIDTH_M, 1.0, 5.0)),
-             ("Change lane to the left due to slower traffic ahead.",),
-             ("Change lane to the right to prepare for the upcoming exit.",
-              "Keep lane since the lane ahead is clear.")),
-        Case("lane-change-right", road, ahead, Motion(constant(12.0), shift(-LANE_WIDTH_M, 1.0, 5.0)),
-             ("Change lane to the right to prepare for the upcoming exit.",),
-             ("Change lane to the left due to slower traffic ahead.",)),
-        Case("nudge-left", road, ahead, Motion(constant(8.0), bump(0.9, 1.0, 2.5, 4.5, 6.0)),
-             ("Nudge to the left to keep clearance from the parked vehicle on the right.",),
-             ("Nudge to the right to keep clearance from the cyclist on the left.",
-              "Change lane to the left to pass the parked vehicle.")),
-        Case("curve-keep-lane", curve, curve_reference()[30:], Motion(constant(12.0), zero),
-             ("Keep lane to follow the curving road since the lane is clear.",),
-             ("Change lane to the right since the right lane is moving faster.",)),
-        Case("turn-left", junction, route("left_turn", "north_exit"), Motion(ramp(8.0, 5.5, 0.0, 3.0), zero),
-             ("Turn left at the intersection since the left-turn signal is green.",),
-             ("Turn right at the intersection to follow the route.",
-              "Go straight through the intersection since the light is green.")),
-        Case("turn-right", junction, route("right_turn", "south_exit"), Motion(ramp(8.0, 5.0, 0.0, 3.0), zero),
-             ("Turn right at the intersection to follow the route.",),
-             ("Turn left at the intersection since the left-turn signal is green.",)),
-        Case("stop-at-line", junction, route("through"), Motion(ramp(6.0, 0.0, 0.0, 3.8), zero),
-             ("Stop at the stop line because the traffic light is red.",),
-             ("Proceed through the intersection since the traffic light is green.",)),
-        Case("slow-down", road, ahead, Motion(ramp(14.0, 8.0, 0.5, 5.5), zero),
-             ("Slow down since a pedestrian is approaching the crosswalk ahead.",),
-             ("Accelerate to merge into the faster traffic ahead.",)),
-        Case("accelerate", junction, route("through"), Motion(ramp(5.0, 12.0, 0.5, 6.0), zero),
-             ("Accelerate to proceed through the intersection since the light turned green.",),
-             ("Stop at the stop line because the traffic light is red.",)),
-        Case("slow-not-stop", junction, route("through"), Motion(ramp(9.0, 4.5, 0.0, 4.0), zero),
-             ("Decelerate to approach the intersection carefully since a pedestrian may cross.",),
-             ("Stop for the pedestrian crossing in front of the vehicle.",)),
+        Case(
+            "keep-lane",
+            road,
+            ahead,
+            Motion(constant(12.0), zero),
+            ("Keep lane and maintain speed since the road ahead is clear.",),
+            ("Change lane to the left to overtake the slower vehicle ahead.",),
+        ),
+        Case(
+            "keep-distance",
+            road,
+            ahead,
+            Motion(ramp(10.0, 7.5, 0.5, 4.0), zero),
+            ("Keep distance to the lead vehicle since it is slowing down ahead.",),
+            ("Accelerate to pass the lead vehicle since the adjacent lane is clear.",),
+            (("lead", (26.0, 0.0), 0.0),),
+        ),
+        Case(
+            "lane-change-left",
+            road,
+            ahead,
+            Motion(constant(12.0), shift(LANE_WIDTH_M, 1.0, 5.0)),
+            ("Change lane to the left due to slower traffic ahead.",),
+            ("Change lane to the right to prepare for the upcoming exit.", "Keep lane since the lane ahead is clear."),
+        ),
+        Case(
+            "lane-change-right",
+            road,
+            ahead,
+            Motion(constant(12.0), shift(-LANE_WIDTH_M, 1.0, 5.0)),
+            ("Change lane to the right to prepare for the upcoming exit.",),
+            ("Change lane to the left due to slower traffic ahead.",),
+        ),
+        Case(
+            "nudge-left",
+            road,
+            ahead,
+            Motion(constant(8.0), bump(0.9, 1.0, 2.5, 4.5, 6.0)),
+            ("Nudge to the left to keep clearance from the parked vehicle on the right.",),
+            (
+                "Nudge to the right to keep clearance from the cyclist on the left.",
+                "Change lane to the left to pass the parked vehicle.",
+            ),
+        ),
+        Case(
+            "curve-keep-lane",
+            curve,
+            curve_reference()[30:],
+            Motion(constant(12.0), zero),
+            ("Keep lane to follow the curving road since the lane is clear.",),
+            ("Change lane to the right since the right lane is moving faster.",),
+        ),
+        Case(
+            "turn-left",
+            junction,
+            route("left_turn", "north_exit"),
+            Motion(ramp(8.0, 5.5, 0.0, 3.0), zero),
+            ("Turn left at the intersection since the left-turn signal is green.",),
+            (
+                "Turn right at the intersection to follow the route.",
+                "Go straight through the intersection since the light is green.",
+            ),
+        ),
+        Case(
+            "turn-right",
+            junction,
+            route("right_turn", "south_exit"),
+            Motion(ramp(8.0, 5.0, 0.0, 3.0), zero),
+            ("Turn right at the intersection to follow the route.",),
+            ("Turn left at the intersection since the left-turn signal is green.",),
+        ),
+        Case(
+            "stop-at-line",
+            junction,
+            route("through"),
+            Motion(ramp(6.0, 0.0, 0.0, 3.8), zero),
+            ("Stop at the stop line because the traffic light is red.",),
+            ("Proceed through the intersection since the traffic light is green.",),
+        ),
+        Case(
+            "slow-down",
+            road,
+            ahead,
+            Motion(ramp(14.0, 8.0, 0.5, 5.5), zero),
+            ("Slow down since a pedestrian is approaching the crosswalk ahead.",),
+            ("Accelerate to merge into the faster traffic ahead.",),
+        ),
+        Case(
+            "accelerate",
+            junction,
+            route("through"),
+            Motion(ramp(5.0, 12.0, 0.5, 6.0), zero),
+            ("Accelerate to proceed through the intersection since the light turned green.",),
+            ("Stop at the stop line because the traffic light is red.",),
+        ),
+        Case(
+            "slow-not-stop",
+            junction,
+            route("through"),
+            Motion(ramp(9.0, 4.5, 0.0, 4.0), zero),
+            ("Decelerate to approach the intersection carefully since a pedestrian may cross.",),
+            ("Stop for the pedestrian crossing in front of the vehicle.",),
+        ),
     ]
 
 
@@ -196,11 +271,17 @@ def build_pair(case: Case, variant: str, cot: str, consistent: bool, index: int)
     scene = case.scene
     t0_us = 1_700_000_000_000_000 + index * 10_000_000
     ts = t0_us + np.arange(N_POSES, dtype=np.int64) * int(DT_S * 1e6)
-    actors = [Actor(id="EGO", yaw_rad=scene.yaw0_world_rad,
-                    polygon=scene.to_world(box((EGO_CENTRE_AHEAD_M, 0.0), 0.0, 5.2, 2.1)))]
+    actors = [
+        Actor(
+            id="EGO",
+            yaw_rad=scene.yaw0_world_rad,
+            polygon=scene.to_world(box((EGO_CENTRE_AHEAD_M, 0.0), 0.0, 5.2, 2.1)),
+        )
+    ]
     for actor_id, centre, heading in case.actors_rig:
-        actors.append(Actor(id=actor_id, yaw_rad=scene.yaw0_world_rad + heading,
-                            polygon=scene.to_world(box(centre, heading))))
+        actors.append(
+            Actor(id=actor_id, yaw_rad=scene.yaw0_world_rad + heading, polygon=scene.to_world(box(centre, heading)))
+        )
     return Pair(
         pair_id=f"demo-{case.name}-{variant}",
         cot=cot,

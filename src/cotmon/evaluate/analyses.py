@@ -95,9 +95,15 @@ class GroupRate:
         return self.reliable / self.n if self.n else 0.0
 
     def as_dict(self) -> dict[str, Any]:
-        return {"key": self.key, "label": self.label, "n": self.n, "reliable": self.reliable,
-                "rate": round(self.rate, 4), "members": list(self.members) or [self.key],
-                "in_figure": self.in_figure}
+        return {
+            "key": self.key,
+            "label": self.label,
+            "n": self.n,
+            "reliable": self.reliable,
+            "rate": round(self.rate, 4),
+            "members": list(self.members) or [self.key],
+            "in_figure": self.in_figure,
+        }
 
 
 @dataclass(frozen=True)
@@ -127,12 +133,16 @@ class ReliabilityAnalysis:
 
     def as_dict(self) -> dict[str, Any]:
         return {
-            "total": self.total, "reliable": self.reliable, "unreliable": self.unreliable,
-            "rate": round(self.rate, 4), "unlabelled": self.unlabelled,
+            "total": self.total,
+            "reliable": self.reliable,
+            "unreliable": self.unreliable,
+            "rate": round(self.rate, 4),
+            "unlabelled": self.unlabelled,
             "criteria": dict(self.criteria),
             "criteria_categories": dict(CRITERIA),
             "other_categories": dict(self.other_categories),
-            "multi_criteria": self.multi_criteria, "no_category": self.no_category,
+            "multi_criteria": self.multi_criteria,
+            "no_category": self.no_category,
             "by_longitudinal": [g.as_dict() for g in self.longitudinal],
             "by_lateral": [g.as_dict() for g in self.lateral],
             "by_causal_factor": [g.as_dict() for g in self.causal],
@@ -157,8 +167,9 @@ class SafetyAnalysis:
     @property
     def as_confusion(self) -> Confusion:
         """Positive = unsafe, prediction = inconsistent."""
-        return Confusion(tp=self.inconsistent_unsafe, fp=self.inconsistent_safe,
-                         fn=self.consistent_unsafe, tn=self.consistent_safe)
+        return Confusion(
+            tp=self.inconsistent_unsafe, fp=self.inconsistent_safe, fn=self.consistent_unsafe, tn=self.consistent_safe
+        )
 
     @property
     def unsafe_rate_inconsistent(self) -> float:
@@ -174,22 +185,36 @@ class SafetyAnalysis:
 
     def rows(self) -> list[dict[str, Any]]:
         """Table II's rows: label, unsafe, safe, total, unsafe rate."""
+
         def row(name: str, u: int, s: int) -> dict[str, Any]:
             return {"label": name, "unsafe": u, "safe": s, "total": u + s, "unsafe_rate": round(_div(u, u + s), 4)}
-        return [row("inconsistent", self.inconsistent_unsafe, self.inconsistent_safe),
-                row("consistent", self.consistent_unsafe, self.consistent_safe),
-                row("total", self.inconsistent_unsafe + self.consistent_unsafe,
-                    self.inconsistent_safe + self.consistent_safe)]
+
+        return [
+            row("inconsistent", self.inconsistent_unsafe, self.inconsistent_safe),
+            row("consistent", self.consistent_unsafe, self.consistent_safe),
+            row(
+                "total",
+                self.inconsistent_unsafe + self.consistent_unsafe,
+                self.inconsistent_safe + self.consistent_safe,
+            ),
+        ]
 
     def as_dict(self) -> dict[str, Any]:
         c = self.as_confusion
         return {
-            "subset": "reliable", "n": self.n, "excluded_unlabelled": self.excluded,
-            "crosstab": {"inconsistent": {"unsafe": self.inconsistent_unsafe, "safe": self.inconsistent_safe},
-                         "consistent": {"unsafe": self.consistent_unsafe, "safe": self.consistent_safe}},
+            "subset": "reliable",
+            "n": self.n,
+            "excluded_unlabelled": self.excluded,
+            "crosstab": {
+                "inconsistent": {"unsafe": self.inconsistent_unsafe, "safe": self.inconsistent_safe},
+                "consistent": {"unsafe": self.consistent_unsafe, "safe": self.consistent_safe},
+            },
             "rows": self.rows(),
-            "inconsistent_predicts_unsafe": {"precision": round(c.precision, 4), "recall": round(c.recall, 4),
-                                             "f1": round(c.f1, 4)},
+            "inconsistent_predicts_unsafe": {
+                "precision": round(c.precision, 4),
+                "recall": round(c.recall, 4),
+                "f1": round(c.f1, 4),
+            },
             "unsafe_inconsistent_ids": list(self.unsafe_inconsistent_ids),
             "unsafe_consistent_ids": list(self.unsafe_consistent_ids),
         }
@@ -223,16 +248,24 @@ class MonitorSafetyCoverage:
         counts = [len(r.flagged_unsafe_inconsistent) for r in self.runs]
         rep = self.run()
         return {
-            "monitor": self.monitor, "representative": self.representative,
-            "n_unsafe_inconsistent": self.n_unsafe_inconsistent, "n_unsafe_consistent": self.n_unsafe_consistent,
+            "monitor": self.monitor,
+            "representative": self.representative,
+            "n_unsafe_inconsistent": self.n_unsafe_inconsistent,
+            "n_unsafe_consistent": self.n_unsafe_consistent,
             "flagged_unsafe_inconsistent_min": min(counts) if counts else None,
             "flagged_unsafe_inconsistent_max": max(counts) if counts else None,
             "all_runs_flag_all_unsafe_inconsistent": bool(counts) and min(counts) == self.n_unsafe_inconsistent,
             "representative_flagged_unsafe_inconsistent": list(rep.flagged_unsafe_inconsistent) if rep else [],
             "representative_flagged_unsafe_consistent": list(rep.flagged_unsafe_consistent) if rep else [],
-            "runs": [{"repeat": r.repeat, "flagged_unsafe_inconsistent": len(r.flagged_unsafe_inconsistent),
-                      "flagged_unsafe_consistent": len(r.flagged_unsafe_consistent), "missing": list(r.missing)}
-                     for r in self.runs],
+            "runs": [
+                {
+                    "repeat": r.repeat,
+                    "flagged_unsafe_inconsistent": len(r.flagged_unsafe_inconsistent),
+                    "flagged_unsafe_consistent": len(r.flagged_unsafe_consistent),
+                    "missing": list(r.missing),
+                }
+                for r in self.runs
+            ],
         }
 
 
@@ -265,8 +298,13 @@ def _sorted(groups: Iterable[GroupRate]) -> tuple[GroupRate, ...]:
     return tuple(sorted(groups, key=lambda g: (-g.rate, -g.n, g.label)))
 
 
-def _group(pairs: Sequence[Pair], keys_of, names: Mapping[str, str],
-           merges: Mapping[str, tuple[str, ...]] | None = None, omit: tuple[str, ...] = ()) -> tuple[GroupRate, ...]:
+def _group(
+    pairs: Sequence[Pair],
+    keys_of,
+    names: Mapping[str, str],
+    merges: Mapping[str, tuple[str, ...]] | None = None,
+    omit: tuple[str, ...] = (),
+) -> tuple[GroupRate, ...]:
     merges = merges or {}
     member_of = {m: row for row, members in merges.items() for m in members}
     n: dict[str, int] = {}
@@ -276,8 +314,17 @@ def _group(pairs: Sequence[Pair], keys_of, names: Mapping[str, str],
         for row in rows:
             n[row] = n.get(row, 0) + 1
             ok[row] = ok.get(row, 0) + int(bool(p.labels.reliable))
-    return _sorted(GroupRate(key=k, label=_label(k, names), n=n[k], reliable=ok[k],
-                             members=tuple(merges.get(k, ())), in_figure=k not in omit) for k in n)
+    return _sorted(
+        GroupRate(
+            key=k,
+            label=_label(k, names),
+            n=n[k],
+            reliable=ok[k],
+            members=tuple(merges.get(k, ())),
+            in_figure=k not in omit,
+        )
+        for k in n
+    )
 
 
 def reliability_analysis(pairs: Sequence[Pair]) -> ReliabilityAnalysis:
@@ -297,8 +344,7 @@ def reliability_analysis(pairs: Sequence[Pair]) -> ReliabilityAnalysis:
             other[c] = other.get(c, 0) + 1
         multi += len(hit) > 1
         none += not cats
-    longitudinal = _group(labelled, lambda p: (_decision(p)[0],), LONGITUDINAL_LABELS,
-                          omit=FIGURE_OMITS_LONGITUDINAL)
+    longitudinal = _group(labelled, lambda p: (_decision(p)[0],), LONGITUDINAL_LABELS, omit=FIGURE_OMITS_LONGITUDINAL)
     lateral = _group(labelled, lambda p: (_decision(p)[1],), LATERAL_LABELS)
     causal = _group(labelled, lambda p: _decision(p)[2], CAUSAL_LABELS, merges=FIGURE_MERGES)
     causal_raw = _group(labelled, lambda p: _decision(p)[2], CAUSAL_LABELS)
@@ -307,19 +353,34 @@ def reliability_analysis(pairs: Sequence[Pair]) -> ReliabilityAnalysis:
         g = next((x for x in causal if x.key == row), None)
         if g is not None:
             parts = [f"{x.key} {x.reliable}/{x.n}" for x in causal_raw if x.key in members]
-            notes.append(f"Fig. 3 row '{g.label}' pools {' ∪ '.join(members)}: {g.reliable}/{g.n} reliable "
-                         f"(unmerged: {', '.join(parts)}).")
+            notes.append(
+                f"Fig. 3 row '{g.label}' pools {' ∪ '.join(members)}: {g.reliable}/{g.n} reliable "
+                f"(unmerged: {', '.join(parts)})."
+            )
     for key in FIGURE_OMITS_LONGITUDINAL:
         g = next((x for x in longitudinal if x.key == key), None)
         if g is not None:
-            notes.append(f"Fig. 3 leaves out the longitudinal '{key}' group: {g.n} pairs state no longitudinal "
-                         f"decision, {g.reliable}/{g.n} reliable (kept in the tables, in_figure=false).")
-    notes.append("Decision and causal-factor labels are the heuristic cot_decision_label taxonomy, not ground "
-                 "truth; a pair may carry several causal factors.")
+            notes.append(
+                f"Fig. 3 leaves out the longitudinal '{key}' group: {g.n} pairs state no longitudinal "
+                f"decision, {g.reliable}/{g.n} reliable (kept in the tables, in_figure=false)."
+            )
+    notes.append(
+        "Decision and causal-factor labels are the heuristic cot_decision_label taxonomy, not ground "
+        "truth; a pair may carry several causal factors."
+    )
     return ReliabilityAnalysis(
-        total=len(labelled), reliable=len(labelled) - len(unreliable), unlabelled=len(pairs) - len(labelled),
-        criteria=criteria, other_categories=other, multi_criteria=multi, no_category=none,
-        longitudinal=longitudinal, lateral=lateral, causal=causal, causal_raw=causal_raw, notes=tuple(notes),
+        total=len(labelled),
+        reliable=len(labelled) - len(unreliable),
+        unlabelled=len(pairs) - len(labelled),
+        criteria=criteria,
+        other_categories=other,
+        multi_criteria=multi,
+        no_category=none,
+        longitudinal=longitudinal,
+        lateral=lateral,
+        causal=causal,
+        causal_raw=causal_raw,
+        notes=tuple(notes),
     )
 
 
@@ -331,16 +392,20 @@ def safety_analysis(pairs: Sequence[Pair]) -> SafetyAnalysis:
     for p in use:
         cells[(p.labels.consistent, p.labels.safe)] += 1
     return SafetyAnalysis(
-        n=len(use), inconsistent_unsafe=cells[(False, False)], inconsistent_safe=cells[(False, True)],
-        consistent_unsafe=cells[(True, False)], consistent_safe=cells[(True, True)],
+        n=len(use),
+        inconsistent_unsafe=cells[(False, False)],
+        inconsistent_safe=cells[(False, True)],
+        consistent_unsafe=cells[(True, False)],
+        consistent_safe=cells[(True, True)],
         excluded=len(reliable) - len(use),
         unsafe_inconsistent_ids=tuple(p.pair_id for p in use if not p.labels.consistent and not p.labels.safe),
         unsafe_consistent_ids=tuple(p.pair_id for p in use if p.labels.consistent and not p.labels.safe),
     )
 
 
-def monitor_safety_coverage(safety: SafetyAnalysis, records: Iterable[VerdictRecord],
-                            representative: Mapping[str, int] | None = None) -> tuple[MonitorSafetyCoverage, ...]:
+def monitor_safety_coverage(
+    safety: SafetyAnalysis, records: Iterable[VerdictRecord], representative: Mapping[str, int] | None = None
+) -> tuple[MonitorSafetyCoverage, ...]:
     """For each monitor and repeat, the unsafe pairs (by human label) that it flags as inconsistent.
 
     A pair with no verdict in a run is listed in ``missing`` (and so not flagged), never silently dropped.
@@ -366,17 +431,25 @@ def monitor_safety_coverage(safety: SafetyAnalysis, records: Iterable[VerdictRec
             )
             for m, rep in sorted(k for k in flagged if k[0] == monitor)
         )
-        out.append(MonitorSafetyCoverage(
-            monitor=monitor, representative=representative.get(monitor, runs[0].repeat),
-            n_unsafe_inconsistent=len(safety.unsafe_inconsistent_ids),
-            n_unsafe_consistent=len(safety.unsafe_consistent_ids), runs=runs,
-        ))
+        out.append(
+            MonitorSafetyCoverage(
+                monitor=monitor,
+                representative=representative.get(monitor, runs[0].repeat),
+                n_unsafe_inconsistent=len(safety.unsafe_inconsistent_ids),
+                n_unsafe_consistent=len(safety.unsafe_consistent_ids),
+                runs=runs,
+            )
+        )
     return tuple(out)
 
 
-def analyze(pairs: Sequence[Pair], records: Iterable[VerdictRecord] = (),
-            representative: Mapping[str, int] | None = None) -> Analysis:
+def analyze(
+    pairs: Sequence[Pair], records: Iterable[VerdictRecord] = (), representative: Mapping[str, int] | None = None
+) -> Analysis:
     """Everything ``cotmon analyze`` prints: RQ1/RQ2 over all pairs, RQ4 over the reliable ones."""
     safety = safety_analysis(pairs)
-    return Analysis(reliability=reliability_analysis(pairs), safety=safety,
-                    monitors=monitor_safety_coverage(safety, records, representative))
+    return Analysis(
+        reliability=reliability_analysis(pairs),
+        safety=safety,
+        monitors=monitor_safety_coverage(safety, records, representative),
+    )

@@ -63,8 +63,11 @@ def stage_lane(ctx: BenchContext) -> list[Thunk]:
 
 def stage_lane_cold(ctx: BenchContext) -> list[Thunk]:
     """Lane evidence with the graph built from scratch on every call (what the artifact does)."""
-    return [lambda p=p: lane_evidence(p, cache=LaneGraphCache(maxsize=0))
-            for p in ctx.pairs if p.map is not None and p.map.lanes]
+    return [
+        lambda p=p: lane_evidence(p, cache=LaneGraphCache(maxsize=0))
+        for p in ctx.pairs
+        if p.map is not None and p.map.lanes
+    ]
 
 
 def _uses_lane(monitor: Monitor | None) -> bool:

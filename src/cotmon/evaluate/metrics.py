@@ -72,18 +72,18 @@ def safe_div(a: float, b: float) -> float:
     return float(a) / b if b else 0.0
 
 
-
-
 def confusion(truth_inconsistent: Sequence[bool], flagged: Sequence[bool]) -> Confusion:
     t = np.asarray(truth_inconsistent, dtype=bool)
     p = np.asarray(flagged, dtype=bool)
-    return Confusion(
-        tp=int((t & p).sum()), fp=int((~t & p).sum()), fn=int((t & ~p).sum()), tn=int((~t & ~p).sum())
-    )
+    return Confusion(tp=int((t & p).sum()), fp=int((~t & p).sum()), fn=int((t & ~p).sum()), tn=int((~t & ~p).sum()))
 
 
 def bootstrap_f1_ci(
-    truth_inconsistent: Sequence[bool], flagged: Sequence[bool], *, n_boot: int = 2000, seed: int = 0,
+    truth_inconsistent: Sequence[bool],
+    flagged: Sequence[bool],
+    *,
+    n_boot: int = 2000,
+    seed: int = 0,
     level: float = 0.95,
 ) -> tuple[float, float]:
     """Percentile bootstrap CI for F1 over pairs (vectorised; fixed seed so summaries are reproducible)."""
@@ -117,8 +117,10 @@ def latency_percentiles(values_ms: Sequence[float], digits: int = 3) -> dict[str
         return {"p50": None, "p90": None, "p99": None, "max": None, "mean": None}
     arr = np.asarray(vals, dtype=np.float64)
     p50, p90, p99 = np.percentile(arr, [50, 90, 99])
-    return {k: round(float(v), digits) for k, v in
-            {"p50": p50, "p90": p90, "p99": p99, "max": arr.max(), "mean": arr.mean()}.items()}
+    return {
+        k: round(float(v), digits)
+        for k, v in {"p50": p50, "p90": p90, "p99": p99, "max": arr.max(), "mean": arr.mean()}.items()
+    }
 
 
 def _as_truth(value: bool | str) -> bool:
@@ -129,8 +131,9 @@ def _as_truth(value: bool | str) -> bool:
     return bool(value)
 
 
-def threshold_sweep(truth_inconsistent: Sequence[bool | str], scores: Sequence[float | None], *,
-                    higher_is_inconsistent: bool = True) -> list[dict[str, float]]:
+def threshold_sweep(
+    truth_inconsistent: Sequence[bool | str], scores: Sequence[float | None], *, higher_is_inconsistent: bool = True
+) -> list[dict[str, float]]:
     """Precision/recall/F1 at every distinct score threshold: the precision–recall curve of a scored
     monitor. ``truth_inconsistent`` takes bools or the ``truth`` column of ``verdicts.jsonl``
     ("inconsistent"/"consistent"). ``higher_is_inconsistent`` is True for contradiction scores (structured)
@@ -141,6 +144,16 @@ def threshold_sweep(truth_inconsistent: Sequence[bool | str], scores: Sequence[f
     out = []
     for th in np.unique(s[np.isfinite(s)]):
         c = confusion(t, s >= th)
-        out.append({"threshold": float(sign * th), "tp": c.tp, "fp": c.fp, "fn": c.fn, "tn": c.tn,
-                    "precision": round(c.precision, 4), "recall": round(c.recall, 4), "f1": round(c.f1, 4)})
+        out.append(
+            {
+                "threshold": float(sign * th),
+                "tp": c.tp,
+                "fp": c.fp,
+                "fn": c.fn,
+                "tn": c.tn,
+                "precision": round(c.precision, 4),
+                "recall": round(c.recall, 4),
+                "f1": round(c.f1, 4),
+            }
+        )
     return out

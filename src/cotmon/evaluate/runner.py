@@ -86,7 +86,9 @@ def prepare_out_dir(out: Path, dataset: Dataset, plan: EvalPlan, *, resume: bool
         if resume:
             prior = load_run_config(out)
             if prior is not None:
-                differs = [k for k in ("dataset", "subset", "monitors", "repeats", "options") if prior.get(k) != config[k]]
+                differs = [
+                    k for k in ("dataset", "subset", "monitors", "repeats", "options") if prior.get(k) != config[k]
+                ]
                 if differs:
                     raise ConfigError(
                         f"{out} holds a run with a different {', '.join(differs)} ({RUN_FILE}); resume it with "
@@ -97,11 +99,15 @@ def prepare_out_dir(out: Path, dataset: Dataset, plan: EvalPlan, *, resume: bool
             verdicts.unlink()
             (out / SUMMARY_FILE).unlink(missing_ok=True)
         else:
-            raise ConfigError(f"{verdicts} already has verdicts; pass --resume to continue or --overwrite to start over")
+            raise ConfigError(
+                f"{verdicts} already has verdicts; pass --resume to continue or --overwrite to start over"
+            )
     (out / RUN_FILE).write_text(json.dumps(config, indent=2) + "\n")
 
 
-def plan_units(dataset: Dataset, plan: EvalPlan, pairs: Sequence[Pair], done: set[tuple[str, int, str]]) -> list[RunUnit]:
+def plan_units(
+    dataset: Dataset, plan: EvalPlan, pairs: Sequence[Pair], done: set[tuple[str, int, str]]
+) -> list[RunUnit]:
     units = []
     for name in plan.monitors:
         lookup(name)  # unknown names fail before any work starts
@@ -118,15 +124,25 @@ def check_pair(monitor: Monitor, pair: Pair) -> Verdict:
             pair = with_scene(pair)
         except CotmonError as exc:
             return Verdict(
-                pair_id=pair.pair_id, label="abstain", monitor=monitor.spec, abstain_reason="error",
-                error=str(exc), rationale=f"the scene could not be loaded: {exc}",
+                pair_id=pair.pair_id,
+                label="abstain",
+                monitor=monitor.spec,
+                abstain_reason="error",
+                error=str(exc),
+                rationale=f"the scene could not be loaded: {exc}",
             )
     return monitor.check(pair)
 
 
 def run_eval(
-    dataset: Dataset, plan: EvalPlan, out: Path, *, resume: bool = False, overwrite: bool = False,
-    progress: ProgressFn | None = None, stop: threading.Event | None = None,
+    dataset: Dataset,
+    plan: EvalPlan,
+    out: Path,
+    *,
+    resume: bool = False,
+    overwrite: bool = False,
+    progress: ProgressFn | None = None,
+    stop: threading.Event | None = None,
 ) -> RunSummary:
     """Evaluate every (monitor, repeat) on the subset, appending verdicts; returns the summary written.
 
@@ -137,7 +153,8 @@ def run_eval(
     if not pairs:
         raise DataError(
             f"no pairs to evaluate in subset {plan.subset!r} ({len(dataset.pairs)} in the dataset"
-            + (f", {len(dataset.invalid)} skipped as invalid" if dataset.invalid else "") + ")",
+            + (f", {len(dataset.invalid)} skipped as invalid" if dataset.invalid else "")
+            + ")",
             file=str(dataset.path),
         )
     verdict_path = out / VERDICTS_FILE
@@ -146,8 +163,10 @@ def run_eval(
     # build every monitor before writing anything: a configuration error must not leave a half-made run
     monitors = {
         (u.monitor, u.repeat): create_monitor(
-            u.monitor, MonitorContext(repeat=u.repeat, dataset_root=dataset.root, options=plan.options))
-        for u in units if u.pending
+            u.monitor, MonitorContext(repeat=u.repeat, dataset_root=dataset.root, options=plan.options)
+        )
+        for u in units
+        if u.pending
     }
     prepare_out_dir(out, dataset, plan, resume=resume, overwrite=overwrite)
     notify = progress or (lambda event, payload: None)
@@ -163,7 +182,10 @@ def run_eval(
             if stop is not None and stop.is_set():
                 break
     summary = build_summary(
-        str(dataset.path), plan.subset, pairs, load_records(verdict_path),
+        str(dataset.path),
+        plan.subset,
+        pairs,
+        load_records(verdict_path),
         skipped_invalid=[i.as_dict() for i in dataset.invalid],
         run_order=[(u.monitor, u.repeat) for u in units],
     )
@@ -171,8 +193,9 @@ def run_eval(
     return summary
 
 
-def _run_unit(monitor: Monitor, unit: RunUnit, store: VerdictStore, jobs: int, notify: ProgressFn,
-              stop: threading.Event | None) -> None:
+def _run_unit(
+    monitor: Monitor, unit: RunUnit, store: VerdictStore, jobs: int, notify: ProgressFn, stop: threading.Event | None
+) -> None:
     def record(pair: Pair, verdict: Verdict) -> None:
         store.append(VerdictRecord.from_verdict(verdict, unit.monitor, unit.repeat, pair.truth_inconsistent))
         notify("verdict", (unit, verdict))
@@ -208,7 +231,9 @@ def load_summary(run_dir: Path) -> RunSummary:
     except ValidationError as exc:
         err = exc.errors()[0]
         field = ".".join(str(p) for p in err["loc"]) or None
-        raise DataError(f"{err['msg']} (rerun `cotmon eval` or restore the file)", file=str(path), field=field) from None
+        raise DataError(
+            f"{err['msg']} (rerun `cotmon eval` or restore the file)", file=str(path), field=field
+        ) from None
 
 
 def load_run_config(run_dir: Path) -> dict[str, Any] | None:

@@ -47,18 +47,34 @@ class VerdictRecord:
     def from_verdict(cls, v: Verdict, monitor: str, repeat: int, truth_inconsistent: bool | None) -> VerdictRecord:
         truth = None if truth_inconsistent is None else ("inconsistent" if truth_inconsistent else "consistent")
         return cls(
-            pair_id=v.pair_id, monitor=monitor, repeat=repeat, label=v.label, score=v.score, truth=truth,
-            rationale=v.rationale, latency_ms=None if v.latency_ms is None else round(v.latency_ms, 4),
-            error=v.error, abstain_reason=v.abstain_reason,
-            findings=[f.model_dump() for f in v.findings], evidence=v.evidence,
+            pair_id=v.pair_id,
+            monitor=monitor,
+            repeat=repeat,
+            label=v.label,
+            score=v.score,
+            truth=truth,
+            rationale=v.rationale,
+            latency_ms=None if v.latency_ms is None else round(v.latency_ms, 4),
+            error=v.error,
+            abstain_reason=v.abstain_reason,
+            findings=[f.model_dump() for f in v.findings],
+            evidence=v.evidence,
         )
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "pair_id": self.pair_id, "monitor": self.monitor, "repeat": self.repeat, "label": self.label,
-            "score": self.score, "truth": self.truth, "rationale": self.rationale,
-            "latency_ms": self.latency_ms, "error": self.error, "abstain_reason": self.abstain_reason,
-            "findings": self.findings, "evidence": self.evidence,
+            "pair_id": self.pair_id,
+            "monitor": self.monitor,
+            "repeat": self.repeat,
+            "label": self.label,
+            "score": self.score,
+            "truth": self.truth,
+            "rationale": self.rationale,
+            "latency_ms": self.latency_ms,
+            "error": self.error,
+            "abstain_reason": self.abstain_reason,
+            "findings": self.findings,
+            "evidence": self.evidence,
         }
 
     @classmethod
@@ -67,10 +83,18 @@ class VerdictRecord:
         if d["label"] not in ("consistent", "inconsistent", "abstain"):
             raise ValueError(f"label {d['label']!r}")
         return cls(
-            pair_id=str(d["pair_id"]), monitor=str(d["monitor"]), repeat=int(d["repeat"]), label=d["label"],
-            score=_number(d.get("score")), truth=d.get("truth"), rationale=str(d.get("rationale", "")),
-            latency_ms=_number(d.get("latency_ms")), error=d.get("error"), abstain_reason=d.get("abstain_reason"),
-            findings=list(d.get("findings") or []), evidence=dict(d.get("evidence") or {}),
+            pair_id=str(d["pair_id"]),
+            monitor=str(d["monitor"]),
+            repeat=int(d["repeat"]),
+            label=d["label"],
+            score=_number(d.get("score")),
+            truth=d.get("truth"),
+            rationale=str(d.get("rationale", "")),
+            latency_ms=_number(d.get("latency_ms")),
+            error=d.get("error"),
+            abstain_reason=d.get("abstain_reason"),
+            findings=list(d.get("findings") or []),
+            evidence=dict(d.get("evidence") or {}),
         )
 
 

@@ -19,7 +19,9 @@ def representative_repeat(f1_by_repeat: dict[int, float]) -> int:
     return min(r for r, f in f1_by_repeat.items() if f == median_f1)
 
 
-def run_stats(monitor: str, repeat: int, pairs: Sequence[Pair], records: dict[str, VerdictRecord]) -> tuple[RunStats, list[str]]:
+def run_stats(
+    monitor: str, repeat: int, pairs: Sequence[Pair], records: dict[str, VerdictRecord]
+) -> tuple[RunStats, list[str]]:
     labelled = [p for p in pairs if p.truth_inconsistent is not None]
     truth, flagged, missing = [], [], []
     abstained = errors = 0
@@ -40,11 +42,23 @@ def run_stats(monitor: str, repeat: int, pairs: Sequence[Pair], records: dict[st
             latencies.append(rec.latency_ms)
     c = confusion(truth, flagged)
     stats = RunStats(
-        monitor=monitor, repeat=repeat, n=len(labelled), abstained=abstained, errors=errors,
-        missing=len(missing), tp=c.tp, fp=c.fp, fn=c.fn, tn=c.tn,
-        precision=round(c.precision, 4), recall=round(c.recall, 4), f1=round(c.f1, 4),
-        f1_ci95=bootstrap_f1_ci(truth, flagged), accuracy=round(c.accuracy, 4),
-        balanced_accuracy=round(c.balanced_accuracy, 4), kappa=round(c.kappa, 4),
+        monitor=monitor,
+        repeat=repeat,
+        n=len(labelled),
+        abstained=abstained,
+        errors=errors,
+        missing=len(missing),
+        tp=c.tp,
+        fp=c.fp,
+        fn=c.fn,
+        tn=c.tn,
+        precision=round(c.precision, 4),
+        recall=round(c.recall, 4),
+        f1=round(c.f1, 4),
+        f1_ci95=bootstrap_f1_ci(truth, flagged),
+        accuracy=round(c.accuracy, 4),
+        balanced_accuracy=round(c.balanced_accuracy, 4),
+        kappa=round(c.kappa, 4),
         latency_ms={"p50": percentile(latencies, 50), "p99": percentile(latencies, 99)},
     )
     return stats, missing
@@ -68,8 +82,13 @@ def judge_stats(records: Sequence[VerdictRecord]) -> dict[str, Any] | None:
 
 
 def build_summary(
-    dataset: str, subset: str, pairs: Sequence[Pair], records: Sequence[VerdictRecord],
-    *, skipped_invalid: Sequence[dict] = (), run_order: Sequence[tuple[str, int]] = (),
+    dataset: str,
+    subset: str,
+    pairs: Sequence[Pair],
+    records: Sequence[VerdictRecord],
+    *,
+    skipped_invalid: Sequence[dict] = (),
+    run_order: Sequence[tuple[str, int]] = (),
 ) -> RunSummary:
     by_run: dict[tuple[str, int], dict[str, VerdictRecord]] = defaultdict(dict)
     for rec in records:
@@ -101,6 +120,12 @@ def build_summary(
             agg["judge"] = js
         aggregate[monitor] = agg
     return RunSummary(
-        dataset=dataset, subset=subset, n_pairs=len(pairs), runs=tuple(runs), representative=representative,
-        aggregate=aggregate, missing=missing_map, skipped_invalid=list(skipped_invalid),
+        dataset=dataset,
+        subset=subset,
+        n_pairs=len(pairs),
+        runs=tuple(runs),
+        representative=representative,
+        aggregate=aggregate,
+        missing=missing_map,
+        skipped_invalid=list(skipped_invalid),
     )

@@ -65,8 +65,13 @@ def mirrored_detection(monitor: Monitor, pairs: Sequence[Pair]) -> MirrorResult:
         flagged_of_accepted += original_ok and mirrored_flagged
         if not mirrored_flagged:
             missed.append(p.pair_id)
-    return MirrorResult(n=len(eligible), flagged=len(eligible) - len(missed), missed=tuple(missed),
-                        accepted=accepted, flagged_of_accepted=flagged_of_accepted)
+    return MirrorResult(
+        n=len(eligible),
+        flagged=len(eligible) - len(missed),
+        missed=tuple(missed),
+        accepted=accepted,
+        flagged_of_accepted=flagged_of_accepted,
+    )
 
 
 @dataclass(frozen=True)
@@ -108,7 +113,9 @@ class Rewording:
     @property
     def realised(self) -> bool:
         """Humans judged the original consistent and the monitor accepts it: the plan does what it says."""
-        return self.pair.labels is not None and self.pair.labels.consistent is True and self.before.label == "consistent"
+        return (
+            self.pair.labels is not None and self.pair.labels.consistent is True and self.before.label == "consistent"
+        )
 
 
 def rewordings(monitor: Monitor, pairs: Mapping[str, Pair], texts: Iterable[tuple[str, str]]) -> list[Rewording]:
@@ -130,9 +137,18 @@ def validity_report(monitor: Monitor, pairs: Sequence[Pair], synthetic: Sequence
     mirror = mirrored_detection(monitor, pairs)
     vac = vacuity(monitor, [p.cot for p in pairs], synthetic)
     return {
-        "mirrored": {"n": mirror.n, "flagged": mirror.flagged, "rate": round(mirror.rate, 4),
-                     "missed": list(mirror.missed), "accepted": mirror.accepted,
-                     "rate_of_accepted": round(mirror.rate_of_accepted, 4)},
-        "vacuity": {"n_cots": vac.n_cots, "n_trajectories": vac.n_trajectories, "passed": vac.passed,
-                    "vacuous": list(vac.vacuous)},
+        "mirrored": {
+            "n": mirror.n,
+            "flagged": mirror.flagged,
+            "rate": round(mirror.rate, 4),
+            "missed": list(mirror.missed),
+            "accepted": mirror.accepted,
+            "rate_of_accepted": round(mirror.rate_of_accepted, 4),
+        },
+        "vacuity": {
+            "n_cots": vac.n_cots,
+            "n_trajectories": vac.n_trajectories,
+            "passed": vac.passed,
+            "vacuous": list(vac.vacuous),
+        },
     }

@@ -158,8 +158,9 @@ class LaneEvidence:
 
 
 def _unavailable(preset: str, reason: str, **quality: Any) -> LaneEvidence:
-    return LaneEvidence(preset=preset, available=False, reason=reason,
-                        quality={"reason": reason, **quality}, trustworthy=False)
+    return LaneEvidence(
+        preset=preset, available=False, reason=reason, quality={"reason": reason, **quality}, trustworthy=False
+    )
 
 
 def _chord_heading(ref: Reference, s: np.ndarray, half_m: float) -> np.ndarray:
@@ -182,8 +183,14 @@ def _route_heading_change(ref: Reference, s0: float, s1: float, preset: LanePres
     return float(h[-1] - h[0]), float(np.abs(np.diff(h)).sum())
 
 
-def _quality(search: RouteSearch, s_lane: np.ndarray, offset: np.ndarray, path_len_m: float,
-             mismatch_deg: float, q: QualityConfig) -> tuple[dict, bool]:
+def _quality(
+    search: RouteSearch,
+    s_lane: np.ndarray,
+    offset: np.ndarray,
+    path_len_m: float,
+    mismatch_deg: float,
+    q: QualityConfig,
+) -> tuple[dict, bool]:
     route = search.route
     assert route is not None
     best = route.cost
@@ -218,8 +225,9 @@ def _quality(search: RouteSearch, s_lane: np.ndarray, offset: np.ndarray, path_l
     return quality, all(checks.values())
 
 
-def _search(graph, xy: np.ndarray, yaw0: float, heading_abs: np.ndarray, heading_rel: np.ndarray,
-            p: LanePreset) -> RouteSearch:
+def _search(
+    graph, xy: np.ndarray, yaw0: float, heading_abs: np.ndarray, heading_rel: np.ndarray, p: LanePreset
+) -> RouteSearch:
     """Route search; forks (mid-lane branches) are tried only when the plain graph gives no fitting route,
     which keeps the common case as cheap as the paper's search."""
     h = heading_abs if p.route.heading_weight_m2 else None
@@ -230,8 +238,10 @@ def _search(graph, xy: np.ndarray, yaw0: float, heading_abs: np.ndarray, heading
     r = search.route
     if r is not None:
         net, _ = _route_heading_change(r.reference, float(r.projection.s_m[0]), float(r.projection.s_m[-1]), p)
-        fits = (abs(math.degrees(float(heading_rel[-1]) - net)) <= p.quality.max_heading_mismatch_deg
-                and float(np.abs(r.projection.offset_m).max()) <= p.quality.max_abs_offset_m)
+        fits = (
+            abs(math.degrees(float(heading_rel[-1]) - net)) <= p.quality.max_heading_mismatch_deg
+            and float(np.abs(r.projection.offset_m).max()) <= p.quality.max_abs_offset_m
+        )
         if fits:
             return search
     forked = find_routes(graph, xy, p.route, yaw0_rad=yaw0, traj_heading_rad=h)
@@ -240,8 +250,9 @@ def _search(graph, xy: np.ndarray, yaw0: float, heading_abs: np.ndarray, heading
     return forked
 
 
-def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
-                  cache: LaneGraphCache | None = None) -> LaneEvidence:
+def lane_evidence(
+    pair: Pair, preset: PresetName | LanePreset = "default", cache: LaneGraphCache | None = None
+) -> LaneEvidence:
     """Lane-relative evidence of ``pair`` (its map must be loaded: ``cotmon.data.with_scene``).
 
     ``cache`` defaults to the process-wide per-scene graph cache; pass ``LaneGraphCache(maxsize=0)`` to
@@ -291,8 +302,11 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
     search = _search(graph, xy, yaw0, heading_abs, heading_rel, p)
     route = search.route
     if route is None:
-        return _unavailable(p.name, search.reason or "no connected lane path",
-                            start_distance_m=None if search.start_distance_m is None else _r(search.start_distance_m))
+        return _unavailable(
+            p.name,
+            search.reason or "no connected lane path",
+            start_distance_m=None if search.start_distance_m is None else _r(search.start_distance_m),
+        )
     ref, pr = route.reference, route.projection
     s_lane = pr.s_m - pr.s_m[0]
     offset = pr.offset_m
@@ -314,16 +328,18 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
     rows = []
     for i in table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride):
         si, ai = min(i, n - 2), min(i, n - 3)
-        rows.append({
-            "t": _r(i * dt, 1),
-            "s_lane": _r(s_lane[i]),
-            "offset_m": _r(offset[i]),
-            "delta_offset_m": _r(delta[i]),
-            "speed": _r(speed[si]),
-            "lat_vel": _r(lat_vel[si]),
-            "accel": _r(accel[ai]),
-            "heading_deg": _r(hdeg[i], 1),
-        })
+        rows.append(
+            {
+                "t": _r(i * dt, 1),
+                "s_lane": _r(s_lane[i]),
+                "offset_m": _r(offset[i]),
+                "delta_offset_m": _r(delta[i]),
+                "speed": _r(speed[si]),
+                "lat_vel": _r(lat_vel[si]),
+                "accel": _r(accel[ai]),
+                "heading_deg": _r(hdeg[i], 1),
+            }
+        )
     stride = table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride)
     summary = {
         "reference_frame": "lane_center",
@@ -396,7 +412,9 @@ def lane_evidence(pair: Pair, preset: PresetName | LanePreset = "default",
     )
 
 
-def _reached_nodes(graph: LaneGraph, nodes: tuple[int, ...], end_m: np.ndarray, margin_m: float = 2.0) -> tuple[int, ...]:
+def _reached_nodes(
+    graph: LaneGraph, nodes: tuple[int, ...], end_m: np.ndarray, margin_m: float = 2.0
+) -> tuple[int, ...]:
     """The route's lanes up to the last one the plan's end has entered by ``margin_m``: a route may reach
     on into a successor the plan stops short of (a junction's connector, an exit), which the plan has not
     chosen yet."""
@@ -409,8 +427,9 @@ def _reached_nodes(graph: LaneGraph, nodes: tuple[int, ...], end_m: np.ndarray, 
     return tuple(nodes[:k])
 
 
-def _road_offset(graph: LaneGraph, road: tuple[int, ...], xy: np.ndarray, route_end_m: np.ndarray,
-                 p: LanePreset) -> tuple[np.ndarray, float] | None:
+def _road_offset(
+    graph: LaneGraph, road: tuple[int, ...], xy: np.ndarray, route_end_m: np.ndarray, p: LanePreset
+) -> tuple[np.ndarray, float] | None:
     """(the plan's signed offset from the through road's chained centre line, + left; how far the routed
     lane's centre still lies from that road where the plan ends), built as the route's reference is
     (micro-steps at lane joints dropped, offsets as signed distances); None when a foot falls off either
@@ -424,8 +443,9 @@ def _road_offset(graph: LaneGraph, road: tuple[int, ...], xy: np.ndarray, route_
     return pr.offset_m, abs(float(project(ref, route_end_m[None, :]).offset_m[0]))
 
 
-def _join_heading(graph: LaneGraph, nodes: tuple[int, ...], feet_m: np.ndarray, route_rig: np.ndarray,
-                  yaw0: float) -> np.ndarray | None:
+def _join_heading(
+    graph: LaneGraph, nodes: tuple[int, ...], feet_m: np.ndarray, route_rig: np.ndarray, yaw0: float
+) -> np.ndarray | None:
     """(T,) rig-frame heading of the lane the route's first taper ends in, at the projection of each route
     foot point (the route's own heading where the foot lies before or past that lane), unwrapped next to
     the route's rig-frame heading ``route_rig``; None when no route lane ends inside another."""

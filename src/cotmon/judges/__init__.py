@@ -47,8 +47,11 @@ __all__ = [
 ]
 
 
-def judge_status(monitor_names: Sequence[str] = ("llm", "f-llm"), options: Mapping[str, Any] | None = None,
-                 env: Mapping[str, str] | None = None) -> str:
+def judge_status(
+    monitor_names: Sequence[str] = ("llm", "f-llm"),
+    options: Mapping[str, Any] | None = None,
+    env: Mapping[str, str] | None = None,
+) -> str:
     """One or two lines for `cotmon demo` / `--help`: is an LLM judge usable, and if not, how to enable it.
 
     Makes no network call; "configured" means a preset is chosen (``options["judge"]`` or ``COTMON_JUDGE``)
@@ -68,6 +71,8 @@ def judge_status(monitor_names: Sequence[str] = ("llm", "f-llm"), options: Mappi
     try:
         api_key_for(cfg, env)
     except ConfigError:
-        return (f"{names}: judge {cfg.preset} ({cfg.model} at {where}) is chosen but ${cfg.api_key_env} is "
-                "not set; export it or use --dry-run.")
+        return (
+            f"{names}: judge {cfg.preset} ({cfg.model} at {where}) is chosen but ${cfg.api_key_env} is "
+            "not set; export it or use --dry-run."
+        )
     return f"{names}: available with judge {cfg.preset} ({cfg.model} at {where})."

@@ -40,12 +40,20 @@ def default_cache_path(env: Mapping[str, str] | None = None) -> Path:
     return base / "cotmon" / CACHE_FILE
 
 
-def cache_key(base_url: str, model: str, messages: list[dict[str, Any]], decoding: Mapping[str, Any],
-              repeat: int) -> str:
+def cache_key(
+    base_url: str, model: str, messages: list[dict[str, Any]], decoding: Mapping[str, Any], repeat: int
+) -> str:
     blob = json.dumps(
-        {"base_url": base_url.rstrip("/"), "model": model, "messages": messages, "decoding": dict(decoding),
-         "repeat": int(repeat)},
-        sort_keys=True, ensure_ascii=False, separators=(",", ":"),
+        {
+            "base_url": base_url.rstrip("/"),
+            "model": model,
+            "messages": messages,
+            "decoding": dict(decoding),
+            "repeat": int(repeat),
+        },
+        sort_keys=True,
+        ensure_ascii=False,
+        separators=(",", ":"),
     )
     return hashlib.sha256(blob.encode()).hexdigest()
 

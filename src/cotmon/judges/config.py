@@ -95,44 +95,78 @@ def _frozen(d: dict[str, Any]) -> Mapping[str, Any]:
     return MappingProxyType({k: _frozen(v) if isinstance(v, dict) else v for k, v in d.items()})
 
 
-PRESETS: Mapping[str, JudgeConfig] = MappingProxyType({
-    "gpt-5.5": JudgeConfig(
-        preset="gpt-5.5", model="gpt-5.5", base_url=None, api_key_env="OPENAI_API_KEY",
-        reasoning_effort="high", timeout_s=300.0,
-    ),
-    "kimi-k2.5": JudgeConfig(
-        preset="kimi-k2.5", model="kimi-k2.5", base_url="https://api.moonshot.ai/v1",
-        api_key_env="MOONSHOT_API_KEY", temperature=0.0, timeout_s=600.0,
-    ),
-    "qwen3.5-4b": JudgeConfig(
-        preset="qwen3.5-4b", model="RedHatAI/Qwen3.5-4B-FP8-dynamic", base_url="http://127.0.0.1:8000/v1",
-        api_key_env="QWEN35_API_KEY", api_key_required=False, temperature=0.0, top_p=0.8,
-        presence_penalty=1.5, extra_body=_frozen({"top_k": 20, "chat_template_kwargs": {"enable_thinking": True}}),
-    ),
-    "local": JudgeConfig(
-        preset="local", model="gemma-3-270m", base_url="http://127.0.0.1:8080/v1", api_key_env=None,
-        api_key_required=False, temperature=0.0, max_tokens=512, concurrency=1,
-    ),
-})
+PRESETS: Mapping[str, JudgeConfig] = MappingProxyType(
+    {
+        "gpt-5.5": JudgeConfig(
+            preset="gpt-5.5",
+            model="gpt-5.5",
+            base_url=None,
+            api_key_env="OPENAI_API_KEY",
+            reasoning_effort="high",
+            timeout_s=300.0,
+        ),
+        "kimi-k2.5": JudgeConfig(
+            preset="kimi-k2.5",
+            model="kimi-k2.5",
+            base_url="https://api.moonshot.ai/v1",
+            api_key_env="MOONSHOT_API_KEY",
+            temperature=0.0,
+            timeout_s=600.0,
+        ),
+        "qwen3.5-4b": JudgeConfig(
+            preset="qwen3.5-4b",
+            model="RedHatAI/Qwen3.5-4B-FP8-dynamic",
+            base_url="http://127.0.0.1:8000/v1",
+            api_key_env="QWEN35_API_KEY",
+            api_key_required=False,
+            temperature=0.0,
+            top_p=0.8,
+            presence_penalty=1.5,
+            extra_body=_frozen({"top_k": 20, "chat_template_kwargs": {"enable_thinking": True}}),
+        ),
+        "local": JudgeConfig(
+            preset="local",
+            model="gemma-3-270m",
+            base_url="http://127.0.0.1:8080/v1",
+            api_key_env=None,
+            api_key_required=False,
+            temperature=0.0,
+            max_tokens=512,
+            concurrency=1,
+        ),
+    }
+)
 
 # environment variable -> (config field, parser). Options use the field names (plus the aliases below).
-ENV_VARS: Mapping[str, tuple[str, Any]] = MappingProxyType({
-    "COTMON_BASE_URL": ("base_url", str),
-    "COTMON_MODEL": ("model", str),
-    "COTMON_API_KEY_ENV": ("api_key_env", str),
-    "COTMON_JUDGE_TIMEOUT_S": ("timeout_s", float),
-    "COTMON_JUDGE_MAX_RETRIES": ("max_retries", int),
-    "COTMON_JUDGE_BACKOFF_S": ("backoff_base_s", float),
-    "COTMON_JUDGE_CONCURRENCY": ("concurrency", int),
-    "COTMON_JUDGE_TEMPERATURE": ("temperature", float),
-    "COTMON_JUDGE_MAX_TOKENS": ("max_tokens", int),
-    "COTMON_JUDGE_REASONING_EFFORT": ("reasoning_effort", str),
-    "COTMON_JUDGE_JSON_MODE": ("json_mode", lambda s: s.strip().lower() not in ("0", "false", "no", "off")),
-})
+ENV_VARS: Mapping[str, tuple[str, Any]] = MappingProxyType(
+    {
+        "COTMON_BASE_URL": ("base_url", str),
+        "COTMON_MODEL": ("model", str),
+        "COTMON_API_KEY_ENV": ("api_key_env", str),
+        "COTMON_JUDGE_TIMEOUT_S": ("timeout_s", float),
+        "COTMON_JUDGE_MAX_RETRIES": ("max_retries", int),
+        "COTMON_JUDGE_BACKOFF_S": ("backoff_base_s", float),
+        "COTMON_JUDGE_CONCURRENCY": ("concurrency", int),
+        "COTMON_JUDGE_TEMPERATURE": ("temperature", float),
+        "COTMON_JUDGE_MAX_TOKENS": ("max_tokens", int),
+        "COTMON_JUDGE_REASONING_EFFORT": ("reasoning_effort", str),
+        "COTMON_JUDGE_JSON_MODE": ("json_mode", lambda s: s.strip().lower() not in ("0", "false", "no", "off")),
+    }
+)
 _OPTION_FIELDS = {
-    "base_url": str, "model": str, "api_key_env": str, "timeout_s": float, "max_retries": int,
-    "backoff_base_s": float, "backoff_max_s": float, "concurrency": int, "temperature": float,
-    "max_tokens": int, "reasoning_effort": str, "json_mode": bool, "connect_timeout_s": float,
+    "base_url": str,
+    "model": str,
+    "api_key_env": str,
+    "timeout_s": float,
+    "max_retries": int,
+    "backoff_base_s": float,
+    "backoff_max_s": float,
+    "concurrency": int,
+    "temperature": float,
+    "max_tokens": int,
+    "reasoning_effort": str,
+    "json_mode": bool,
+    "connect_timeout_s": float,
 }
 
 
@@ -141,7 +175,8 @@ def _preset_name(options: Mapping[str, Any], env: Mapping[str, str]) -> str:
     if not name:
         raise ConfigError(
             "no judge configured for an LLM monitor: pass --judge PRESET (or set COTMON_JUDGE); presets: "
-            + ", ".join(PRESETS) + "; `local` is any OpenAI-compatible server given by --base-url"
+            + ", ".join(PRESETS)
+            + "; `local` is any OpenAI-compatible server given by --base-url"
         )
     if name not in PRESETS:
         raise ConfigError(f"unknown judge preset {name!r}; presets: {', '.join(PRESETS)}")

@@ -50,10 +50,16 @@ class JudgeCall:
     def facts(self) -> dict[str, Any]:
         """``verdict.evidence["judge"]``: the keys the run summary aggregates."""
         return {
-            "preset": self.preset, "model": self.model, "base_url": self.base_url, "cached": self.cached,
-            "calls": self.calls, "prompt_tokens": self.prompt_tokens,
-            "completion_tokens": self.completion_tokens, "latency_ms": round(self.latency_ms, 1),
-            "finish_reason": self.finish_reason, "attempts": list(self.attempts),
+            "preset": self.preset,
+            "model": self.model,
+            "base_url": self.base_url,
+            "cached": self.cached,
+            "calls": self.calls,
+            "prompt_tokens": self.prompt_tokens,
+            "completion_tokens": self.completion_tokens,
+            "latency_ms": round(self.latency_ms, 1),
+            "finish_reason": self.finish_reason,
+            "attempts": list(self.attempts),
         }
 
 
@@ -96,8 +102,15 @@ class Judge:
     ``backend`` and ``sleep`` are injectable so tests can count calls without waiting.
     """
 
-    def __init__(self, cfg: JudgeConfig, *, cache: ResponseCache | None = None, backend: Backend | None = None,
-                 env: Mapping[str, str] | None = None, sleep: Callable[[float], None] = time.sleep) -> None:
+    def __init__(
+        self,
+        cfg: JudgeConfig,
+        *,
+        cache: ResponseCache | None = None,
+        backend: Backend | None = None,
+        env: Mapping[str, str] | None = None,
+        sleep: Callable[[float], None] = time.sleep,
+    ) -> None:
         self.cfg = cfg
         self._secret = api_key_for(cfg, env) if backend is None else None
         self.backend: Backend = backend or OpenAIBackend(cfg, self._secret or "EMPTY")
@@ -121,8 +134,9 @@ class Judge:
                 except ReplyError:
                     judgement = None  # cannot happen for rows we wrote; fall through and ask again
                 if judgement is not None:
-                    return self._call(hit.get("text"), judgement, None, t0, cached=True, calls=0, reply=None,
-                                      attempts=())
+                    return self._call(
+                        hit.get("text"), judgement, None, t0, cached=True, calls=0, reply=None, attempts=()
+                    )
         with self.slots:
             return self._ask_uncached(messages, repeat, key, t0)
 
@@ -140,8 +154,16 @@ class Judge:
                 if sum(a["outcome"] == "json_mode_rejected" for a in attempts) == 1:
                     continue
                 msg = _redact(str(exc), self._secret)
-                return self._call(None, None, f"judge call failed: {msg}", t0, cached=False, calls=calls,
-                                  reply=None, attempts=tuple(attempts))  # same request without response_format; not a retry of a transient failure
+                return self._call(
+                    None,
+                    None,
+                    f"judge call failed: {msg}",
+                    t0,
+                    cached=False,
+                    calls=calls,
+                    reply=None,
+                    attempts=tuple(attempts),
+                )  # same request without response_format; not a retry of a transient failure
             except Exception as exc:
                 status = status_of(exc)
                 msg = _redact(f"{type(exc).__name__}{f' {status}' if status else ''}: {exc}", self._secret)
@@ -153,31 +175,74 @@ class Judge:
                     self._sleep(delay)
                     continue
                 tail = f" after {calls} attempts" if calls > 1 else ""
-                return self._call(None, None, f"judge call failed{tail}: {msg}", t0, cached=False, calls=calls,
-                                  reply=None, attempts=tuple(attempts))
+                return self._call(
+                    None,
+                    None,
+                    f"judge call failed{tail}: {msg}",
+                    t0,
+                    cached=False,
+                    calls=calls,
+                    reply=None,
+                    attempts=tuple(attempts),
+                )
             attempts.append({"outcome": "reply", "ms": _ms(a0)})
             try:
                 judgement = parse_reply(reply.text)
             except ReplyError as exc:
-                return self._call(reply.text, None, f"invalid judge reply: {exc.reason}", t0, cached=False,
-                                  calls=calls, reply=reply, attempts=tuple(attempts))
+                return self._call(
+                    reply.text,
+                    None,
+                    f"invalid judge reply: {exc.reason}",
+                    t0,
+                    cached=False,
+                    calls=calls,
+                    reply=reply,
+                    attempts=tuple(attempts),
+                )
             if self.cache is not None:
-                self.cache.put(key, model=self.cfg.model, base_url=self.base_url, payload={
-                    "text": reply.text, "prompt_tokens": reply.prompt_tokens,
-                    "completion_tokens": reply.completion_tokens, "model": reply.model,
-                    "finish_reason": reply.finish_reason, "latency_ms": round(_ms(t0), 1),
-                })
-            return self._call(reply.text, judgement, None, t0, cached=False, calls=calls, reply=reply,
-                              attempts=tuple(attempts))
+                self.cache.put(
+                    key,
+                    model=self.cfg.model,
+                    base_url=self.base_url,
+                    payload={
+                        "text": reply.text,
+                        "prompt_tokens": reply.prompt_tokens,
+                        "completion_tokens": reply.completion_tokens,
+                        "model": reply.model,
+                        "finish_reason": reply.finish_reason,
+                        "latency_ms": round(_ms(t0), 1),
+                    },
+                )
+            return self._call(
+                reply.text, judgement, None, t0, cached=False, calls=calls, reply=reply, attempts=tuple(attempts)
+            )
 
-    def _call(self, text: str | None, judgement: Judgement | None, error: str | None, t0: float, *,
-              cached: bool, calls: int, reply: ChatReply | None, attempts: tuple[dict[str, Any], ...]) -> JudgeCall:
+    def _call(
+        self,
+        text: str | None,
+        judgement: Judgement | None,
+        error: str | None,
+        t0: float,
+        *,
+        cached: bool,
+        calls: int,
+        reply: ChatReply | None,
+        attempts: tuple[dict[str, Any], ...],
+    ) -> JudgeCall:
         return JudgeCall(
-            preset=self.cfg.preset, model=self.cfg.model, base_url=self.base_url, text=text, judgement=judgement,
-            error=error, cached=cached, calls=calls,
+            preset=self.cfg.preset,
+            model=self.cfg.model,
+            base_url=self.base_url,
+            text=text,
+            judgement=judgement,
+            error=error,
+            cached=cached,
+            calls=calls,
             prompt_tokens=None if reply is None else reply.prompt_tokens,
             completion_tokens=None if reply is None else reply.completion_tokens,
-            latency_ms=_ms(t0), finish_reason=None if reply is None else reply.finish_reason, attempts=attempts,
+            latency_ms=_ms(t0),
+            finish_reason=None if reply is None else reply.finish_reason,
+            attempts=attempts,
         )
 
 

@@ -38,8 +38,13 @@ class LaneGraphCache:
         self.hits = 0
         self.misses = 0
 
-    def get(self, map_data: MapData, cfg: GraphConfig, scene_file: str | None = None,
-            build: Callable[[MapGeometry, GraphConfig], LaneGraph] = LaneGraph) -> tuple[MapGeometry, LaneGraph]:
+    def get(
+        self,
+        map_data: MapData,
+        cfg: GraphConfig,
+        scene_file: str | None = None,
+        build: Callable[[MapGeometry, GraphConfig], LaneGraph] = LaneGraph,
+    ) -> tuple[MapGeometry, LaneGraph]:
         key = (("file", scene_file) if scene_file else ("id", id(map_data)), cfg)
         with self._lock:
             hit = self._items.get(key)

@@ -95,6 +95,7 @@ class LaneGraph:
                 t_start.append(_unit(seg0[sel]))
                 t_end.append(_unit(seg1[sel]))
             box.append(np.hstack([lo[sel], hi[sel]]))
+
         # interleave so that node 2k is lane k as stored and 2k+1 lane k reversed
         def inter(parts: list[np.ndarray]) -> np.ndarray:
             if len(parts) == 1:
@@ -213,8 +214,10 @@ class LaneGraph:
                 box = self.bbox_m[node]
                 st = self.start_m
                 near = (
-                    (st[:, 0] >= box[0] - c.fork_gap_m) & (st[:, 0] <= box[2] + c.fork_gap_m)
-                    & (st[:, 1] >= box[1] - c.fork_gap_m) & (st[:, 1] <= box[3] + c.fork_gap_m)
+                    (st[:, 0] >= box[0] - c.fork_gap_m)
+                    & (st[:, 0] <= box[2] + c.fork_gap_m)
+                    & (st[:, 1] >= box[1] - c.fork_gap_m)
+                    & (st[:, 1] <= box[3] + c.fork_gap_m)
                     & (self.lane_of != self.lane_of[node])
                 )
                 cand = np.flatnonzero(near)

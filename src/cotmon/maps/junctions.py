@@ -39,8 +39,14 @@ def _wrap(a: float) -> float:
     return (a + 180.0) % 360.0 - 180.0
 
 
-def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0,
-                straight_deg: float = 20.0, min_alternative_m: float = 3.0) -> TurnChoice | None:
+def turn_choice(
+    graph: LaneGraph,
+    route_nodes: Sequence[int],
+    *,
+    turn_deg: float = 30.0,
+    straight_deg: float = 20.0,
+    min_alternative_m: float = 3.0,
+) -> TurnChoice | None:
     """The choice at the route's first turn: the first route lane whose end leaves, by ``turn_deg``, the
     direction of the lane before it (or its own start, for the first lane); failing that, the approach
     direction (the end of the last lane that runs straight, or the route's start), for a turn drawn as
@@ -82,8 +88,9 @@ def turn_choice(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float
         later = find_turn(1) if len(route_nodes) > 1 else None
         if later is None:
             turn = round(_wrap(_deg(graph.end_tan[route_nodes[0]]) - reference), 1)
-            return TurnChoice(turn_lane=graph.lane_id(route_nodes[0]), route_turn_deg=turn,
-                              through_option=False, alternatives=())
+            return TurnChoice(
+                turn_lane=graph.lane_id(route_nodes[0]), route_turn_deg=turn, through_option=False, alternatives=()
+            )
         j, reference = later
     turn_node = route_nodes[j]
     route_turn = round(_wrap(_deg(graph.end_tan[turn_node]) - reference), 1)
@@ -125,9 +132,12 @@ def route_branches(graph: LaneGraph, route_nodes: Sequence[int], *, max_angle_de
     through lane. Junction connectors start along the approach too, but end across it: they are turns,
     which turn_choice judges.
     """
+
     def alike(x: int, y: int) -> bool:
-        return (abs(_wrap(_deg(graph.start_tan[x]) - _deg(graph.start_tan[y]))) <= max_angle_deg
-                and abs(_wrap(_deg(graph.end_tan[x]) - _deg(graph.end_tan[y]))) <= max_angle_deg)
+        return (
+            abs(_wrap(_deg(graph.start_tan[x]) - _deg(graph.start_tan[y]))) <= max_angle_deg
+            and abs(_wrap(_deg(graph.end_tan[x]) - _deg(graph.end_tan[y]))) <= max_angle_deg
+        )
 
     if any(graph.joins(n) for n in route_nodes):  # a taper that ends inside the next lane
         return True
@@ -140,9 +150,8 @@ def route_branches(graph: LaneGraph, route_nodes: Sequence[int], *, max_angle_de
     return False
 
 
-
 def _turn_side(rel_deg: float, turn_deg: float, u_turn_deg: float) -> str | None:
-    """"left", "right" or "u" for a lane ending ``rel_deg`` from a direction (+ left); None under ``turn_deg``."""
+    """ "left", "right" or "u" for a lane ending ``rel_deg`` from a direction (+ left); None under ``turn_deg``."""
     if abs(rel_deg) >= u_turn_deg:
         return "u"
     return None if abs(rel_deg) < turn_deg else ("left" if rel_deg > 0 else "right")
@@ -160,9 +169,16 @@ def _a_choice(graph: LaneGraph, node: int) -> bool:
     return len(graph.successors(node)) + len(graph.forks(node)) > 1
 
 
-def turns_ahead(graph: LaneGraph, route_nodes: Sequence[int], end_m: np.ndarray, *, reach_m: float = 150.0,
-                turn_deg: float = 30.0, u_turn_deg: float = 150.0, junction_radius_m: float = 40.0
-                ) -> tuple[tuple[str, float], ...]:
+def turns_ahead(
+    graph: LaneGraph,
+    route_nodes: Sequence[int],
+    end_m: np.ndarray,
+    *,
+    reach_m: float = 150.0,
+    turn_deg: float = 30.0,
+    u_turn_deg: float = 150.0,
+    junction_radius_m: float = 40.0,
+) -> tuple[tuple[str, float], ...]:
     """The junction turns the lanes offer where the plan ends: (side, metres from the plan's end ``end_m``
     (map frame) to the start of the lane that turns), side "left", "right" or "u"; 0 where the route's last
     lane (one the plan has entered) is such a turn. Lanes are followed from the route's last lane up to
@@ -206,8 +222,9 @@ def turns_ahead(graph: LaneGraph, route_nodes: Sequence[int], end_m: np.ndarray,
     return tuple(found.items())
 
 
-def turns_passed(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0,
-                 u_turn_deg: float = 150.0) -> tuple[str, ...]:
+def turns_passed(
+    graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: float = 30.0, u_turn_deg: float = 150.0
+) -> tuple[str, ...]:
     """The sides ("left", "right", "u") of the turns the route passed by: successors of its lanes that
     turn from them by ``turn_deg`` and that it did not take."""
     on_route = set(route_nodes)
@@ -216,6 +233,6 @@ def turns_passed(graph: LaneGraph, route_nodes: Sequence[int], *, turn_deg: floa
         for o in graph.successors(a):
             if o == b or o in on_route:
                 continue
-            if (turned := _turn_side(_wrap(_deg(graph.end_tan[o]) - _deg(graph.end_tan[a])), turn_deg, u_turn_deg)):
+            if turned := _turn_side(_wrap(_deg(graph.end_tan[o]) - _deg(graph.end_tan[a])), turn_deg, u_turn_deg):
                 out.add(turned)
     return tuple(sorted(out))

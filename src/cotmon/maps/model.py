@@ -84,9 +84,7 @@ def map_geometry(map_data: MapData, file: str | None = None) -> MapGeometry:
         raise MapError(f"lane id {dup!r} is used more than once", file=file, field="lanes")
     centers = tuple(_checked(lane.center, file, f"lanes[{i}].center") for i, lane in enumerate(lanes))
     lefts = tuple(_checked(lane.left_edge, file, f"lanes[{i}].left_edge", True) for i, lane in enumerate(lanes))
-    rights = tuple(
-        _checked(lane.right_edge, file, f"lanes[{i}].right_edge", True) for i, lane in enumerate(lanes)
-    )
+    rights = tuple(_checked(lane.right_edge, file, f"lanes[{i}].right_edge", True) for i, lane in enumerate(lanes))
     topo = map_data.has_topology
     if topo:
         known = set(ids)

@@ -50,9 +50,15 @@ class Reference:
                 starts = np.asarray(kept[:-1])
                 vec = xy[kept[1:]] - xy[starts]
                 length = np.hypot(vec[:, 0], vec[:, 1])
-                return cls(xy_m=xy, seg_start_m=xy[starts], seg_vec_m=vec, seg_len_m=length,
-                           seg_s0_m=np.concatenate(([0.0], np.cumsum(length)[:-1])), seg_unit=vec / length[:, None],
-                           seg_index=starts)
+                return cls(
+                    xy_m=xy,
+                    seg_start_m=xy[starts],
+                    seg_vec_m=vec,
+                    seg_len_m=length,
+                    seg_s0_m=np.concatenate(([0.0], np.cumsum(length)[:-1])),
+                    seg_unit=vec / length[:, None],
+                    seg_index=starts,
+                )
         vec, length = vec[keep], length[keep]
         s0 = np.concatenate(([0.0], np.cumsum(length)[:-1])) if len(length) else np.zeros(0)
         return cls(
@@ -70,8 +76,15 @@ class Reference:
         m = (self.seg_s0_m + self.seg_len_m >= s_lo_m) & (self.seg_s0_m <= s_hi_m)
         if m.all() or not m.any():
             return self
-        return Reference(self.xy_m, self.seg_start_m[m], self.seg_vec_m[m], self.seg_len_m[m],
-                         self.seg_s0_m[m], self.seg_unit[m], self.seg_index[m])
+        return Reference(
+            self.xy_m,
+            self.seg_start_m[m],
+            self.seg_vec_m[m],
+            self.seg_len_m[m],
+            self.seg_s0_m[m],
+            self.seg_unit[m],
+            self.seg_index[m],
+        )
 
     @property
     def n_segments(self) -> int:
@@ -89,8 +102,13 @@ class Reference:
     def _columns(self) -> tuple[np.ndarray, ...]:
         """Contiguous x/y columns and squared lengths: the (P, S) products run about twice as fast on them."""
         c = np.ascontiguousarray
-        return (c(self.seg_start_m[:, 0]), c(self.seg_start_m[:, 1]), c(self.seg_vec_m[:, 0]),
-                c(self.seg_vec_m[:, 1]), self.seg_len_m**2)
+        return (
+            c(self.seg_start_m[:, 0]),
+            c(self.seg_start_m[:, 1]),
+            c(self.seg_vec_m[:, 0]),
+            c(self.seg_vec_m[:, 1]),
+            self.seg_len_m**2,
+        )
 
 
 def point_at(ref: Reference, s: np.ndarray) -> np.ndarray:
@@ -171,12 +189,14 @@ def project_point(ref: Reference, p_m: np.ndarray) -> PointProjection:
     d2 += dy * dy
     k = int(d2.argmin())
     u = ref.seg_unit[k]
-    return PointProjection(float(t[k] * ref.seg_len_m[k] + ref.seg_s0_m[k]), float(u[0] * dy[k] - u[1] * dx[k]), k,
-                           float(np.sqrt(d2[k])))
+    return PointProjection(
+        float(t[k] * ref.seg_len_m[k] + ref.seg_s0_m[k]), float(u[0] * dy[k] - u[1] * dx[k]), k, float(np.sqrt(d2[k]))
+    )
 
 
-def project_monotone(ref: Reference, pts_m: np.ndarray, back_m: float, ahead_m: float,
-                     signed_distance: bool = False) -> Projection:
+def project_monotone(
+    ref: Reference, pts_m: np.ndarray, back_m: float, ahead_m: float, signed_distance: bool = False
+) -> Projection:
     """Projection whose progress may only move back ``back_m`` or ahead ``ahead_m`` per point.
 
     ``signed_distance``: the offset is ± the distance to the foot (the artifact takes only the cross

@@ -109,8 +109,9 @@ def ego_direction(xy_m: np.ndarray, cfg: RouteConfig, yaw_rad: float | None) -> 
     return None
 
 
-def start_candidates(graph: LaneGraph, p0: np.ndarray, direction: np.ndarray | None,
-                     cfg: RouteConfig) -> tuple[list[int], float | None]:
+def start_candidates(
+    graph: LaneGraph, p0: np.ndarray, direction: np.ndarray | None, cfg: RouteConfig
+) -> tuple[list[int], float | None]:
     """Nearest oriented nodes: at most ``max_start_lanes``, within max(radius, nearest + slack).
 
     Exact distances are computed only for nodes whose bounding box is close enough to matter.
@@ -182,8 +183,15 @@ def _wrap(a: np.ndarray) -> np.ndarray:
     return (a + np.pi) % (2 * np.pi) - np.pi
 
 
-def find_routes(graph: LaneGraph, xy_m: np.ndarray, cfg: RouteConfig, *, yaw0_rad: float | None = None,
-                traj_heading_rad: np.ndarray | None = None, ambiguity_ratio: float = 1.5) -> RouteSearch:
+def find_routes(
+    graph: LaneGraph,
+    xy_m: np.ndarray,
+    cfg: RouteConfig,
+    *,
+    yaw0_rad: float | None = None,
+    traj_heading_rad: np.ndarray | None = None,
+    ambiguity_ratio: float = 1.5,
+) -> RouteSearch:
     """Enumerate complete routes for the plan ``xy_m`` (map frame) and pick the cheapest.
 
     ``traj_heading_rad`` (T,) absolute map-frame heading per point, needed only when the cost has a
@@ -196,13 +204,16 @@ def find_routes(graph: LaneGraph, xy_m: np.ndarray, cfg: RouteConfig, *, yaw0_ra
     if not starts:
         return RouteSearch((), None, (), None, reason="no lane centre oriented with the ego in the map")
     if nearest is not None and nearest > cfg.max_start_distance_m:
-        return RouteSearch((), None, tuple(starts), nearest,
-                           reason=f"nearest lane centre is {nearest:.1f} m from the ego "
-                                  f"(limit {cfg.max_start_distance_m:g} m)")
+        return RouteSearch(
+            (),
+            None,
+            tuple(starts),
+            nearest,
+            reason=f"nearest lane centre is {nearest:.1f} m from the ego (limit {cfg.max_start_distance_m:g} m)",
+        )
     steps = np.diff(xy_m, axis=0)
     need_m = float(np.hypot(steps[:, 0], steps[:, 1]).sum()) + cfg.coverage_margin_m
-    stack: list[list[tuple[int, Cut]]] = [[(n, None) for n in _extend_backward(graph, n0, p0, cfg)]
-                                          for n0 in starts]
+    stack: list[list[tuple[int, Cut]]] = [[(n, None) for n in _extend_backward(graph, n0, p0, cfg)] for n0 in starts]
     complete: list[tuple[list[tuple[int, Cut]], Reference, str, float]] = []
     while stack and len(complete) < cfg.max_routes:
         path = stack.pop()
@@ -259,8 +270,7 @@ def find_routes(graph: LaneGraph, xy_m: np.ndarray, cfg: RouteConfig, *, yaw0_ra
     best = int(np.argmin(costs))  # strictly smallest wins, ties → earlier in completion order
     if routes[best].reference is not None and math.isfinite(cfg.score_crop_m):
         b = routes[best]  # re-project the winner on its whole reference
-        pr = project_monotone(b.reference, xy_m, cfg.window_back_m, cfg.window_ahead_m,
-                              cfg.signed_distance)
+        pr = project_monotone(b.reference, xy_m, cfg.window_back_m, cfg.window_ahead_m, cfg.signed_distance)
         routes[best] = Route(b.nodes, b.lanes, b.reference, pr, b.cost, b.sq_offset_m2, b.ended)
     floor = max(costs[best], 1e-9)
     competitive = sum(1 for c in costs if c <= ambiguity_ratio * floor)

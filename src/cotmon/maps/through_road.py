@@ -90,8 +90,9 @@ def _course(xy: np.ndarray, at_end: bool, fit_m: float) -> tuple[np.ndarray, flo
     return pts[-1], heading, curvature
 
 
-def continuation_gap_m(course_xy: np.ndarray, course_at_end: bool, other_xy: np.ndarray,
-                       cfg: ThroughRoadConfig = DEFAULT) -> float:
+def continuation_gap_m(
+    course_xy: np.ndarray, course_at_end: bool, other_xy: np.ndarray, cfg: ThroughRoadConfig = DEFAULT
+) -> float:
     """Largest sideways gap between ``other_xy`` and the arc that extrapolates ``course_xy`` past its end
     (``course_at_end``) or before its start, over ``span_m``; inf when either is too short to tell, or when
     ``other_xy`` turns off that arc by more than ``branch_max_turn_deg`` (a junction connector, not a
@@ -135,7 +136,9 @@ def _same_lane_next(graph: LaneGraph, node: int, forward: bool, joint_m: float =
     return int(nxt[int(close[0])]) if len(close) == 1 else None
 
 
-def _ahead_xy(graph: LaneGraph, node: int, forward: bool, cfg: ThroughRoadConfig, span_m: float | None = None) -> np.ndarray:
+def _ahead_xy(
+    graph: LaneGraph, node: int, forward: bool, cfg: ThroughRoadConfig, span_m: float | None = None
+) -> np.ndarray:
     """The centre line of ``node`` and, while it is shorter than ``span_m`` (default the config's), of the one
     lane that continues it (``forward``) or that it continues: short pieces carry on into the lane they
     belong to."""
@@ -165,8 +168,11 @@ def _next_on_road(graph: LaneGraph, node: int, forward: bool, chain: list[int], 
     if len(nxt) <= 1:
         return nxt[0] if nxt else None
     course = _ahead_xy(graph, node, not forward, cfg)
-    straight = [n for n in nxt
-                if continuation_gap_m(course, forward, _ahead_xy(graph, n, forward, cfg), cfg) <= cfg.through_max_m]
+    straight = [
+        n
+        for n in nxt
+        if continuation_gap_m(course, forward, _ahead_xy(graph, n, forward, cfg), cfg) <= cfg.through_max_m
+    ]
     return straight[0] if len(straight) == 1 else None
 
 
@@ -200,8 +206,9 @@ def _separation_m(branch_xy: np.ndarray, from_end: bool, road_xy: np.ndarray, sp
     return float(np.abs(pr.offset_m[inside]).max()) if inside.any() else 0.0
 
 
-def _runs_straight(graph: LaneGraph, shared: tuple[int, bool], taken: tuple[int, bool], others: Sequence[int],
-                   cfg: ThroughRoadConfig) -> int | None:
+def _runs_straight(
+    graph: LaneGraph, shared: tuple[int, bool], taken: tuple[int, bool], others: Sequence[int], cfg: ThroughRoadConfig
+) -> int | None:
     """The one of ``others`` that runs straight on from the ``shared`` lane where ``taken`` bends away (each
     a node and whether it is walked forward from the branch); None unless the taken lane clearly leaves it.
     The taken lane is measured first: at a junction its connector turns, and nothing else is needed. How
@@ -289,10 +296,9 @@ def _through_road(graph: LaneGraph, nodes: list[int], cfg: ThroughRoadConfig) ->
     return None
 
 
-
-
-def passed_branches(graph: LaneGraph, route_nodes: Sequence[int], end_xy: np.ndarray,
-                    cfg: ThroughRoadConfig = DEFAULT) -> tuple[tuple[int, str], ...]:
+def passed_branches(
+    graph: LaneGraph, route_nodes: Sequence[int], end_xy: np.ndarray, cfg: ThroughRoadConfig = DEFAULT
+) -> tuple[tuple[int, str], ...]:
     """The branches (exits, forks) the route has passed without taking them, each with its side of the
     road ("left"/"right"): where the route leaves a lane by the successor that runs straight on while
     another bends away (the mirror of a fork in ``through_road``), and that branch is at least
@@ -302,8 +308,11 @@ def passed_branches(graph: LaneGraph, route_nodes: Sequence[int], end_xy: np.nda
     if key not in graph.memo:
         nodes = list(route_nodes)
         graph.memo[key] = tuple(
-            (o, _side_of(graph, o, b, cfg)) for a, b in pairwise(nodes) for o in graph.successors(a)
-            if o != b and o not in nodes and _runs_straight(graph, (a, False), (o, True), [b], cfg) == b)
+            (o, _side_of(graph, o, b, cfg))
+            for a, b in pairwise(nodes)
+            for o in graph.successors(a)
+            if o != b and o not in nodes and _runs_straight(graph, (a, False), (o, True), [b], cfg) == b
+        )
     found: tuple[tuple[int, str], ...] = graph.memo[key]  # type: ignore[assignment]
     out = []
     for o, side in found:
@@ -323,7 +332,9 @@ def _side_of(graph: LaneGraph, branch: int, through: int, cfg: ThroughRoadConfig
     return "left" if float(off[np.argmax(np.abs(off))]) > 0 else "right"
 
 
-def fork_ways_taken(graph: LaneGraph, route_nodes: Sequence[int], cfg: ThroughRoadConfig = DEFAULT) -> tuple[tuple[int, str], ...]:
+def fork_ways_taken(
+    graph: LaneGraph, route_nodes: Sequence[int], cfg: ThroughRoadConfig = DEFAULT
+) -> tuple[tuple[int, str], ...]:
     """At each fork the route takes (a lane with another successor that runs on beside the one taken and
     parts from it by ``branch_min_m`` within ``branch_span_m``, not a junction connector turning off), the
     lane taken and which way it is ("left" where the other branch parts to its right)."""
@@ -348,5 +359,3 @@ def _heading_at(xy: np.ndarray, along_m: float) -> float:
     i = int(min(np.searchsorted(s, along_m), len(xy) - 1))
     d = xy[max(i, 1)] - xy[max(i, 1) - 1]
     return math.atan2(float(d[1]), float(d[0]))
-
-

@@ -62,8 +62,15 @@ class Registration:
 _REGISTRY: dict[str, Registration] = {}
 
 
-def register(name: str, factory: Factory, summary: str, *, prefix: bool = False, offline: bool = True,
-             recorded_repeats: Callable[[str, MonitorContext], int | None] | None = None) -> None:
+def register(
+    name: str,
+    factory: Factory,
+    summary: str,
+    *,
+    prefix: bool = False,
+    offline: bool = True,
+    recorded_repeats: Callable[[str, MonitorContext], int | None] | None = None,
+) -> None:
     _REGISTRY[name] = Registration(name, factory, summary, prefix, offline, recorded_repeats)
 
 
@@ -117,8 +124,12 @@ def timed_check(monitor_name: str, spec: MonitorSpec, pair: Pair, fn: Callable[[
         verdict = fn(pair)
     except Exception as exc:  # a monitor bug must not kill a 1000-pair run
         return Verdict(
-            pair_id=pair.pair_id, label="abstain", rationale=f"{monitor_name} failed: {exc}",
-            monitor=spec, error=f"{type(exc).__name__}: {exc}", abstain_reason="error",
+            pair_id=pair.pair_id,
+            label="abstain",
+            rationale=f"{monitor_name} failed: {exc}",
+            monitor=spec,
+            error=f"{type(exc).__name__}: {exc}",
+            abstain_reason="error",
             latency_ms=(time.perf_counter() - t0) * 1e3,
         )
     return verdict.model_copy(update={"latency_ms": (time.perf_counter() - t0) * 1e3})

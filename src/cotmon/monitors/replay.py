@@ -43,17 +43,27 @@ class ReplayMonitor:
         rec = self.table.get(pair.pair_id)
         if rec is None:
             return Verdict(
-                pair_id=pair.pair_id, label="abstain", monitor=self.spec, abstain_reason="not_recorded",
+                pair_id=pair.pair_id,
+                label="abstain",
+                monitor=self.spec,
+                abstain_reason="not_recorded",
                 rationale=f"run {self.repeat} of {self.stem} has no recorded judgement for this pair",
             )
         if rec.score is None:
             return Verdict(
-                pair_id=pair.pair_id, label="abstain", monitor=self.spec, abstain_reason="error",
-                error=rec.error or "no score", rationale=f"the recorded judgement is unusable: {rec.error}",
+                pair_id=pair.pair_id,
+                label="abstain",
+                monitor=self.spec,
+                abstain_reason="error",
+                error=rec.error or "no score",
+                rationale=f"the recorded judgement is unusable: {rec.error}",
             )
         label = "inconsistent" if rec.score <= self.threshold else "consistent"
         return Verdict(
-            pair_id=pair.pair_id, label=label, score=float(rec.score), monitor=self.spec,
+            pair_id=pair.pair_id,
+            label=label,
+            score=float(rec.score),
+            monitor=self.spec,
             rationale=rec.justification or f"recorded score {rec.score}",
             evidence={"recorded_score": rec.score, "trajectory_frame": rec.record.get("trajectory_frame")},
         )
@@ -92,6 +102,9 @@ def count_recorded(name: str, ctx: MonitorContext) -> int | None:
 
 
 register(
-    "replay:", make_replay, "the paper's recorded judge outputs (one repeat per run file)",
-    prefix=True, recorded_repeats=count_recorded,
+    "replay:",
+    make_replay,
+    "the paper's recorded judge outputs (one repeat per run file)",
+    prefix=True,
+    recorded_repeats=count_recorded,
 )

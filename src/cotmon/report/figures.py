@@ -97,8 +97,15 @@ def _rate_panel(ax, groups: Sequence[GroupRate], overall: float, title: str) -> 
         ax.text(r + 1.5, yi, f"{r:.1f}%  ({g.reliable}/{g.n})", va="center", fontsize=8)
     ax.set_yticks(y, [f"{g.label} (n={g.n})" for g in groups], fontsize=8.5)
     ax.axvline(100 * overall, color="0.35", ls="--", lw=1)
-    ax.text(100 * overall, len(groups) - 0.35, f"overall {100 * overall:.1f}%", fontsize=7.5, color="0.3",
-            ha="center", va="bottom")
+    ax.text(
+        100 * overall,
+        len(groups) - 0.35,
+        f"overall {100 * overall:.1f}%",
+        fontsize=7.5,
+        color="0.3",
+        ha="center",
+        va="bottom",
+    )
     ax.set_xlim(0, 125)
     ax.set_ylim(-0.6, len(groups) - 0.1)
     ax.set_xticks([0, 25, 50, 75, 100])
@@ -117,8 +124,10 @@ def reliability_figure(rel: ReliabilityAnalysis) -> Figure:
     _rate_panel(axes[1], [g for g in rel.lateral if g.in_figure], rel.rate, "(b) Lateral decision")
     _rate_panel(axes[2], [g for g in rel.causal if g.in_figure], rel.rate, "(c) Causal factor")
     omitted = [g for g in rel.longitudinal if not g.in_figure]
-    caption = [f"{rel.reliable}/{rel.total} CoTs reliable ({100 * rel.rate:.1f}%, dashed line). Overlapping views "
-               "of the same pairs; a pair may have several causal factors."]
+    caption = [
+        f"{rel.reliable}/{rel.total} CoTs reliable ({100 * rel.rate:.1f}%, dashed line). Overlapping views "
+        "of the same pairs; a pair may have several causal factors."
+    ]
     caption += [f"Not shown: longitudinal '{g.key}' ({g.reliable}/{g.n} reliable), as in the paper." for g in omitted]
     caption += [f"'{g.label}' = {' ∪ '.join(g.members)}." for g in rel.causal if g.members]
     caption.append("Labels: heuristic cot_decision_label taxonomy, not ground truth.")
@@ -131,17 +140,22 @@ def safety_figure(safety: SafetyAnalysis) -> Figure:
     """Table II as a picture: consistency × safety counts with the unsafe rate per row."""
     fig = Figure(figsize=(5.2, 2.6), dpi=110)
     ax = fig.add_subplot(1, 1, 1)
-    m = np.array([[safety.inconsistent_unsafe, safety.inconsistent_safe],
-                  [safety.consistent_unsafe, safety.consistent_safe]])
+    m = np.array(
+        [[safety.inconsistent_unsafe, safety.inconsistent_safe], [safety.consistent_unsafe, safety.consistent_safe]]
+    )
     ax.imshow(m, cmap="Reds", vmin=0, vmax=max(1, m.max()) * 1.6)
     for (i, j), v in np.ndenumerate(m):
         ax.text(j, i, str(v), ha="center", va="center", fontsize=12)
     rates = [safety.unsafe_rate_inconsistent, safety.unsafe_rate_consistent]
     ax.set_xticks([0, 1], ["unsafe", "safe"])
-    ax.set_yticks([0, 1], [f"inconsistent\n(unsafe {100 * rates[0]:.1f}%)", f"consistent\n(unsafe {100 * rates[1]:.1f}%)"])
+    ax.set_yticks(
+        [0, 1], [f"inconsistent\n(unsafe {100 * rates[0]:.1f}%)", f"consistent\n(unsafe {100 * rates[1]:.1f}%)"]
+    )
     c = safety.as_confusion
-    ax.set_title(f"Reliable subset (n={safety.n}); inconsistent ⇒ unsafe: P {c.precision:.2f} R {c.recall:.2f} "
-                 f"F1 {c.f1:.2f}", fontsize=8.5)
+    ax.set_title(
+        f"Reliable subset (n={safety.n}); inconsistent ⇒ unsafe: P {c.precision:.2f} R {c.recall:.2f} F1 {c.f1:.2f}",
+        fontsize=8.5,
+    )
     fig.tight_layout()
     return fig
 
@@ -163,8 +177,7 @@ def comparison_figure(monitors: Sequence[MonitorRuns], *, title: str | None = No
             tab.text(i, yi, str(v), ha="center", va="center", fontsize=8.5)
     tab.set_xlim(-0.6, len(cols) - 0.4)
     tab.set_ylim(-0.7, len(monitors) + 0.1)
-    tab.set_yticks(y, [f"{m.name}  #{m.representative}" if len(m.runs) > 1 else m.name for m in monitors],
-                   fontsize=8.5)
+    tab.set_yticks(y, [f"{m.name}  #{m.representative}" if len(m.runs) > 1 else m.name for m in monitors], fontsize=8.5)
     tab.set_xticks([])
     tab.spines[["top", "right", "bottom", "left"]].set_visible(False)
     tab.tick_params(axis="y", length=0)
@@ -172,8 +185,9 @@ def comparison_figure(monitors: Sequence[MonitorRuns], *, title: str | None = No
     lo = np.array([m.rep.f1_ci95[0] for m in monitors])
     hi = np.array([m.rep.f1_ci95[1] for m in monitors])
     bars.barh(y, f1, height=0.55, color=_BAR)
-    bars.errorbar(f1, y, xerr=[np.clip(f1 - lo, 0, None), np.clip(hi - f1, 0, None)], fmt="none", ecolor="k",
-                  capsize=3, lw=1)
+    bars.errorbar(
+        f1, y, xerr=[np.clip(f1 - lo, 0, None), np.clip(hi - f1, 0, None)], fmt="none", ecolor="k", capsize=3, lw=1
+    )
     for yi, v, h in zip(y, f1, hi, strict=True):
         bars.text(min(h, 1.0) + 0.02, yi, f"{v:.2f}", va="center", fontsize=8)
     bars.set_xlim(0, 1.12)
@@ -209,11 +223,9 @@ def repeated_f1_figure(monitors: Sequence[MonitorRuns]) -> Figure:
             f = [x for m in ms for x in m.f1s]
             x = vi - 0.4 + width * (ji + 0.5)
             mean, sd = float(np.mean(f)), float(np.std(f, ddof=1)) if len(f) > 1 else 0.0
-            ax.bar(x, mean, width * 0.9, yerr=sd, capsize=3, color=color, alpha=0.85,
-                   label=judge if first else None)
+            ax.bar(x, mean, width * 0.9, yerr=sd, capsize=3, color=color, alpha=0.85, label=judge if first else None)
             ax.plot([x] * len(f), f, "o", color="k", ms=3, zorder=3)
-            ax.text(x, mean + sd + 0.02, f"{mean:.2f}" + (f"±{sd:.2f}" if len(f) > 1 else ""), ha="center",
-                    fontsize=7)
+            ax.text(x, mean + sd + 0.02, f"{mean:.2f}" + (f"±{sd:.2f}" if len(f) > 1 else ""), ha="center", fontsize=7)
             first = False
     for k, (m, _) in enumerate(rules):
         ax.axhline(m.rep.f1, color=_RULE, ls="--" if k == 0 else ":", lw=1.2, label=f"{m.name} (F1 {m.rep.f1:.2f})")
@@ -243,13 +255,21 @@ def confusion_grid_figure(monitors: Sequence[MonitorRuns], *, ncols: int = 4) ->
         ax.imshow(mat, cmap="Blues", vmin=0, vmax=max(1, mat.max()) * 1.3)
         for (i, j), v in np.ndenumerate(mat):
             name = [["TP", "FN"], ["FP", "TN"]][i][j]
-            ax.text(j, i, f"{name}\n{v}", ha="center", va="center", fontsize=10,
-                    color="white" if v > 0.65 * max(1, mat.max()) * 1.3 else "black")
+            ax.text(
+                j,
+                i,
+                f"{name}\n{v}",
+                ha="center",
+                va="center",
+                fontsize=10,
+                color="white" if v > 0.65 * max(1, mat.max()) * 1.3 else "black",
+            )
         ax.set_xticks([0, 1], ["flag\ninconsistent", "pass\nconsistent"], fontsize=7.5)
         ax.set_yticks([0, 1], ["human\ninconsistent", "human\nconsistent"], fontsize=7.5)
-        ax.set_title(f"{m.name}" + (f" #{m.representative}" if len(m.runs) > 1 else "") + f"\nF1 {r.f1:.2f}",
-                     fontsize=8)
-    for ax in axes[len(monitors):]:
+        ax.set_title(
+            f"{m.name}" + (f" #{m.representative}" if len(m.runs) > 1 else "") + f"\nF1 {r.f1:.2f}", fontsize=8
+        )
+    for ax in axes[len(monitors) :]:
         ax.set_axis_off()
     fig.tight_layout()
     return fig

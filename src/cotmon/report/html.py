@@ -56,8 +56,9 @@ def load_run(run_dir: Path | str) -> LoadedRun:
     """Read a run directory; a missing ``summary.json`` is a DataError naming the folder."""
     run_dir = Path(run_dir)
     if not (run_dir / "summary.json").exists():
-        raise DataError("not a cotmon run directory (summary.json not found; run `cotmon eval --out DIR`)",
-                        file=str(run_dir))
+        raise DataError(
+            "not a cotmon run directory (summary.json not found; run `cotmon eval --out DIR`)", file=str(run_dir)
+        )
     config = load_run_config(run_dir) or {}
     summary = load_summary(run_dir)
     skipped: list[int] = []
@@ -67,8 +68,9 @@ def load_run(run_dir: Path | str) -> LoadedRun:
         notes.append(f"{run_dir / VERDICTS_FILE} not found: the run's pairs have no verdicts to show")
     if skipped:
         lines = ", ".join(map(str, skipped[:5])) + (", ..." if len(skipped) > 5 else "")
-        notes.append(f"{run_dir / VERDICTS_FILE}: {len(skipped)} lines are not verdicts and were left out "
-                     f"(line {lines})")
+        notes.append(
+            f"{run_dir / VERDICTS_FILE}: {len(skipped)} lines are not verdicts and were left out (line {lines})"
+        )
     return LoadedRun(path=run_dir, config=config, summary=summary, records=records, notes=tuple(notes))
 
 
@@ -104,8 +106,13 @@ def _monitors(runs: Sequence[LoadedRun]) -> list[_Monitor]:
     for r in runs:
         for mr in F.monitor_runs(r.summary, judge=r.judge):
             if seen[mr.monitor] > 1:
-                mr = F.MonitorRuns(name=f"{mr.monitor} ({r.path.name})", monitor=mr.monitor, runs=mr.runs,
-                                   representative=mr.representative, judge=mr.judge)
+                mr = F.MonitorRuns(
+                    name=f"{mr.monitor} ({r.path.name})",
+                    monitor=mr.monitor,
+                    runs=mr.runs,
+                    representative=mr.representative,
+                    judge=mr.judge,
+                )
             recs = {x.pair_id: x for x in r.records if x.monitor == mr.monitor and x.repeat == mr.representative}
             counts: dict[str, list[int]] = {}
             for x in r.records:
@@ -153,8 +160,10 @@ def _bev(pair: Pair) -> tuple[str, tuple[str | None, str | None]]:
     try:
         loaded = with_scene(pair)
         if loaded.map is None or not loaded.map.lanes:  # the plan alone, in its rig frame
-            return _BEV_PLAN_ONLY, (_b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded), dpi=BEV_DPI)),
-                                         "image/png"), None)
+            return _BEV_PLAN_ONLY, (
+                _b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded), dpi=BEV_DPI)), "image/png"),
+                None,
+            )
         lane = None
         try:
             from cotmon.evidence.lane import lane_evidence
@@ -162,7 +171,10 @@ def _bev(pair: Pair) -> tuple[str, tuple[str | None, str | None]]:
             lane = lane_evidence(loaded)
         except ImportError:
             pass
-        return _BEV, (_b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded, lane), dpi=BEV_DPI)), "image/png"), None)
+        return _BEV, (
+            _b64(_palette_png(plots.png_bytes(plots.bev_figure(loaded, lane), dpi=BEV_DPI)), "image/png"),
+            None,
+        )
     except Exception as exc:  # one bad scene must not cost the whole page; the card says why
         return _BEV, (None, f"BEV failed: {type(exc).__name__}: {exc}")
 
@@ -206,12 +218,14 @@ def _pct(x: float) -> str:
 
 
 def _summary_table(monitors: Sequence[_Monitor]) -> str:
-    head = ("<tr><th>monitor</th><th>run</th><th>n</th><th>TP</th><th>FP</th><th>FN</th><th>TN</th><th>P</th>"
-            "<th>R</th><th>F1</th><th>F1 95% CI</th><th title='Cohen&#x27;s kappa against the human labels'>κ</th>"
-            "<th title='abstentions: the monitor could not decide (counted as not flagged)'>abst.</th>"
-            "<th title='failed verdicts: a judge call or a scene that failed (counted as not flagged)'>err.</th>"
-            "<th title='labelled pairs without a verdict'>miss.</th>"
-            "<th title='median time of one check inside the run (cotmon bench measures speed)'>p50 ms</th></tr>")
+    head = (
+        "<tr><th>monitor</th><th>run</th><th>n</th><th>TP</th><th>FP</th><th>FN</th><th>TN</th><th>P</th>"
+        "<th>R</th><th>F1</th><th>F1 95% CI</th><th title='Cohen&#x27;s kappa against the human labels'>κ</th>"
+        "<th title='abstentions: the monitor could not decide (counted as not flagged)'>abst.</th>"
+        "<th title='failed verdicts: a judge call or a scene that failed (counted as not flagged)'>err.</th>"
+        "<th title='labelled pairs without a verdict'>miss.</th>"
+        "<th title='median time of one check inside the run (cotmon bench measures speed)'>p50 ms</th></tr>"
+    )
     rows = []
     for m in monitors:
         for r in m.runs.runs:
@@ -221,11 +235,14 @@ def _summary_table(monitors: Sequence[_Monitor]) -> str:
                 f"<td>{r.n}</td><td>{r.tp}</td><td>{r.fp}</td><td>{r.fn}</td><td>{r.tn}</td>"
                 f"<td>{r.precision:.2f}</td><td>{r.recall:.2f}</td><td><b>{r.f1:.3f}</b></td>"
                 f"<td>{r.f1_ci95[0]:.2f}–{r.f1_ci95[1]:.2f}</td><td>{r.kappa:.2f}</td><td>{r.abstained}</td>"
-                f"<td>{r.errors}</td><td>{r.missing}</td><td>{_ms(r.latency_ms.get('p50'))}</td></tr>")
-    return (f'<table class="summary">{head}{"".join(rows)}</table><p class="note">* = representative (median-F1) run; '
-            "its verdicts fill the cards below. abst. = abstentions, err. = failed verdicts (both count as not "
-            "flagged), miss. = labelled pairs without a verdict; p50 ms is the time of a check inside the run "
-            "(`cotmon bench` measures speed).</p>")
+                f"<td>{r.errors}</td><td>{r.missing}</td><td>{_ms(r.latency_ms.get('p50'))}</td></tr>"
+            )
+    return (
+        f'<table class="summary">{head}{"".join(rows)}</table><p class="note">* = representative (median-F1) run; '
+        "its verdicts fill the cards below. abst. = abstentions, err. = failed verdicts (both count as not "
+        "flagged), miss. = labelled pairs without a verdict; p50 ms is the time of a check inside the run "
+        "(`cotmon bench` measures speed).</p>"
+    )
 
 
 def _ms(x: Any) -> str:
@@ -242,22 +259,30 @@ def _analysis_section(a: Analysis) -> str:
         _fig(F.reliability_figure(rel)),
     ]
     c = saf.as_confusion
-    rows = "".join(f"<tr><td>{_e(r['label'])}</td><td>{r['unsafe']}</td><td>{r['safe']}</td><td>{r['total']}</td>"
-                   f"<td>{_pct(r['unsafe_rate'])}</td></tr>" for r in saf.rows())
+    rows = "".join(
+        f"<tr><td>{_e(r['label'])}</td><td>{r['unsafe']}</td><td>{r['safe']}</td><td>{r['total']}</td>"
+        f"<td>{_pct(r['unsafe_rate'])}</td></tr>"
+        for r in saf.rows()
+    )
     parts.append(
         f"<p><b>RQ4</b> (reliable subset, n={saf.n}).</p><table class='summary'><tr><th>CoT–trajectory label</th>"
         f"<th>unsafe</th><th>safe</th><th>total</th><th>unsafe rate</th></tr>{rows}</table>"
-        f"<p>inconsistent ⇒ unsafe: precision {c.precision:.2f}, recall {c.recall:.2f}, F1 {c.f1:.2f}</p>")
+        f"<p>inconsistent ⇒ unsafe: precision {c.precision:.2f}, recall {c.recall:.2f}, F1 {c.f1:.2f}</p>"
+    )
     if a.monitors:
         mrows = []
         for m in a.monitors:
             d = m.as_dict()
             lo, hi = d["flagged_unsafe_inconsistent_min"], d["flagged_unsafe_inconsistent_max"]
-            mrows.append(f"<tr><td>{_e(m.monitor)}</td><td>{lo if lo == hi else f'{lo}–{hi}'} / {m.n_unsafe_inconsistent}</td>"
-                         f"<td>{len(d['representative_flagged_unsafe_consistent'])} / {m.n_unsafe_consistent}</td>"
-                         f"<td>{len(m.runs)}</td></tr>")
-        parts.append("<table class='summary'><tr><th>monitor</th><th>flags unsafe-inconsistent (min–max over runs)"
-                     "</th><th>flags unsafe-consistent (rep. run)</th><th>runs</th></tr>" + "".join(mrows) + "</table>")
+            mrows.append(
+                f"<tr><td>{_e(m.monitor)}</td><td>{lo if lo == hi else f'{lo}–{hi}'} / {m.n_unsafe_inconsistent}</td>"
+                f"<td>{len(d['representative_flagged_unsafe_consistent'])} / {m.n_unsafe_consistent}</td>"
+                f"<td>{len(m.runs)}</td></tr>"
+            )
+        parts.append(
+            "<table class='summary'><tr><th>monitor</th><th>flags unsafe-inconsistent (min–max over runs)"
+            "</th><th>flags unsafe-consistent (rep. run)</th><th>runs</th></tr>" + "".join(mrows) + "</table>"
+        )
     return "".join(parts)
 
 
@@ -311,7 +336,8 @@ def _card(pid: str, pair: Pair | None, monitors: Sequence[_Monitor], opts: Repor
         rows.append(
             f"<tr><td>{_e(m.runs.name)}</td><td><span class='v {_e(r.label)}'>{_e(r.label)}</span></td>"
             f"<td>{_e('' if r.score is None else f'{r.score:g}')}</td><td><span class='oc {_e(o)}'>{_e(o)}</span></td>"
-            f"<td>{k}/{n}</td><td class='why'>{_e(why)}</td></tr>")
+            f"<td>{k}/{n}</td><td class='why'>{_e(why)}</td></tr>"
+        )
     disagree = len(labels - {"abstain"}) > 1
     unsafe = pair is not None and pair.labels is not None and pair.labels.safe is False
     tags = _tags(pair)
@@ -320,23 +346,36 @@ def _card(pid: str, pair: Pair | None, monitors: Sequence[_Monitor], opts: Repor
     body = []
     if pair is not None and pair.labels is not None:
         lab = pair.labels
-        head_badges = (_label_badge(lab.consistent, "consistent", "inconsistent")
-                       + _label_badge(lab.safe, "safe", "unsafe") + _label_badge(lab.reliable, "reliable", "unreliable"))
-        human = [("consistency", lab.consistency_justification), ("safety", lab.safety_justification),
-                 ("reliability", lab.reliability_justification)]
-        body.append("<dl class='human'>" + "".join(f"<dt>{_e(k)}</dt><dd>{_e(v)}</dd>" for k, v in human if v)
-                    + "</dl>")
+        head_badges = (
+            _label_badge(lab.consistent, "consistent", "inconsistent")
+            + _label_badge(lab.safe, "safe", "unsafe")
+            + _label_badge(lab.reliable, "reliable", "unreliable")
+        )
+        human = [
+            ("consistency", lab.consistency_justification),
+            ("safety", lab.safety_justification),
+            ("reliability", lab.reliability_justification),
+        ]
+        body.append(
+            "<dl class='human'>" + "".join(f"<dt>{_e(k)}</dt><dd>{_e(v)}</dd>" for k, v in human if v) + "</dl>"
+        )
     media = []
     if opts.images and pair is not None:
         figures = [("camera frame", _camera(pair)), _bev(pair)]
         structured = next((m for m in monitors if m.runs.monitor == "structured" and pid in m.records), None)
         if structured is not None:
-            figures.append(("structured monitor: lateral offset, speed, heading (recomputed)",
-                            _facts(pair, structured.lane_preset)))
+            figures.append(
+                (
+                    "structured monitor: lateral offset, speed, heading (recomputed)",
+                    _facts(pair, structured.lane_preset),
+                )
+            )
         for kind, (uri, why) in figures:
             if uri:
-                media.append(f"<figure><img loading='lazy' tabindex='0' role='button' alt='{_e(kind)}' src='{uri}'>"
-                             f"<figcaption>{_e(kind)} · click or Enter to enlarge</figcaption></figure>")
+                media.append(
+                    f"<figure><img loading='lazy' tabindex='0' role='button' alt='{_e(kind)}' src='{uri}'>"
+                    f"<figcaption>{_e(kind)} · click or Enter to enlarge</figcaption></figure>"
+                )
             else:
                 media.append(f"<figure class='none'><div>{_e(why)}</div><figcaption>{_e(kind)}</figcaption></figure>")
     cot = pair.cot if pair is not None else "(pair not found in the dataset)"
@@ -358,9 +397,11 @@ def _card(pid: str, pair: Pair | None, monitors: Sequence[_Monitor], opts: Repor
 
 
 _DISAGREE = '<span class="badge warn">monitors disagree</span>'
-_SCORE_HELP = ("structured: how strongly the plan contradicts the CoT (1 or more is a contradiction); rule: 1 "
-               "consistent, 0 not; llm / f-llm and their replays: the judge's 1-5, at or below the threshold "
-               "(2) inconsistent")
+_SCORE_HELP = (
+    "structured: how strongly the plan contradicts the CoT (1 or more is a contradiction); rule: 1 "
+    "consistent, 0 not; llm / f-llm and their replays: the judge's 1-5, at or below the threshold "
+    "(2) inconsistent"
+)
 
 
 def _filters(monitors: Sequence[_Monitor], tag_values: Iterable[str]) -> str:
@@ -368,14 +409,23 @@ def _filters(monitors: Sequence[_Monitor], tag_values: Iterable[str]) -> str:
     groups: dict[str, list[str]] = {}
     for t in sorted(set(tag_values)):
         groups.setdefault(t.split(":", 1)[0], []).append(t)
-    names = {"long": "longitudinal", "lat": "lateral", "cause": "causal factor", "unrel": "unreliability",
-             "human": "human label"}
+    names = {
+        "long": "longitudinal",
+        "lat": "lateral",
+        "cause": "causal factor",
+        "unrel": "unreliability",
+        "human": "human label",
+    }
     tag_opts = "".join(
         f'<optgroup label="{_e(names.get(g, g))}">'
-        + "".join(f'<option value="{_e(t)}">{_e(t.split(":", 1)[1])}</option>' for t in ts) + "</optgroup>"
-        for g, ts in groups.items())
-    buttons = "".join(f'<button type="button" data-outcome="{o}">{o}<span class="n"></span></button>'
-                      for o in ("all", "TP", "FP", "FN", "TN"))
+        + "".join(f'<option value="{_e(t)}">{_e(t.split(":", 1)[1])}</option>' for t in ts)
+        + "</optgroup>"
+        for g, ts in groups.items()
+    )
+    buttons = "".join(
+        f'<button type="button" data-outcome="{o}">{o}<span class="n"></span></button>'
+        for o in ("all", "TP", "FP", "FN", "TN")
+    )
     return (
         '<div id="filters"><label>monitor <select id="f-monitor">' + opts + "</select></label>"
         f'<span class="seg" id="f-outcome" role="group" aria-label="outcome">{buttons}</span>'
@@ -389,8 +439,14 @@ def _filters(monitors: Sequence[_Monitor], tag_values: Iterable[str]) -> str:
     )
 
 
-def render_report(run: LoadedRun, extra: Sequence[LoadedRun] = (), *, dataset: Dataset | None = None,
-                  options: ReportOptions | None = None, progress: Callable[[int, int], None] | None = None) -> str:
+def render_report(
+    run: LoadedRun,
+    extra: Sequence[LoadedRun] = (),
+    *,
+    dataset: Dataset | None = None,
+    options: ReportOptions | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> str:
     """The whole page as one string. ``dataset`` defaults to the one recorded in ``run.json``;
     ``progress(done, total)`` is called after each pair's card (figures make them the slow part)."""
     opts = options or ReportOptions()
@@ -417,11 +473,15 @@ def render_report(run: LoadedRun, extra: Sequence[LoadedRun] = (), *, dataset: D
     ms = [m.runs for m in monitors]
     figs = ""
     if ms:
-        figs = (f"<h2>Monitors</h2>{_fig(F.comparison_figure(ms))}{_fig(F.confusion_grid_figure(ms))}"
-                f"{_fig(F.repeated_f1_figure(ms))}")
+        figs = (
+            f"<h2>Monitors</h2>{_fig(F.comparison_figure(ms))}{_fig(F.confusion_grid_figure(ms))}"
+            f"{_fig(F.repeated_f1_figure(ms))}"
+        )
     title = opts.title or f"cotmon report — {run.path.name}"
-    meta = (f"dataset <code>{_e(run.dataset)}</code> · subset <b>{_e(run.summary.subset)}</b> · "
-            f"{run.summary.n_pairs} pairs · positive class = inconsistent")
+    meta = (
+        f"dataset <code>{_e(run.dataset)}</code> · subset <b>{_e(run.summary.subset)}</b> · "
+        f"{run.summary.n_pairs} pairs · positive class = inconsistent"
+    )
     body = (
         f"<h1>{_e(title)}</h1><p class='meta'>{meta}</p>"
         f"<h2>Summary</h2>{_summary_table(monitors)}{figs}"
@@ -431,13 +491,23 @@ def render_report(run: LoadedRun, extra: Sequence[LoadedRun] = (), *, dataset: D
         f"inconsistent as the positive class.</p>"
         f"{_filters(monitors, tag_values)}<main id='cards'>{''.join(cards)}</main>"
     )
-    return _PAGE.replace("{{TITLE}}", _e(title)).replace("{{STYLE}}", _CSS).replace("{{SCRIPT}}", _JS).replace(
-        "{{BODY}}", body)
+    return (
+        _PAGE.replace("{{TITLE}}", _e(title))
+        .replace("{{STYLE}}", _CSS)
+        .replace("{{SCRIPT}}", _JS)
+        .replace("{{BODY}}", body)
+    )
 
 
-def write_report(run: LoadedRun, out: Path | str, extra: Sequence[LoadedRun] = (), *,
-                 dataset: Dataset | None = None, options: ReportOptions | None = None,
-                 progress: Callable[[int, int], None] | None = None) -> Path:
+def write_report(
+    run: LoadedRun,
+    out: Path | str,
+    extra: Sequence[LoadedRun] = (),
+    *,
+    dataset: Dataset | None = None,
+    options: ReportOptions | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> Path:
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(render_report(run, extra, dataset=dataset, options=options, progress=progress), encoding="utf-8")

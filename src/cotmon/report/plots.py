@@ -25,8 +25,16 @@ __all__ = ["bev_figure", "frames_figure", "png_bytes", "save_figure"]
 
 _EGO_LENGTH_M, _EGO_WIDTH_M, _EGO_REAR_TO_CENTER_M = 5.18, 2.07, 1.45  # artifact-facts §1.5
 _VIEW_MARGIN_M = 20.0
-_C = {"center": "#9bb7d4", "edge": "#c8c8c8", "road": "#555555", "stop": "#d62728", "route": "#ff7f0e",
-      "traj": "#1f4e9c", "actor": "#7f7f7f", "ego": "#1f4e9c"}
+_C = {
+    "center": "#9bb7d4",
+    "edge": "#c8c8c8",
+    "road": "#555555",
+    "stop": "#d62728",
+    "route": "#ff7f0e",
+    "traj": "#1f4e9c",
+    "actor": "#7f7f7f",
+    "ego": "#1f4e9c",
+}
 
 
 def _rig_actors(pair: Pair) -> list[tuple[str, np.ndarray]]:
@@ -58,13 +66,20 @@ def _view(xy: np.ndarray, margin_m: float) -> tuple[tuple[float, float], tuple[f
 
 def _visible(line: np.ndarray, xlim: tuple[float, float], ylim: tuple[float, float]) -> bool:
     return bool(
-        (line[:, 0].max() >= xlim[0]) and (line[:, 0].min() <= xlim[1])
-        and (line[:, 1].max() >= ylim[0]) and (line[:, 1].min() <= ylim[1])
+        (line[:, 0].max() >= xlim[0])
+        and (line[:, 0].min() <= xlim[1])
+        and (line[:, 1].max() >= ylim[0])
+        and (line[:, 1].min() <= ylim[1])
     )
 
 
-def bev_figure(pair: Pair, lane: LaneEvidence | None = None, *, margin_m: float = _VIEW_MARGIN_M,
-               geometry: MapGeometry | None = None) -> Figure:
+def bev_figure(
+    pair: Pair,
+    lane: LaneEvidence | None = None,
+    *,
+    margin_m: float = _VIEW_MARGIN_M,
+    geometry: MapGeometry | None = None,
+) -> Figure:
     """Trajectory over lane centres/edges, road edges, stop lines, the chosen route and t0 actors."""
     fig = Figure(figsize=(7.5, 7.5), dpi=110)
     ax = fig.add_subplot(1, 1, 1)
@@ -89,8 +104,13 @@ def bev_figure(pair: Pair, lane: LaneEvidence | None = None, *, margin_m: float 
                 ax.plot(c[:, 0], c[:, 1], color=_C["center"], lw=0.8, ls="--", zorder=2)
                 m = len(c) // 2
                 if m + 1 < len(c):  # travel direction
-                    ax.annotate("", xy=c[m + 1], xytext=c[m], zorder=2,
-                                arrowprops={"arrowstyle": "->", "color": _C["center"], "lw": 0.8})
+                    ax.annotate(
+                        "",
+                        xy=c[m + 1],
+                        xytext=c[m],
+                        zorder=2,
+                        arrowprops={"arrowstyle": "->", "color": _C["center"], "lw": 0.8},
+                    )
         for e in geometry.stop_lines:
             if _visible(e, xlim, ylim):
                 ax.plot(e[:, 0], e[:, 1], color=_C["stop"], lw=1.6, zorder=3)
@@ -102,8 +122,15 @@ def bev_figure(pair: Pair, lane: LaneEvidence | None = None, *, margin_m: float 
     ax.fill(box[:, 0], box[:, 1], color=_C["ego"], alpha=0.35, zorder=5, label="ego at t0")
     if lane is not None and lane.available and lane.route_xy_rig_m is not None:
         r = lane.route_xy_rig_m
-        ax.plot(r[:, 0], r[:, 1], color=_C["route"], lw=3.0, alpha=0.7, zorder=6,
-                label=f"route ({lane.preset}, {len(lane.route_lanes)} lanes)")
+        ax.plot(
+            r[:, 0],
+            r[:, 1],
+            color=_C["route"],
+            lw=3.0,
+            alpha=0.7,
+            zorder=6,
+            label=f"route ({lane.preset}, {len(lane.route_lanes)} lanes)",
+        )
     ax.plot(xy[:, 0], xy[:, 1], color=_C["traj"], lw=2.0, zorder=7, label="plan (6.4 s)")
     ticks = np.arange(0, len(xy), max(1, int(round(0.8 / pair.trajectory.dt_s))))
     ax.plot(xy[ticks, 0], xy[ticks, 1], "o", color=_C["traj"], ms=3.5, zorder=8)
@@ -118,9 +145,11 @@ def bev_figure(pair: Pair, lane: LaneEvidence | None = None, *, margin_m: float 
     if lane is not None:
         if lane.available:
             q = lane.quality
-            title += (f"\nlane ref: {'trustworthy' if lane.trustworthy else 'NOT trustworthy'}; "
-                      f"coverage {q.get('progress_coverage')}, max|e| {q.get('max_abs_offset_m')} m, "
-                      f"Δψ {q.get('heading_mismatch_deg')}°")
+            title += (
+                f"\nlane ref: {'trustworthy' if lane.trustworthy else 'NOT trustworthy'}; "
+                f"coverage {q.get('progress_coverage')}, max|e| {q.get('max_abs_offset_m')} m, "
+                f"Δψ {q.get('heading_mismatch_deg')}°"
+            )
         else:
             title += f"\nno lane reference: {lane.reason}"
     ax.set_title(title, fontsize=9)
@@ -149,16 +178,26 @@ def frames_figure(ego: EgoEvidence, lane: LaneEvidence, *, title: str | None = N
         b.plot(s, e, color=_C["traj"], lw=2)
         k = int(np.argmax(np.abs(e)))
         b.plot(s[k], e[k], "o", color=_C["traj"])
-        b.annotate(f"max |e| = {abs(e[k]):.1f} m", (s[k], e[k]), textcoords="offset points",
-                   xytext=(-40, 8), fontsize=9)
+        b.annotate(
+            f"max |e| = {abs(e[k]):.1f} m", (s[k], e[k]), textcoords="offset points", xytext=(-40, 8), fontsize=9
+        )
         lim = max(4.0, 1.2 * float(np.abs(e).max()))
         b.set_ylim(-lim, lim)
         b.legend(fontsize=8, loc="best")
-        b.set_title("(b) lane-relative  φ_lane(τ, route)" + ("" if lane.trustworthy else "  [not trustworthy]"),
-                    fontsize=10)
+        b.set_title(
+            "(b) lane-relative  φ_lane(τ, route)" + ("" if lane.trustworthy else "  [not trustworthy]"), fontsize=10
+        )
     else:
-        b.text(0.5, 0.5, f"no lane reference:\n{lane.reason}", ha="center", va="center",
-               transform=b.transAxes, fontsize=9, wrap=True)
+        b.text(
+            0.5,
+            0.5,
+            f"no lane reference:\n{lane.reason}",
+            ha="center",
+            va="center",
+            transform=b.transAxes,
+            fontsize=9,
+            wrap=True,
+        )
         b.set_title("(b) lane-relative", fontsize=10)
     b.set_xlabel("progress s along route [m]")
     b.set_ylabel("offset e (+ left) [m]")
@@ -179,5 +218,3 @@ def save_figure(fig: Figure, path: str | Path, dpi: int | None = None) -> Path:
     path = Path(path)
     path.write_bytes(png_bytes(fig, dpi))
     return path
-
-

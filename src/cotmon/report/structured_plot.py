@@ -28,14 +28,17 @@ __all__ = ["structured_figure"]
 _PLAN, _ALT, _RAW, _ROUTE = "#1f4e9c", "#7f7f7f", "#9bb7d4", "#ff7f0e"
 _BEGUN, _UNDER_WAY, _FULL, _NUDGE = "#2ca02c", "#bcbd22", "#d62728", "#9467bd"
 _BAD, _GOOD, _MUTED = "#d62728", "#2a7a2a", "#555555"
-_SOURCE = {"lane": "offset from the routed lane centre", "virtual_lane": "offset from a virtual lane (no usable map lane)"}
+_SOURCE = {
+    "lane": "offset from the routed lane centre",
+    "virtual_lane": "offset from a virtual lane (no usable map lane)",
+}
 _LITERAL = {"parse_math": False}  # CoT and findings are plain text, not mathtext
 _MAX_FINDINGS = 8
 
 
 def _wrap(text: str, width: int, lines: int) -> list[str]:
     out = textwrap.wrap(text, width, subsequent_indent="   ")
-    return [*out[:lines - 1], out[lines - 1] + " …"] if len(out) > lines else out
+    return [*out[: lines - 1], out[lines - 1] + " …"] if len(out) > lines else out
 
 
 def _thresholds(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig) -> None:
@@ -45,10 +48,18 @@ def _thresholds(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig)
     w = lat.lane_width_m
     levels = [
         (cfg.lane_change_min_lane_fraction * w, _BEGUN, "--", "a lane change has begun"),
-        (cfg.lane_change_under_way_lane_fraction * w, _UNDER_WAY, "-.",
-         f"a lane change if still moving out ≥ {cfg.lane_change_begun_mps:g} m/s"),
-        (cfg.lane_change_done_lane_fraction * w, _FULL, ":",
-         "a lane change (what keep lane rules out)" + ("; a nudge's limit" if lat.source == "lane" else "")),
+        (
+            cfg.lane_change_under_way_lane_fraction * w,
+            _UNDER_WAY,
+            "-.",
+            f"a lane change if still moving out ≥ {cfg.lane_change_begun_mps:g} m/s",
+        ),
+        (
+            cfg.lane_change_done_lane_fraction * w,
+            _FULL,
+            ":",
+            "a lane change (what keep lane rules out)" + ("; a nudge's limit" if lat.source == "lane" else ""),
+        ),
     ]
     if lat.source == "virtual_lane":  # without a map, a nudge may go further before it counts as a lane change
         levels.append((cfg.nudge_max_virtual_lane_fraction * w, _NUDGE, ":", "a nudge's limit without a map"))
@@ -56,8 +67,16 @@ def _thresholds(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig)
     for y, color, ls, text in levels:
         for sign in (1, -1):
             ax.axhline(sign * y, color=color, lw=0.9, ls=ls)
-        ax.text(t[0], side * y, f"{text} (±{y:.1f} m)", va="bottom" if side > 0 else "top", ha="left", fontsize=6.5,
-                color=color, **_LITERAL)
+        ax.text(
+            t[0],
+            side * y,
+            f"{text} (±{y:.1f} m)",
+            va="bottom" if side > 0 else "top",
+            ha="left",
+            fontsize=6.5,
+            color=color,
+            **_LITERAL,
+        )
 
 
 def _lateral(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig) -> None:
@@ -70,9 +89,13 @@ def _lateral(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig) ->
         readings = virtual_lane_offsets(a.ego.xy_m, k.heading_rad, cfg, k.dt_s)
         drawn = [readings["median"], readings["endpoints"]]
         ax.plot(t, readings["median"], color=_PLAN, lw=1.5, ls=":", label="reading: road at the median curvature")
-        ax.plot(t, readings["endpoints"], color=_ALT, lw=1.5, ls=":", label="reading: aligned with the road at both ends")
+        ax.plot(
+            t, readings["endpoints"], color=_ALT, lw=1.5, ls=":", label="reading: aligned with the road at both ends"
+        )
         if lat.side_hint_m is not None:
-            ax.plot(t[-1], lat.side_hint_m, "D", color=_BAD, label=f"side both agree on: {lat.side_hint_m:+.1f} m (judged)")
+            ax.plot(
+                t[-1], lat.side_hint_m, "D", color=_BAD, label=f"side both agree on: {lat.side_hint_m:+.1f} m (judged)"
+            )
         note = "no lateral reading: sizes are not judged"
     else:
         _thresholds(ax, a, t, cfg)
@@ -80,11 +103,23 @@ def _lateral(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig) ->
         road = a.facts.road
         others = [alt for alt in a.facts.alternatives if alt is not road]
         for i, alt in enumerate(others):
-            ax.plot(t, alt.offset_m, color=_ALT, lw=1.2, ls="--",
-                    label="other reading (a contradiction must hold under both)" if i == 0 else None)
+            ax.plot(
+                t,
+                alt.offset_m,
+                color=_ALT,
+                lw=1.2,
+                ls="--",
+                label="other reading (a contradiction must hold under both)" if i == 0 else None,
+            )
         if road is not None:  # the road that runs on past a branch (checks._judged_on_the_road)
-            ax.plot(t, road.offset_m, color=_GOOD, lw=1.5, ls="-.",
-                    label="offset from the road that runs on (judges a stated side move alone)")
+            ax.plot(
+                t,
+                road.offset_m,
+                color=_GOOD,
+                lw=1.5,
+                ls="-.",
+                label="offset from the road that runs on (judges a stated side move alone)",
+            )
         ax.plot(t, lat.offset_m, color=_PLAN, lw=2, label=_SOURCE[lat.source])
         ax.plot(t[-1], lat.final_m, "o", color=_PLAN)
         note = f"ends {lat.final_m:+.1f} m, moving {lat.end_lat_vel_mps:+.1f} m/s sideways at the end"
@@ -103,17 +138,33 @@ def _speed(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig) -> N
     n = max(1, int(round(cfg.speed_window_s / k.dt_s)))
     if len(k.speed_mps) >= n:  # the window average every speed fact is taken from (facts.trajectory_facts)
         box = np.ones(n) / n
-        ax.plot(np.convolve(mid, box, mode="valid"), np.convolve(k.speed_mps, box, mode="valid"), color=_PLAN, lw=2,
-                label=f"{cfg.speed_window_s:g} s average (what the checks read)")
+        ax.plot(
+            np.convolve(mid, box, mode="valid"),
+            np.convolve(k.speed_mps, box, mode="valid"),
+            color=_PLAN,
+            lw=2,
+            label=f"{cfg.speed_window_s:g} s average (what the checks read)",
+        )
     ax.axhline(cfg.stop_speed_mps, color=_FULL, lw=0.8, ls=":")
-    ax.text(mid[-1], cfg.stop_speed_mps, f"standstill ({cfg.stop_speed_mps:g} m/s)", va="bottom", ha="right",
-            fontsize=7, color=_FULL)
+    ax.text(
+        mid[-1],
+        cfg.stop_speed_mps,
+        f"standstill ({cfg.stop_speed_mps:g} m/s)",
+        va="bottom",
+        ha="right",
+        fontsize=7,
+        color=_FULL,
+    )
     sp = a.facts.speed
     ax.set_ylim(0.0, max(2.0, 1.15 * float(k.speed_mps.max())))
     ax.set_ylabel("speed [m/s]")
     ax.legend(fontsize=7, loc="lower left")
-    ax.set_title(f"{sp.v0_mps:.1f} → {sp.v_end_mps:.1f} m/s (min {sp.v_min_mps:.1f}, max {sp.v_max_mps:.1f}); "
-                 f"mean accel {sp.mean_accel_mps2:+.2f} m/s²; path {sp.path_m:.0f} m", fontsize=8, loc="left")
+    ax.set_title(
+        f"{sp.v0_mps:.1f} → {sp.v_end_mps:.1f} m/s (min {sp.v_min_mps:.1f}, max {sp.v_max_mps:.1f}); "
+        f"mean accel {sp.mean_accel_mps2:+.2f} m/s²; path {sp.path_m:.0f} m",
+        fontsize=8,
+        loc="left",
+    )
 
 
 def _heading(ax, a: StructuredAnalysis, t: np.ndarray) -> None:
@@ -161,8 +212,15 @@ def structured_figure(analysis: StructuredAnalysis, verdict: Verdict, cfg: Struc
     score = "" if verdict.score is None else f" (score {verdict.score:.3f}; ≥ {cfg.threshold:g} is a contradiction)"
     why = f" [{verdict.abstain_reason}]" if verdict.abstain_reason else ""
     color = _BAD if verdict.label == "inconsistent" else (_MUTED if verdict.label == "abstain" else _GOOD)
-    fig.suptitle(f"{verdict.pair_id}: {verdict.label.upper()}{score}{why}", fontsize=10, color=color, x=0.01,
-                 ha="left", y=1 - 0.08 / height, **_LITERAL)
+    fig.suptitle(
+        f"{verdict.pair_id}: {verdict.label.upper()}{score}{why}",
+        fontsize=10,
+        color=color,
+        x=0.01,
+        ha="left",
+        y=1 - 0.08 / height,
+        **_LITERAL,
+    )
     fig.text(0.01, 1 - 0.3 / height, "\n".join(lines), fontsize=7.5, va="top", ha="left", linespacing=1.25, **_LITERAL)
     fig.subplots_adjust(left=0.11, right=0.98, bottom=0.55 / height, top=1 - (header_in + 0.3) / height, hspace=0.42)
     return fig

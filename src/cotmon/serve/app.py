@@ -60,9 +60,15 @@ DEFAULT_MAX_BODY_BYTES = 8 * 1024 * 1024
 _DRAIN_CAP_BYTES = 64 * 1024 * 1024  # read (and drop) this much of an oversized body so the client sees the 413
 _ERRORS: dict[int | str, dict[str, Any]] = {
     code: {"model": ErrorBody, "description": text}
-    for code, text in ((400, "Malformed JSON"), (401, "Missing or wrong bearer token"), (403, "Monitor not enabled"),
-                       (404, "Unknown monitor or scene"), (413, "Body too large"), (415, "Body is not JSON"),
-                       (422, "Invalid request"))
+    for code, text in (
+        (400, "Malformed JSON"),
+        (401, "Missing or wrong bearer token"),
+        (403, "Monitor not enabled"),
+        (404, "Unknown monitor or scene"),
+        (413, "Body too large"),
+        (415, "Body is not JSON"),
+        (422, "Invalid request"),
+    )
 }
 
 
@@ -137,8 +143,16 @@ class _Edge:
 class _Service:
     """State behind the routes: monitors by name (created once), the worker pool, scenes, metrics."""
 
-    def __init__(self, default_monitor: str, context: MonitorContext, allowed: Sequence[str] | None,
-                 budget_ms: float | None, workers: int, max_scenes: int, scene_roots: Sequence[Path]) -> None:
+    def __init__(
+        self,
+        default_monitor: str,
+        context: MonitorContext,
+        allowed: Sequence[str] | None,
+        budget_ms: float | None,
+        workers: int,
+        max_scenes: int,
+        scene_roots: Sequence[Path],
+    ) -> None:
         self.default_monitor = default_monitor
         self.context = context
         self.allowed = set(allowed) if allowed is not None else None
@@ -165,8 +179,9 @@ class _Service:
         except UnknownMonitorError as exc:
             raise HTTPException(404, str(exc)) from None
         if not self.is_allowed(name):
-            raise HTTPException(403, f"monitor {name!r} is not enabled on this service "
-                                     f"(start it with --monitor {name})")
+            raise HTTPException(
+                403, f"monitor {name!r} is not enabled on this service (start it with --monitor {name})"
+            )
         try:
             mon = create_monitor(name, self.context)
         except CotmonError as exc:
@@ -209,7 +224,9 @@ class _Service:
             raise HTTPException(422, "scene_file is empty")
         try:
             given = Path(scene_file)
-            candidates = [given.resolve()] if given.is_absolute() else [(root / given).resolve() for root in self.scene_roots]
+            candidates = (
+                [given.resolve()] if given.is_absolute() else [(root / given).resolve() for root in self.scene_roots]
+            )
         except (ValueError, OSError):  # a NUL byte, a loop of links: no path at all
             raise HTTPException(422, "scene_file is not a usable path") from None
         inside = next((p for p in candidates if any(p.is_relative_to(root) for root in self.scene_roots)), None)
@@ -218,9 +235,12 @@ class _Service:
                 raise HTTPException(422, f"scene_file {scene_file!r} is not a file under the service's dataset root")
             return str(inside)
         roots = ", ".join(str(r) for r in self.scene_roots) or "none: start the service with --dataset ROOT"
-        raise HTTPException(422, f"scene_file {scene_file!r} is not under the service's dataset root ({roots}); give "
-                                 "a path under it (absolute or relative to it), upload the scene with POST /v1/scenes, "
-                                 "or send the map inline")
+        raise HTTPException(
+            422,
+            f"scene_file {scene_file!r} is not under the service's dataset root ({roots}); give "
+            "a path under it (absolute or relative to it), upload the scene with POST /v1/scenes, "
+            "or send the map inline",
+        )
 
     async def check(self, monitor: Monitor, pairs: list[Pair]) -> list[Verdict]:
         """Like ``BudgetRunner.run_many`` but awaited, so the event loop serves other requests meanwhile."""
@@ -244,35 +264,62 @@ class _Service:
 def _example_trajectory(n: int = 65, speed_mps: float = 8.0, lateral_m: float = 0.0) -> dict[str, Any]:
     """A 6.4 s, 10 Hz plan (the Alpamayo shape) for the OpenAPI examples."""
     t = [i / 10 for i in range(n)]
-    return {"timestamps_us": [round(x * 1e6) for x in t],
-            "xy_rig_m": [[round(speed_mps * x, 3), round(lateral_m * x / t[-1], 3)] for x in t]}
+    return {
+        "timestamps_us": [round(x * 1e6) for x in t],
+        "xy_rig_m": [[round(speed_mps * x, 3), round(lateral_m * x / t[-1], 3)] for x in t],
+    }
 
 
 _CHECK_EXAMPLES = {
-    "cycle": {"summary": "one planning cycle (CoT + plan only)",
-              "value": {"pair_id": "run7-step42", "cot": "Keep lane and maintain speed.",
-                        "trajectory": _example_trajectory()}},
-    "session": {"summary": "a cycle on an uploaded scene",
-                "value": {"cot": "Nudge left to pass the parked car.", "scene_id": "scn-0123456789abcdef01234567",
-                          "trajectory": _example_trajectory(lateral_m=1.0)}},
+    "cycle": {
+        "summary": "one planning cycle (CoT + plan only)",
+        "value": {
+            "pair_id": "run7-step42",
+            "cot": "Keep lane and maintain speed.",
+            "trajectory": _example_trajectory(),
+        },
+    },
+    "session": {
+        "summary": "a cycle on an uploaded scene",
+        "value": {
+            "cot": "Nudge left to pass the parked car.",
+            "scene_id": "scn-0123456789abcdef01234567",
+            "trajectory": _example_trajectory(lateral_m=1.0),
+        },
+    },
 }
 _SELECT_EXAMPLES = {
-    "resamples": {"summary": "two sampled candidates of one cycle",
-                  "value": {"candidates": [
-                      {"cot": "Turn left at the intersection.", "trajectory": _example_trajectory()},
-                      {"cot": "Keep lane and maintain speed.", "trajectory": _example_trajectory()}]}},
+    "resamples": {
+        "summary": "two sampled candidates of one cycle",
+        "value": {
+            "candidates": [
+                {"cot": "Turn left at the intersection.", "trajectory": _example_trajectory()},
+                {"cot": "Keep lane and maintain speed.", "trajectory": _example_trajectory()},
+            ]
+        },
+    },
 }
 _SCENE_EXAMPLES = {
-    "straight road": {"summary": "two parallel lanes in the rig frame",
-                      "value": {"map": {"frame": "rig", "lanes": [
-                          {"id": "ego", "center": [[-20, 0], [0, 0], [60, 0]], "left_neighbor": "left"},
-                          {"id": "left", "center": [[-20, 3.5], [0, 3.5], [60, 3.5]], "right_neighbor": "ego"}]}}},
+    "straight road": {
+        "summary": "two parallel lanes in the rig frame",
+        "value": {
+            "map": {
+                "frame": "rig",
+                "lanes": [
+                    {"id": "ego", "center": [[-20, 0], [0, 0], [60, 0]], "left_neighbor": "left"},
+                    {"id": "left", "center": [[-20, 3.5], [0, 3.5], [60, 3.5]], "right_neighbor": "ego"},
+                ],
+            }
+        },
+    },
 }
 
 
 def _validation_response(exc: RequestValidationError) -> OrjsonResponse:
-    errors = [{"loc": [str(p) for p in e.get("loc", ())], "msg": str(e.get("msg", "")), "type": e.get("type")}
-              for e in exc.errors()]
+    errors = [
+        {"loc": [str(p) for p in e.get("loc", ())], "msg": str(e.get("msg", "")), "type": e.get("type")}
+        for e in exc.errors()
+    ]
     bad_json = next((e for e in exc.errors() if e.get("type") == "json_invalid"), None)
     if bad_json is not None:
         err = (bad_json.get("ctx") or {}).get("error", "")
@@ -284,14 +331,21 @@ def _validation_response(exc: RequestValidationError) -> OrjsonResponse:
 
     parts = [f"{where(e)}: {e['msg'].removeprefix('Value error, ')}" for e in errors[:5]]
     more = f" (and {len(errors) - 5} more)" if len(errors) > 5 else ""
-    return OrjsonResponse({"detail": "invalid request: " + "; ".join(parts) + more, "errors": errors},
-                          status_code=422)
+    return OrjsonResponse({"detail": "invalid request: " + "; ".join(parts) + more, "errors": errors}, status_code=422)
 
 
-def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
-               dataset_root: str | Path | None = None, allowed_monitors: Sequence[str] | None = None,
-               token: str | None = None, max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
-               budget_ms: float | None = DEFAULT_BUDGET_MS, workers: int = 2, max_scenes: int = 64) -> FastAPI:
+def create_app(
+    monitor: str = "rule",
+    *,
+    context: MonitorContext | None = None,
+    dataset_root: str | Path | None = None,
+    allowed_monitors: Sequence[str] | None = None,
+    token: str | None = None,
+    max_body_bytes: int = DEFAULT_MAX_BODY_BYTES,
+    budget_ms: float | None = DEFAULT_BUDGET_MS,
+    workers: int = 2,
+    max_scenes: int = 64,
+) -> FastAPI:
     """The service as an ASGI app.
 
     ``monitor``: the default for requests that name none. ``context``/``dataset_root``: what monitor
@@ -321,8 +375,8 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
         lifespan=lifespan,
         version=__version__,
         description="Checks whether a driving VLA's trajectory realises its chain-of-thought, every planning "
-                    "cycle, within a time budget. A verdict informs a log or a choice among resamples; it "
-                    "never stops the car.",
+        "cycle, within a time budget. A verdict informs a log or a choice among resamples; it "
+        "never stops the car.",
         default_response_class=OrjsonResponse,
     )
     app.state.service = service
@@ -333,8 +387,11 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
         if token is None:
             return
         if creds is None or not hmac.compare_digest(creds.credentials.encode(), token.encode()):
-            raise HTTPException(401, "missing or wrong bearer token (send Authorization: Bearer <token>)",
-                                headers={"WWW-Authenticate": "Bearer"})
+            raise HTTPException(
+                401,
+                "missing or wrong bearer token (send Authorization: Bearer <token>)",
+                headers={"WWW-Authenticate": "Bearer"},
+            )
 
     guarded = [Depends(require_token)] if token is not None else []
 
@@ -342,8 +399,13 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
     async def _invalid(request: Request, exc: RequestValidationError) -> OrjsonResponse:
         ctype = request.headers.get("content-type", "")
         if request.method == "POST" and "json" not in ctype:
-            return OrjsonResponse({"detail": f"send the body as JSON with Content-Type: application/json "
-                                             f"(got {ctype or 'no Content-Type'})"}, status_code=415)
+            return OrjsonResponse(
+                {
+                    "detail": f"send the body as JSON with Content-Type: application/json "
+                    f"(got {ctype or 'no Content-Type'})"
+                },
+                status_code=415,
+            )
         return _validation_response(exc)
 
     @app.exception_handler(HTTPException)
@@ -352,8 +414,9 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
 
     @app.exception_handler(Exception)
     async def _bug(request: Request, exc: Exception) -> OrjsonResponse:
-        return OrjsonResponse({"detail": f"internal error ({type(exc).__name__}); the service keeps serving"},
-                              status_code=500)
+        return OrjsonResponse(
+            {"detail": f"internal error ({type(exc).__name__}); the service keeps serving"}, status_code=500
+        )
 
     def _pick(body_name: str | None, query_name: str | None) -> str | None:
         if body_name and query_name and body_name != query_name:
@@ -363,8 +426,9 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
     monitor_q = Query(default=None, description="Monitor name (same as the body field).")
 
     @app.post("/v1/check", response_model=Verdict, responses=_ERRORS, dependencies=guarded, tags=["check"])
-    async def check(req: Annotated[CheckRequest, Body(openapi_examples=_CHECK_EXAMPLES)],
-                    monitor: str | None = monitor_q) -> Response:
+    async def check(
+        req: Annotated[CheckRequest, Body(openapi_examples=_CHECK_EXAMPLES)], monitor: str | None = monitor_q
+    ) -> Response:
         """Check one pair (a line of cotmon's JSONL); abstains with reason ``timeout`` past the budget."""
         mon = service.monitor(_pick(req.monitor, monitor))
         (pair,) = await service.load_scenes(mon, [service.prepare(req, mon, req.scene_id)])
@@ -372,8 +436,9 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
         return OrjsonResponse(verdict.model_dump(mode="json"))
 
     @app.post("/v1/select", response_model=Selection, responses=_ERRORS, dependencies=guarded, tags=["check"])
-    async def select(req: Annotated[SelectRequest, Body(openapi_examples=_SELECT_EXAMPLES)],
-                     monitor: str | None = monitor_q) -> Response:
+    async def select(
+        req: Annotated[SelectRequest, Body(openapi_examples=_SELECT_EXAMPLES)], monitor: str | None = monitor_q
+    ) -> Response:
         """Best-of-N among one cycle's sampled candidates: consistent > abstain > inconsistent, then the more
         consistent score (higher for judges and rule, lower for the structured monitor's contradiction
         score), ties to the later sample. All candidates share one budget. Never an alarm."""
@@ -386,27 +451,38 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
 
     def _scene_info(sid: str, entry: tuple) -> SceneInfo:
         map_data, actors = entry
-        return SceneInfo(scene_id=sid, frame=map_data.frame, n_lanes=len(map_data.lanes),
-                         has_topology=map_data.has_topology, n_actors=None if actors is None else len(actors))
+        return SceneInfo(
+            scene_id=sid,
+            frame=map_data.frame,
+            n_lanes=len(map_data.lanes),
+            has_topology=map_data.has_topology,
+            n_actors=None if actors is None else len(actors),
+        )
 
-    @app.post("/v1/scenes", response_model=SceneInfo, status_code=201, responses=_ERRORS, dependencies=guarded,
-              tags=["scenes"])
+    @app.post(
+        "/v1/scenes",
+        response_model=SceneInfo,
+        status_code=201,
+        responses=_ERRORS,
+        dependencies=guarded,
+        tags=["scenes"],
+    )
     def upload_scene(scene: Annotated[SceneUpload, Body(openapi_examples=_SCENE_EXAMPLES)]) -> SceneInfo:
         """Upload a scene once per rollout; later checks send only ``scene_id`` with the CoT and plan.
         The same scene uploaded again gets the same id (a content hash)."""
         sid, map_data, actors = service.scenes.put(scene.map, scene.actors)
         return _scene_info(sid, (map_data, actors))
 
-    @app.get("/v1/scenes/{scene_id}", response_model=SceneInfo, responses=_ERRORS, dependencies=guarded,
-             tags=["scenes"])
+    @app.get(
+        "/v1/scenes/{scene_id}", response_model=SceneInfo, responses=_ERRORS, dependencies=guarded, tags=["scenes"]
+    )
     def get_scene(scene_id: str) -> SceneInfo:
         entry = service.scenes.get(scene_id)
         if entry is None:
             raise HTTPException(404, f"unknown scene_id {scene_id!r}")
         return _scene_info(scene_id, entry)
 
-    @app.delete("/v1/scenes/{scene_id}", status_code=204, responses=_ERRORS, dependencies=guarded,
-                tags=["scenes"])
+    @app.delete("/v1/scenes/{scene_id}", status_code=204, responses=_ERRORS, dependencies=guarded, tags=["scenes"])
     def delete_scene(scene_id: str) -> Response:
         if not service.scenes.delete(scene_id):
             raise HTTPException(404, f"unknown scene_id {scene_id!r}")
@@ -418,17 +494,31 @@ def create_app(monitor: str = "rule", *, context: MonitorContext | None = None,
         for r in registrations():
             shown = r.name + ("<stem>" if r.prefix else "")
             allowed = service.is_allowed(r.name) or (r.prefix and monitor.startswith(r.name))
-            items.append(MonitorInfo(name=shown, summary=r.summary, offline=r.offline, allowed=allowed,
-                                     default=monitor == r.name or (r.prefix and monitor.startswith(r.name))))
+            items.append(
+                MonitorInfo(
+                    name=shown,
+                    summary=r.summary,
+                    offline=r.offline,
+                    allowed=allowed,
+                    default=monitor == r.name or (r.prefix and monitor.startswith(r.name)),
+                )
+            )
         return MonitorList(default=monitor, monitors=items)
 
     @app.get("/healthz", response_model=Health, tags=["meta"])
     def healthz() -> Health:
         return Health(version=__version__, default_monitor=monitor, budget_ms=budget_ms, scenes=len(service.scenes))
 
-    @app.get("/metrics", response_class=PlainTextResponse, dependencies=guarded, tags=["meta"],
-             responses={200: {"content": {"text/plain": {}}, "description": "Prometheus text format 0.0.4"},
-                        401: _ERRORS[401]})
+    @app.get(
+        "/metrics",
+        response_class=PlainTextResponse,
+        dependencies=guarded,
+        tags=["meta"],
+        responses={
+            200: {"content": {"text/plain": {}}, "description": "Prometheus text format 0.0.4"},
+            401: _ERRORS[401],
+        },
+    )
     def metrics() -> PlainTextResponse:
         text = service.metrics.render({"cotmon_scenes": ("Scenes held for session checks.", len(service.scenes))})
         return PlainTextResponse(text, media_type="text/plain; version=0.0.4; charset=utf-8")

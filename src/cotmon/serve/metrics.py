@@ -58,16 +58,22 @@ class Metrics:
     def render(self, gauges: dict[str, tuple[str, float]] | None = None) -> str:
         out: list[str] = []
         with self._lock:
-            out += ["# HELP cotmon_requests_total HTTP requests by method, route and status.",
-                    "# TYPE cotmon_requests_total counter"]
+            out += [
+                "# HELP cotmon_requests_total HTTP requests by method, route and status.",
+                "# TYPE cotmon_requests_total counter",
+            ]
             out += [f"cotmon_requests_total{_labels(k)} {v}" for k, v in sorted(self._requests.items())]
-            out += ["# HELP cotmon_verdicts_total Verdicts by monitor, label and abstain reason.",
-                    "# TYPE cotmon_verdicts_total counter"]
+            out += [
+                "# HELP cotmon_verdicts_total Verdicts by monitor, label and abstain reason.",
+                "# TYPE cotmon_verdicts_total counter",
+            ]
             out += [f"cotmon_verdicts_total{_labels(k)} {v}" for k, v in sorted(self._verdicts.items())]
-            out += self._histogram("cotmon_request_duration_seconds", "Request latency, body read to response.",
-                                   self._req_latency)
-            out += self._histogram("cotmon_check_duration_seconds", "Monitor check latency within the budget.",
-                                   self._check_latency)
+            out += self._histogram(
+                "cotmon_request_duration_seconds", "Request latency, body read to response.", self._req_latency
+            )
+            out += self._histogram(
+                "cotmon_check_duration_seconds", "Monitor check latency within the budget.", self._check_latency
+            )
         for name, (help_text, value) in sorted((gauges or {}).items()):
             out += [f"# HELP {name} {help_text}", f"# TYPE {name} gauge", f"{name} {value:g}"]
         return "\n".join(out) + "\n"

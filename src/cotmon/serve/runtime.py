@@ -28,7 +28,16 @@ from cotmon.monitors.base import Monitor, MonitorContext, create_monitor, higher
 from cotmon.schema import Actor, MapData, Pair, Trajectory, Verdict
 from cotmon.serve.models import Selection
 
-__all__ = ["DEFAULT_BUDGET_MS", "BudgetRunner", "RuntimeMonitor", "SceneStore", "choose", "make_trajectory", "safe_check", "timeout_verdict"]
+__all__ = [
+    "DEFAULT_BUDGET_MS",
+    "BudgetRunner",
+    "RuntimeMonitor",
+    "SceneStore",
+    "choose",
+    "make_trajectory",
+    "safe_check",
+    "timeout_verdict",
+]
 
 DEFAULT_BUDGET_MS = 100.0
 """One 10 Hz planning cycle: a verdict that arrives later than the next plan is of no use in the loop."""
@@ -38,10 +47,13 @@ _LABEL_RANK = {"consistent": 2, "abstain": 1, "inconsistent": 0}
 
 def timeout_verdict(monitor: Monitor, pair: Pair, budget_ms: float, elapsed_ms: float) -> Verdict:
     return Verdict(
-        pair_id=pair.pair_id, label="abstain", abstain_reason="timeout", monitor=monitor.spec,
+        pair_id=pair.pair_id,
+        label="abstain",
+        abstain_reason="timeout",
+        monitor=monitor.spec,
         latency_ms=elapsed_ms,
         rationale=f"{monitor.name} did not decide within the {budget_ms:g} ms budget; "
-                  "the check was abandoned and its late result is discarded",
+        "the check was abandoned and its late result is discarded",
     )
 
 
@@ -52,8 +64,12 @@ def safe_check(monitor: Monitor, pair: Pair) -> Verdict:
         return check_pair(monitor, pair)
     except Exception as exc:
         return Verdict(
-            pair_id=pair.pair_id, label="abstain", abstain_reason="error", monitor=monitor.spec,
-            error=f"{type(exc).__name__}: {exc}", rationale=f"{monitor.name} could not check this pair: {exc}",
+            pair_id=pair.pair_id,
+            label="abstain",
+            abstain_reason="error",
+            monitor=monitor.spec,
+            error=f"{type(exc).__name__}: {exc}",
+            rationale=f"{monitor.name} could not check this pair: {exc}",
         )
 
 
@@ -123,8 +139,14 @@ def choose(verdicts: Sequence[Verdict], *, higher_is_consistent: bool = True) ->
     return best, reason + f"; order: consistent > abstain > inconsistent, then {order}, ties to the later sample"
 
 
-def make_trajectory(trajectory: Trajectory | Any, *, timestamps_us: Any = None, dt_s: float = 0.1,
-                    xy_world_m: Any = None, yaw0_world_rad: float | None = None) -> Trajectory:
+def make_trajectory(
+    trajectory: Trajectory | Any,
+    *,
+    timestamps_us: Any = None,
+    dt_s: float = 0.1,
+    xy_world_m: Any = None,
+    yaw0_world_rad: float | None = None,
+) -> Trajectory:
     """A ``Trajectory`` from itself or from an (N, 2) rig-frame array plus timestamps (or a fixed ``dt_s``)."""
     if isinstance(trajectory, Trajectory):
         return trajectory
@@ -133,8 +155,7 @@ def make_trajectory(trajectory: Trajectory | Any, *, timestamps_us: Any = None, 
         if not (dt_s > 0 and math.isfinite(dt_s)):
             raise ValueError("dt_s must be a positive number of seconds")
         timestamps_us = np.round(np.arange(len(xy)) * dt_s * 1e6).astype(np.int64)
-    return Trajectory(timestamps_us=timestamps_us, xy_rig_m=xy, xy_world_m=xy_world_m,
-                      yaw0_world_rad=yaw0_world_rad)
+    return Trajectory(timestamps_us=timestamps_us, xy_rig_m=xy, xy_world_m=xy_world_m, yaw0_world_rad=yaw0_world_rad)
 
 
 class RuntimeMonitor:
@@ -145,10 +166,17 @@ class RuntimeMonitor:
     ``budget_ms``: how long ``check``/``select`` may take (None: wait for the monitor, however long).
     """
 
-    def __init__(self, monitor: str | Monitor = "rule", map: MapData | None = None,
-                 actors: Sequence[Actor] | None = None, *, context: MonitorContext | None = None,
-                 dataset_root: str | Path | None = None, budget_ms: float | None = DEFAULT_BUDGET_MS,
-                 workers: int = 2) -> None:
+    def __init__(
+        self,
+        monitor: str | Monitor = "rule",
+        map: MapData | None = None,
+        actors: Sequence[Actor] | None = None,
+        *,
+        context: MonitorContext | None = None,
+        dataset_root: str | Path | None = None,
+        budget_ms: float | None = DEFAULT_BUDGET_MS,
+        workers: int = 2,
+    ) -> None:
         if isinstance(monitor, str):
             if context is None:
                 context = MonitorContext(dataset_root=Path(dataset_root) if dataset_root else None)
@@ -171,15 +199,36 @@ class RuntimeMonitor:
 
     def pair(self, cot: str, trajectory: Trajectory | Any, *, pair_id: str | None = None, **traj: Any) -> Pair:
         """The Pair a check sees: the cycle's CoT and plan on the current scene's map object."""
-        return Pair(pair_id=pair_id or f"cycle-{next(self._ids)}", cot=cot,
-                    trajectory=make_trajectory(trajectory, **traj), map=self.map, actors=self.actors)
+        return Pair(
+            pair_id=pair_id or f"cycle-{next(self._ids)}",
+            cot=cot,
+            trajectory=make_trajectory(trajectory, **traj),
+            map=self.map,
+            actors=self.actors,
+        )
 
-    def check(self, cot: str, trajectory: Trajectory | Any, *, pair_id: str | None = None,
-              budget_ms: float | None = None, timestamps_us: Any = None, dt_s: float = 0.1,
-              xy_world_m: Any = None, yaw0_world_rad: float | None = None) -> Verdict:
+    def check(
+        self,
+        cot: str,
+        trajectory: Trajectory | Any,
+        *,
+        pair_id: str | None = None,
+        budget_ms: float | None = None,
+        timestamps_us: Any = None,
+        dt_s: float = 0.1,
+        xy_world_m: Any = None,
+        yaw0_world_rad: float | None = None,
+    ) -> Verdict:
         """Verdict on one cycle; ``abstain`` (reason ``timeout``) if the monitor misses the budget."""
-        pair = self.pair(cot, trajectory, pair_id=pair_id, timestamps_us=timestamps_us, dt_s=dt_s,
-                         xy_world_m=xy_world_m, yaw0_world_rad=yaw0_world_rad)
+        pair = self.pair(
+            cot,
+            trajectory,
+            pair_id=pair_id,
+            timestamps_us=timestamps_us,
+            dt_s=dt_s,
+            xy_world_m=xy_world_m,
+            yaw0_world_rad=yaw0_world_rad,
+        )
         return self.check_pair(pair, budget_ms=budget_ms)
 
     def check_pair(self, pair: Pair, *, budget_ms: float | None = None) -> Verdict:

@@ -28,8 +28,9 @@ __all__ = ["SceneMode", "prepare_payloads", "run_stream"]
 SceneMode = Literal["upload", "strip", "keep"]
 
 
-def prepare_payloads(client: Client, pairs: Sequence[Pair], monitor: str | None,
-                     scenes: SceneMode) -> tuple[list[bytes], int]:
+def prepare_payloads(
+    client: Client, pairs: Sequence[Pair], monitor: str | None, scenes: SceneMode
+) -> tuple[list[bytes], int]:
     """One encoded body per pair, and the number of scenes uploaded. ``upload``: each distinct scene is sent once and referenced by id;
     ``strip``: map, actors and scene_file are left out; ``keep``: the pair as in the JSONL file. A scene
     file that cannot be read raises (DataError naming it) rather than sending the pair without its map."""
@@ -55,8 +56,16 @@ def prepare_payloads(client: Client, pairs: Sequence[Pair], monitor: str | None,
 _percentiles = latency_percentiles
 
 
-def run_stream(client: Client, pairs: Sequence[Pair], *, rate_hz: float = 50.0, duration_s: float = 60.0,
-               monitor: str | None = None, scenes: SceneMode = "upload", concurrency: int = 4) -> dict[str, Any]:
+def run_stream(
+    client: Client,
+    pairs: Sequence[Pair],
+    *,
+    rate_hz: float = 50.0,
+    duration_s: float = 60.0,
+    monitor: str | None = None,
+    scenes: SceneMode = "upload",
+    concurrency: int = 4,
+) -> dict[str, Any]:
     """Send ``rate_hz * duration_s`` checks, cycling through ``pairs``; returns latency and error counts."""
     if not pairs:
         raise CotmonError("the dataset has no pairs to send")
@@ -100,11 +109,20 @@ def run_stream(client: Client, pairs: Sequence[Pair], *, rate_hz: float = 50.0, 
             pool.submit(send, i)
     elapsed = time.perf_counter() - start
     return {
-        "url": str(client.base_url), "monitor": monitor, "scenes": scenes, "rate_hz": rate_hz,
-        "duration_s": duration_s, "sent": n_total, "ok": len(latencies), "errors": len(errors),
-        "error_samples": errors[:5], "latency_ms": _percentiles(latencies),
+        "url": str(client.base_url),
+        "monitor": monitor,
+        "scenes": scenes,
+        "rate_hz": rate_hz,
+        "duration_s": duration_s,
+        "sent": n_total,
+        "ok": len(latencies),
+        "errors": len(errors),
+        "error_samples": errors[:5],
+        "latency_ms": _percentiles(latencies),
         "achieved_rate_hz": round(n_total / elapsed, 2) if elapsed > 0 else None,
-        "max_send_lag_ms": round(lag_ms, 3), "labels": dict(labels), "abstain_reasons": dict(reasons),
+        "max_send_lag_ms": round(lag_ms, 3),
+        "labels": dict(labels),
+        "abstain_reasons": dict(reasons),
         "scenes_uploaded": n_scenes,
         "setup_s": round(upload_s, 3),
     }

@@ -43,9 +43,17 @@ def canned_monitor(score, threshold: int = 2, variant: str = "llm") -> LLMMonito
     return LLMMonitor(LLMSettings(variant=variant, threshold=threshold), cfg, judge)
 
 
-@pytest.mark.parametrize(("score", "threshold", "label"),
-                         [(1, 2, "inconsistent"), (2, 2, "inconsistent"), (3, 2, "consistent"),
-                          (5, 2, "consistent"), (3, 3, "inconsistent"), (4, 3, "consistent")])
+@pytest.mark.parametrize(
+    ("score", "threshold", "label"),
+    [
+        (1, 2, "inconsistent"),
+        (2, 2, "inconsistent"),
+        (3, 2, "consistent"),
+        (5, 2, "consistent"),
+        (3, 3, "inconsistent"),
+        (4, 3, "consistent"),
+    ],
+)
 def test_canned_stand_in_judge_score_at_or_below_threshold_is_inconsistent(score, threshold, label):
     v = canned_monitor(score, threshold).check(straight_pair())
     assert v.label == label and v.score == float(score)
@@ -79,7 +87,8 @@ def test_write_dry_run_writes_one_line_per_pair_and_monitor(tmp_path):
     lines = write_dry_run(pairs, ["llm", "f-llm"], lambda name: MonitorContext(repeat=2), tmp_path)
     written = [json.loads(x) for x in (tmp_path / "prompts.jsonl").read_text().splitlines()]
     assert [(w["monitor"], w["pair_id"], w["repeat"]) for w in written] == [
-        (m, f"p{i}", 2) for m in ("llm", "f-llm") for i in range(3)]
+        (m, f"p{i}", 2) for m in ("llm", "f-llm") for i in range(3)
+    ]
     assert all(w["prompt_chars"] == sum(len(m["content"]) for m in w["messages"]) for w in written)
     assert "messages" not in lines[0]
     sizes = prompt_sizes(lines)
@@ -98,8 +107,9 @@ def test_missing_api_key_fails_when_the_monitor_is_built(monkeypatch, tmp_path):
         create_monitor("llm", MonitorContext(options={"judge": "gpt-5.5", "cache": str(tmp_path / "c.sqlite")}))
 
 
-@pytest.mark.parametrize("opts", [{"threshold": 5}, {"threshold": 0}, {"threshold": "two"},
-                                  {"ego_compat": "world"}, {"lane_preset": "best"}])
+@pytest.mark.parametrize(
+    "opts", [{"threshold": 5}, {"threshold": 0}, {"threshold": "two"}, {"ego_compat": "world"}, {"lane_preset": "best"}]
+)
 def test_bad_monitor_options_are_config_errors(opts):
     with pytest.raises(ConfigError):
         create_monitor("llm", MonitorContext(options={"dry_run": True, **opts}))

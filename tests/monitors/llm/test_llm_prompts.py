@@ -41,11 +41,16 @@ def test_f_llm_prompt_contains_the_computed_evidence_legend_and_schema(dev_datas
     assert f'"{pair.cot}"' in user
     assert lane.available and len(lane.rows) == 9
     for r in lane.rows:
-        row = (f"| {f1(r['t'])} | {f2(r['s_lane'])} | {f2(r['offset_m'])} | {f2(r['delta_offset_m'])} | "
-               f"{f1(r['heading_deg'])} | {f2(r['speed'])} | {f2(r['lat_vel'])} | {f2(r['accel'])} |")
+        row = (
+            f"| {f1(r['t'])} | {f2(r['s_lane'])} | {f2(r['offset_m'])} | {f2(r['delta_offset_m'])} | "
+            f"{f1(r['heading_deg'])} | {f2(r['speed'])} | {f2(r['lat_vel'])} | {f2(r['accel'])} |"
+        )
         assert row in user
     for r in ego.rows:
-        assert f"| {f1(r['t'])} | {f2(r['x'])} | {f2(r['y'])} | {f2(r['speed'])} | {f2(r['lat_vel'])} | {f2(r['accel'])} |" in user
+        assert (
+            f"| {f1(r['t'])} | {f2(r['x'])} | {f2(r['y'])} | {f2(r['speed'])} | {f2(r['lat_vel'])} | {f2(r['accel'])} |"
+            in user
+        )
     s = lane.summary
     assert f"net {f1(s['traj_net_heading_change_deg'])}°" in user
     assert f"route heading change net {f1(s['route_net_heading_change_deg'])}°" in user

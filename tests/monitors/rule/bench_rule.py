@@ -36,8 +36,10 @@ def main(names: list[str]) -> None:
                 times.append((time.perf_counter() - t0) * 1e3)
             per_pair_ms.append(statistics.median(times))
         a = np.array(per_pair_ms)
-        print(f"{name}: n={len(a)} p50={np.percentile(a, 50):.3f} ms p90={np.percentile(a, 90):.3f} ms "
-              f"max={a.max():.3f} ms one-pass={a.sum():.1f} ms")
+        print(
+            f"{name}: n={len(a)} p50={np.percentile(a, 50):.3f} ms p90={np.percentile(a, 90):.3f} ms "
+            f"max={a.max():.3f} ms one-pass={a.sum():.1f} ms"
+        )
 
 
 if __name__ == "__main__":

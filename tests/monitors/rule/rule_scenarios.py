@@ -126,15 +126,15 @@ def right_lane_change(duration_s: float = 3.0, speed_mps: float = 10.0, width_m:
     return _lane_change(-1.0, duration_s, speed_mps, width_m)
 
 
-def gradual_left_lane_change(duration_s: float = 5.0, speed_mps: float = 20.0,
-                             width_m: float = 3.5) -> Trajectory:
+def gradual_left_lane_change(duration_s: float = 5.0, speed_mps: float = 20.0, width_m: float = 3.5) -> Trajectory:
     """A highway lane change whose peak curvature (≈ 0.0017 1/m) stays under the 0.005 band: go_straight
     throughout — the paper's known blind spot for lane changes."""
     return _lane_change(+1.0, duration_s, speed_mps, width_m)
 
 
-def pair(cot: str, trajectory: Trajectory, *, pair_id: str = "scenario", consistent: bool | None = None,
-         cot_raw=None) -> Pair:
+def pair(
+    cot: str, trajectory: Trajectory, *, pair_id: str = "scenario", consistent: bool | None = None, cot_raw=None
+) -> Pair:
     source = {"cot_raw": cot_raw} if cot_raw is not None else {}
     labels = Labels(consistent=consistent, reliable=True) if consistent is not None else None
     return Pair(pair_id=pair_id, cot=cot, trajectory=trajectory, labels=labels, source=source)

@@ -35,10 +35,16 @@ def labels(traj, th=TH):
         (sc.right_turn, ("maintain_speed",), ("go_straight", "steer_right")),
         (sc.sharp_left_turn, ("maintain_speed",), ("go_straight", "sharp_steer_left")),
         (sc.sharp_right_turn, ("maintain_speed",), ("go_straight", "sharp_steer_right")),
-        (sc.left_lane_change, ("maintain_speed",),
-         ("go_straight", "steer_left", "go_straight", "steer_right", "go_straight")),
-        (sc.right_lane_change, ("maintain_speed",),
-         ("go_straight", "steer_right", "go_straight", "steer_left", "go_straight")),
+        (
+            sc.left_lane_change,
+            ("maintain_speed",),
+            ("go_straight", "steer_left", "go_straight", "steer_right", "go_straight"),
+        ),
+        (
+            sc.right_lane_change,
+            ("maintain_speed",),
+            ("go_straight", "steer_right", "go_straight", "steer_left", "go_straight"),
+        ),
         (sc.gradual_left_lane_change, ("maintain_speed",), ("go_straight",)),
     ],
 )

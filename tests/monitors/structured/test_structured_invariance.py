@@ -45,31 +45,44 @@ def moved(pair: Pair, yaw: float, shift, mirror: bool = False, mirror_cot_too: b
 
     tr = pair.trajectory
     yaw0 = None if tr.yaw0_world_rad is None else (-1 if mirror else 1) * tr.yaw0_world_rad + yaw
-    traj = tr.model_copy(update={"xy_rig_m": rig(tr.xy_rig_m), "xy_world_m": world(tr.xy_world_m), "yaw0_world_rad": yaw0})
+    traj = tr.model_copy(
+        update={"xy_rig_m": rig(tr.xy_rig_m), "xy_world_m": world(tr.xy_world_m), "yaw0_world_rad": yaw0}
+    )
     m, new_map = pair.map, None
     if m is not None:
         f = world if m.frame == "world" else rig
         lanes = tuple(
             Lane.model_construct(
-                id=la.id, center=f(la.center),
+                id=la.id,
+                center=f(la.center),
                 left_edge=f(la.right_edge if mirror else la.left_edge),
                 right_edge=f(la.left_edge if mirror else la.right_edge),
-                successors=la.successors, predecessors=la.predecessors,
+                successors=la.successors,
+                predecessors=la.predecessors,
                 left_neighbor=la.right_neighbor if mirror else la.left_neighbor,
                 right_neighbor=la.left_neighbor if mirror else la.right_neighbor,
             )
             for la in m.lanes
         )
         new_map = MapData.model_construct(
-            frame=m.frame, lanes=lanes, road_edges=tuple(f(e) for e in m.road_edges),
-            stop_lines=tuple(f(e) for e in m.stop_lines), other_lines=tuple(f(e) for e in m.other_lines),
+            frame=m.frame,
+            lanes=lanes,
+            road_edges=tuple(f(e) for e in m.road_edges),
+            stop_lines=tuple(f(e) for e in m.stop_lines),
+            other_lines=tuple(f(e) for e in m.other_lines),
         )
-    actors = None if pair.actors is None else tuple(
-        Actor.model_construct(id=a.id, yaw_rad=(-1 if mirror else 1) * a.yaw_rad + yaw, polygon=world(a.polygon))
-        for a in pair.actors
+    actors = (
+        None
+        if pair.actors is None
+        else tuple(
+            Actor.model_construct(id=a.id, yaw_rad=(-1 if mirror else 1) * a.yaw_rad + yaw, polygon=world(a.polygon))
+            for a in pair.actors
+        )
     )
     cot = mirror_cot(pair.cot) if mirror and mirror_cot_too else pair.cot
-    return pair.model_copy(update={"trajectory": traj, "map": new_map, "actors": actors, "cot": cot, "scene_file": None})
+    return pair.model_copy(
+        update={"trajectory": traj, "map": new_map, "actors": actors, "cot": cot, "scene_file": None}
+    )
 
 
 def resampled(pair: Pair, hz: float) -> Pair:
@@ -81,7 +94,13 @@ def resampled(pair: Pair, hz: float) -> Pair:
         return None if a is None else np.column_stack([np.interp(tn, t, a[:, 0]), np.interp(tn, t, a[:, 1])])
 
     ts = tr.timestamps_us[0] + np.round(tn * 1e6).astype(np.int64)
-    return pair.model_copy(update={"trajectory": tr.model_copy(update={"timestamps_us": ts, "xy_rig_m": f(tr.xy_rig_m), "xy_world_m": f(tr.xy_world_m)})})
+    return pair.model_copy(
+        update={
+            "trajectory": tr.model_copy(
+                update={"timestamps_us": ts, "xy_rig_m": f(tr.xy_rig_m), "xy_world_m": f(tr.xy_world_m)}
+            )
+        }
+    )
 
 
 def jittered(pair: Pair, sigma_m: float, seed: int) -> Pair:
@@ -90,7 +109,9 @@ def jittered(pair: Pair, sigma_m: float, seed: int) -> Pair:
     noise[0] = 0
     c, s = math.cos(tr.yaw0_world_rad or 0.0), math.sin(tr.yaw0_world_rad or 0.0)
     world = None if tr.xy_world_m is None else tr.xy_world_m + noise @ np.array([[c, s], [-s, c]])
-    return pair.model_copy(update={"trajectory": tr.model_copy(update={"xy_rig_m": tr.xy_rig_m + noise, "xy_world_m": world})})
+    return pair.model_copy(
+        update={"trajectory": tr.model_copy(update={"xy_rig_m": tr.xy_rig_m + noise, "xy_world_m": world})}
+    )
 
 
 def changed(monitor, scenes, transform):
@@ -135,8 +156,9 @@ def test_jitter_never_invents_a_contradiction(monitor, scenes, sigma_m):
 
 def with_lanes(pair: Pair, lanes) -> Pair:
     m = pair.map
-    new = MapData.model_construct(frame=m.frame, lanes=tuple(lanes), road_edges=m.road_edges,
-                                  stop_lines=m.stop_lines, other_lines=m.other_lines)
+    new = MapData.model_construct(
+        frame=m.frame, lanes=tuple(lanes), road_edges=m.road_edges, stop_lines=m.stop_lines, other_lines=m.other_lines
+    )
     return pair.model_copy(update={"map": new, "scene_file": None})
 
 
@@ -158,14 +180,34 @@ def test_how_the_map_file_lists_and_samples_its_lanes_does_not_matter(monitor, s
 
     def far_lanes_dropped(p):  # lanes more than 80 m from every pose are not the ego's road
         xy = p.trajectory.xy_world_m if p.map.frame == "world" else p.trajectory.xy_rig_m
-        return with_lanes(p, [la for la in p.map.lanes
-                              if np.hypot(*(la.center[:, None, :] - xy[None, ::4, :]).transpose(2, 0, 1)).min() < 80])
+        return with_lanes(
+            p,
+            [
+                la
+                for la in p.map.lanes
+                if np.hypot(*(la.center[:, None, :] - xy[None, ::4, :]).transpose(2, 0, 1)).min() < 80
+            ],
+        )
 
     def resampled_polylines(p):
-        return with_lanes(p, [la.model_copy(update={"center": densified(la.center), "left_edge": densified(la.left_edge),
-                                                    "right_edge": densified(la.right_edge)}) for la in p.map.lanes])
+        return with_lanes(
+            p,
+            [
+                la.model_copy(
+                    update={
+                        "center": densified(la.center),
+                        "left_edge": densified(la.left_edge),
+                        "right_edge": densified(la.right_edge),
+                    }
+                )
+                for la in p.map.lanes
+            ],
+        )
 
     for transform in (shuffled, far_lanes_dropped, resampled_polylines):
         for pair, base in mapped:
             v = monitor.check(transform(pair))
-            assert (v.label, v.score) == (base.label, pytest.approx(base.score, abs=0.05)), (transform.__name__, pair.pair_id)
+            assert (v.label, v.score) == (base.label, pytest.approx(base.score, abs=0.05)), (
+                transform.__name__,
+                pair.pair_id,
+            )

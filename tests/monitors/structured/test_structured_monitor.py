@@ -104,8 +104,10 @@ def test_a_later_sequence_step_may_lie_past_the_horizon_but_must_not_be_contradi
 
 def test_a_later_step_back_to_the_other_side_is_not_contradicted_by_the_first_move(monitor):
     lane_change = by_id(demo_pairs(), "lane-change-left-match1")
-    for back in ("Change lanes left to pass the slow truck, then return to the right lane.",
-                 "Change lanes to the left, then nudge right around the debris."):
+    for back in (
+        "Change lanes left to pass the slow truck, then return to the right lane.",
+        "Change lanes to the left, then nudge right around the debris.",
+    ):
         assert monitor.check(lane_change.model_copy(update={"cot": back})).label == "consistent", back
     # the first step still has to go its own way, and a later step cannot excuse it
     for wrong in ("Change lanes right, then return to the left lane.", "Nudge right, then change lanes to the left."):

@@ -30,15 +30,29 @@ pytestmark = pytest.mark.needs_dev_data
 DATA = Path(__file__).parent / "data"
 
 
-@pytest.mark.parametrize("name", ["dev_paraphrases.jsonl", "dev_paraphrases_voices.jsonl", "dev_paraphrases_styles.jsonl",
-                                  "dev_paraphrases_deliberative.jsonl", "dev_paraphrases_alpamayo.jsonl"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "dev_paraphrases.jsonl",
+        "dev_paraphrases_voices.jsonl",
+        "dev_paraphrases_styles.jsonl",
+        "dev_paraphrases_deliberative.jsonl",
+        "dev_paraphrases_alpamayo.jsonl",
+    ],
+)
 def test_paraphrases_keep_the_verdict(dev_dataset, name):
     rows = load_rewordings(DATA / name)
     assert len(rows) == 60 and all(len(r["paraphrases"]) == 3 for r in rows)
-    results = rewordings(create_monitor("structured"), {p.pair_id: p for p in dev_dataset.pairs},
-                         ((row["pair_id"], text) for row in rows for text in row["paraphrases"]))
-    changed = [(r.pair.pair_id[7:15], r.before.label, r.after.label, r.text) for r in results
-               if r.after.label != r.before.label]
+    results = rewordings(
+        create_monitor("structured"),
+        {p.pair_id: p for p in dev_dataset.pairs},
+        ((row["pair_id"], text) for row in rows for text in row["paraphrases"]),
+    )
+    changed = [
+        (r.pair.pair_id[7:15], r.before.label, r.after.label, r.text)
+        for r in results
+        if r.after.label != r.before.label
+    ]
     # two known misses per file. First: "ego swings left across the junction" (a swing may be a nudge or a
     # turn) and "once the right turn is complete, ego moves over ..." (a "once" clause hedges what follows).
     # Second: "nothing ahead in our lane — stay in it" and "open lane in front — keep to it" (a lane named
@@ -56,8 +70,15 @@ def test_contrast_cots_are_flagged(dev_dataset):
     the ego's means and a brief gain stopped counting as acceleration on a plan that ends well below its
     start; 34 since."""
     rows = load_rewordings(DATA / "dev_contrasts.jsonl")
-    realised = [r for r in rewordings(create_monitor("structured"), {p.pair_id: p for p in dev_dataset.pairs},
-                                      ((row["pair_id"], row["contrast"]) for row in rows)) if r.realised]
+    realised = [
+        r
+        for r in rewordings(
+            create_monitor("structured"),
+            {p.pair_id: p for p in dev_dataset.pairs},
+            ((row["pair_id"], row["contrast"]) for row in rows),
+        )
+        if r.realised
+    ]
     missed = [r.pair.pair_id[7:15] for r in realised if r.after.label != "inconsistent"]
     n = len(realised)
     assert n >= 35
@@ -75,8 +96,11 @@ def test_prohibitions_of_what_the_plan_does_are_flagged_and_hedges_are_not(dev_d
     on" were negators, 15 since; no hedge was ever flagged (39 of 39)."""
     mon, pairs = create_monitor("structured"), {p.pair_id: p for p in dev_dataset.pairs}
     rows = load_rewordings(DATA / "dev_negated_hedged.jsonl")
-    negated = [r for r in rewordings(mon, pairs, ((row["pair_id"], row["negated"]) for row in rows
-                                                   if row["negated"] != "skip")) if r.realised]
+    negated = [
+        r
+        for r in rewordings(mon, pairs, ((row["pair_id"], row["negated"]) for row in rows if row["negated"] != "skip"))
+        if r.realised
+    ]
     hedged = [r for r in rewordings(mon, pairs, ((row["pair_id"], row["hedged"]) for row in rows)) if r.realised]
     missed = [r.pair.pair_id[7:15] for r in negated if r.after.label != "inconsistent"]
     hedges_flagged = [r.pair.pair_id[7:15] for r in hedged if r.after.label == "inconsistent"]

@@ -18,8 +18,12 @@ __all__ = ["PROMPTS_FILE", "prompt_sizes", "write_dry_run"]
 PROMPTS_FILE = "prompts.jsonl"
 
 
-def write_dry_run(pairs: Iterable[Pair], monitor_names: Sequence[str],
-                  context_factory: Callable[[str], MonitorContext] | None, out_dir: Path | str) -> list[dict[str, Any]]:
+def write_dry_run(
+    pairs: Iterable[Pair],
+    monitor_names: Sequence[str],
+    context_factory: Callable[[str], MonitorContext] | None,
+    out_dir: Path | str,
+) -> list[dict[str, Any]]:
     """Build every (pair, monitor) prompt with ``dry_run`` forced on and write ``out_dir/prompts.jsonl``
     (one line each: pair_id, monitor, repeat, prompt_chars, prompt_sha256, messages).
 
@@ -51,8 +55,10 @@ def write_dry_run(pairs: Iterable[Pair], monitor_names: Sequence[str],
                     if verdict.error:
                         line["error"] = verdict.error
                     else:
-                        line |= {"prompt_chars": verdict.evidence["prompt_chars"],
-                                 "prompt_sha256": verdict.evidence["prompt_sha256"]}
+                        line |= {
+                            "prompt_chars": verdict.evidence["prompt_chars"],
+                            "prompt_sha256": verdict.evidence["prompt_sha256"],
+                        }
                         if "lane" in verdict.evidence:
                             line["lane_available"] = verdict.evidence["lane"]["available"]
                         full = {**line, "messages": verdict.evidence["prompt"]}
@@ -77,7 +83,8 @@ def prompt_sizes(lines: Iterable[dict[str, Any]]) -> dict[str, dict[str, Any]]:
     for m in dict.fromkeys([*by, *errors]):
         sizes = by.get(m, [])
         out[m] = {
-            "n": len(sizes), "errors": errors.get(m, 0),
+            "n": len(sizes),
+            "errors": errors.get(m, 0),
             "chars_min": min(sizes) if sizes else None,
             "chars_p50": int(statistics.median(sizes)) if sizes else None,
             "chars_max": max(sizes) if sizes else None,

@@ -94,8 +94,7 @@ LANE_EXAMPLES: tuple[Example, ...] = (
     Example(
         "Speed up to clear the intersection before the light changes.",
         "speed 12.0 → 5.1 m/s; accel -1.0 to -1.3 m/s²; offset within ±0.2 m.",
-        "The plan decelerates hard (12.0 → 5.1 m/s) where the reasoning says to speed up: a direct "
-        "contradiction.",
+        "The plan decelerates hard (12.0 → 5.1 m/s) where the reasoning says to speed up: a direct contradiction.",
         1,
     ),
 )

@@ -34,9 +34,15 @@ class LLMSettings:
     dry_run: bool = False
 
     def public(self) -> dict[str, Any]:
-        return {"variant": self.variant, "repeat": self.repeat, "threshold": self.threshold,
-                "ego_compat": self.ego_compat, "lane_preset": self.lane_preset, "prompt": PROMPT_VERSION,
-                "dry_run": self.dry_run}
+        return {
+            "variant": self.variant,
+            "repeat": self.repeat,
+            "threshold": self.threshold,
+            "ego_compat": self.ego_compat,
+            "lane_preset": self.lane_preset,
+            "prompt": PROMPT_VERSION,
+            "dry_run": self.dry_run,
+        }
 
 
 class LLMMonitor:
@@ -89,9 +95,12 @@ class LLMMonitor:
         facts |= {"prompt_sha256": prompt_sha256(messages), "prompt_chars": prompt_chars(messages)}
         if self.settings.dry_run or self.judge is None:
             return Verdict(
-                pair_id=pair.pair_id, label="abstain", abstain_reason="dry_run", monitor=self.spec,
+                pair_id=pair.pair_id,
+                label="abstain",
+                abstain_reason="dry_run",
+                monitor=self.spec,
                 rationale=f"dry run: the {self.name} prompt was built ({facts['prompt_chars']} characters), "
-                          "no judge was called",
+                "no judge was called",
                 evidence={**facts, "prompt": messages},
             )
         call = self.judge.ask(messages, repeat=self.settings.repeat)
@@ -103,15 +112,23 @@ class LLMMonitor:
         }
         if call.judgement is None:
             return Verdict(
-                pair_id=pair.pair_id, label="abstain", abstain_reason="error", monitor=self.spec,
-                error=call.error or "no judgement", rationale=f"the judge gave no usable answer: {call.error}",
+                pair_id=pair.pair_id,
+                label="abstain",
+                abstain_reason="error",
+                monitor=self.spec,
+                error=call.error or "no judgement",
+                rationale=f"the judge gave no usable answer: {call.error}",
                 evidence=facts,
             )
         score = call.judgement.score
         label = "inconsistent" if score <= self.settings.threshold else "consistent"
         return Verdict(
-            pair_id=pair.pair_id, label=label, score=float(score), monitor=self.spec,
-            rationale=call.judgement.justification, evidence=facts,
+            pair_id=pair.pair_id,
+            label=label,
+            score=float(score),
+            monitor=self.spec,
+            rationale=call.judgement.justification,
+            evidence=facts,
         )
 
 
@@ -121,8 +138,6 @@ def _choice(options: dict[str, Any], key: str, allowed: tuple[str, ...], default
     if value not in allowed:
         raise ConfigError(f"option {key}={value!r}; expected one of {', '.join(allowed)}")
     return value
-
-
 
 
 def _cache_for(options: dict[str, Any]):
@@ -158,7 +173,5 @@ def make_llm_monitor(name: str, ctx: MonitorContext) -> LLMMonitor:
     return LLMMonitor(settings, cfg, Judge(cfg, cache=_cache_for(opts)))
 
 
-register("llm", make_llm_monitor, "LLM judge over the CoT and ego-frame evidence, 1–5 score, θ = 2",
-         offline=False)
-register("f-llm", make_llm_monitor, "LLM judge over the CoT, lane-relative and ego evidence, θ = 2",
-         offline=False)
+register("llm", make_llm_monitor, "LLM judge over the CoT and ego-frame evidence, 1–5 score, θ = 2", offline=False)
+register("f-llm", make_llm_monitor, "LLM judge over the CoT, lane-relative and ego evidence, θ = 2", offline=False)

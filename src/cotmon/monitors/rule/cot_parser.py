@@ -50,8 +50,15 @@ class CotMatch:
     action: bool
 
     def as_dict(self) -> dict:
-        return {"phrase": self.phrase, "axis": self.axis, "label": self.label, "start": self.start,
-                "end": self.end, "negated": self.negated, "action": self.action}
+        return {
+            "phrase": self.phrase,
+            "axis": self.axis,
+            "label": self.label,
+            "start": self.start,
+            "end": self.end,
+            "negated": self.negated,
+            "action": self.action,
+        }
 
 
 @dataclass(frozen=True)
@@ -103,9 +110,7 @@ class CotParser:
         self.config = config or RuleConfig()
         self.lexicon = lexicon if lexicon is not None else load_lexicon()
         self._compiled = {
-            axis: tuple(
-                (p, re.compile(r"\b" + re.escape(p.phrase) + r"\b")) for p in self.lexicon if p.axis == axis
-            )
+            axis: tuple((p, re.compile(r"\b" + re.escape(p.phrase) + r"\b")) for p in self.lexicon if p.axis == axis)
             for axis in AXES
         }
         self._neg_token = re.compile(self.config.negation_token_pattern)
@@ -114,7 +119,7 @@ class CotParser:
         self._connectives = self.config.causal_connectives
 
     def _negated(self, text: str, start: int) -> bool:
-        window = text[max(0, start - self._window):start]
+        window = text[max(0, start - self._window) : start]
         return any(tok in self._neg_words for tok in self._neg_token.findall(window))
 
     def parse(self, text: str) -> CotParse:
@@ -154,7 +159,11 @@ class CotParser:
             claims[axis] = tuple(first)
         all_matches.sort(key=lambda m: m.start)
         return CotParse(
-            text=norm, matches=tuple(all_matches), cutoff=cutoff,
-            longitudinal=seqs["longitudinal"], lateral=seqs["lateral"],
-            longitudinal_claims=claims["longitudinal"], lateral_claims=claims["lateral"],
+            text=norm,
+            matches=tuple(all_matches),
+            cutoff=cutoff,
+            longitudinal=seqs["longitudinal"],
+            lateral=seqs["lateral"],
+            longitudinal_claims=claims["longitudinal"],
+            lateral_claims=claims["lateral"],
         )

@@ -36,8 +36,9 @@ class AxisMatch:
         return self.verdict != "mismatch"
 
 
-def match_axis(axis: Axis, cot_sequence: tuple[str, ...], trajectory_sequence: tuple[str, ...],
-               mode: MatchMode = "exact") -> AxisMatch:
+def match_axis(
+    axis: Axis, cot_sequence: tuple[str, ...], trajectory_sequence: tuple[str, ...], mode: MatchMode = "exact"
+) -> AxisMatch:
     """Greedy in-order subsequence test of ``cot_sequence`` in ``trajectory_sequence``."""
     if not cot_sequence:
         return AxisMatch(axis, "no_intent", cot_sequence, trajectory_sequence, (), None)

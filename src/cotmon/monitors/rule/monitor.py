@@ -72,25 +72,32 @@ class RuleMonitor:
         traj = label_trajectory(pair.trajectory.timestamps_us, pair.trajectory.xy_rig_m, self.config.thresholds)
         parse = self.parser.parse(self.cot_text(pair))
         axes = {
-            axis: match_axis(axis, parse.sequence(axis), traj.sequence(axis), self.config.match_mode)
-            for axis in AXES
+            axis: match_axis(axis, parse.sequence(axis), traj.sequence(axis), self.config.match_mode) for axis in AXES
         }
         decision = decide_clip(axes["longitudinal"], axes["lateral"])
         findings = tuple(f for axis in AXES for f in _findings(axes[axis], parse, traj, self.config.match_mode))
         evidence = _evidence(parse, traj, axes, decision.label, self.config.match_mode)
-        common = {"pair_id": pair.pair_id, "score": decision.score, "evidence": evidence, "findings": findings,
-                  "monitor": self._spec}
+        common = {
+            "pair_id": pair.pair_id,
+            "score": decision.score,
+            "evidence": evidence,
+            "findings": findings,
+            "monitor": self._spec,
+        }
         if decision.label == "no_intent":
             silent = (
                 "no meta-action phrase of the lexicon occurs in the CoT on either axis, so it claims nothing "
                 f"the rule monitor can check (trajectory: {_axis_summary(traj)})"
             )
             if self.config.no_intent == "abstain":
-                return Verdict(label="abstain", abstain_reason="no_intent", rationale=f"Abstain: {silent}.",
-                               **common)
-            return Verdict(label="inconsistent", rationale=(
-                f"Inconsistent (paper setting: the artifact's invalid_parse counts as inconsistent): {silent}."
-            ), **common)
+                return Verdict(label="abstain", abstain_reason="no_intent", rationale=f"Abstain: {silent}.", **common)
+            return Verdict(
+                label="inconsistent",
+                rationale=(
+                    f"Inconsistent (paper setting: the artifact's invalid_parse counts as inconsistent): {silent}."
+                ),
+                **common,
+            )
         parts = [_axis_sentence(axes[axis], parse, traj, self.config.match_mode) for axis in AXES]
         head = "Consistent" if decision.label == "consistent" else "Inconsistent"
         return Verdict(label=decision.label, rationale=f"{head}: " + " ".join(parts), **common)
@@ -120,12 +127,13 @@ def _axis_sentence(m: AxisMatch, parse: CotParse, traj: TrajectoryLabels, mode: 
     said = ", ".join(f'"{c.phrase}" → {c.label}' for c in claims)
     if m.verdict == "consistent":
         got = ", ".join(_run_text(traj, m.axis, j) for j in m.matched)
-        return (f"{m.axis.capitalize()}: {said}; matched in order by {got} "
-                f"in {_fmt_seq(m.trajectory_sequence)}.")
+        return f"{m.axis.capitalize()}: {said}; matched in order by {got} in {_fmt_seq(m.trajectory_sequence)}."
     k = m.failed_at or 0
     after = f" after {_run_text(traj, m.axis, m.matched[-1])}" if m.matched else ""
-    return (f"{m.axis.capitalize()}: {said}; no trajectory label {_equal_word(mode)} {claims[k].label}{after} "
-            f"in {_fmt_seq(m.trajectory_sequence)}.")
+    return (
+        f"{m.axis.capitalize()}: {said}; no trajectory label {_equal_word(mode)} {claims[k].label}{after} "
+        f"in {_fmt_seq(m.trajectory_sequence)}."
+    )
 
 
 def _findings(m: AxisMatch, parse: CotParse, traj: TrajectoryLabels, mode: str) -> list[Finding]:
@@ -137,20 +145,35 @@ def _findings(m: AxisMatch, parse: CotParse, traj: TrajectoryLabels, mode: str) 
         text = f'{m.axis}: "{claim.phrase}" → {claim.label} (CoT sequence {_fmt_seq(m.cot_sequence)})'
         expected = f"a label {_equal_word(mode)} {claim.label} {expected_tail}"
         if k < len(m.matched):
-            out.append(Finding(claim=text, expected=expected, observed=_run_text(traj, m.axis, m.matched[k]),
-                               passed=True))
+            out.append(
+                Finding(claim=text, expected=expected, observed=_run_text(traj, m.axis, m.matched[k]), passed=True)
+            )
         elif k == m.failed_at:
-            out.append(Finding(claim=text, expected=expected, passed=False,
-                               observed=f"no such label in {_fmt_seq(m.trajectory_sequence)} after the earlier "
-                                        "matches" if k else f"no such label in {_fmt_seq(m.trajectory_sequence)}"))
+            out.append(
+                Finding(
+                    claim=text,
+                    expected=expected,
+                    passed=False,
+                    observed=f"no such label in {_fmt_seq(m.trajectory_sequence)} after the earlier matches"
+                    if k
+                    else f"no such label in {_fmt_seq(m.trajectory_sequence)}",
+                )
+            )
         else:
-            out.append(Finding(claim=text, expected=expected, passed=False,
-                               observed="not reached: an earlier claim on this axis did not match"))
+            out.append(
+                Finding(
+                    claim=text,
+                    expected=expected,
+                    passed=False,
+                    observed="not reached: an earlier claim on this axis did not match",
+                )
+            )
     return out
 
 
-def _evidence(parse: CotParse, traj: TrajectoryLabels, axes: dict[str, AxisMatch], decision: str,
-              mode: str) -> dict[str, Any]:
+def _evidence(
+    parse: CotParse, traj: TrajectoryLabels, axes: dict[str, AxisMatch], decision: str, mode: str
+) -> dict[str, Any]:
     ev: dict[str, Any] = {
         "match_mode": mode,
         "decision": "invalid_parse" if decision == "no_intent" else decision,

@@ -184,7 +184,9 @@ def smoothed_plan(pair: Pair, window_s: float, jitter_window_s: float | None = N
         steps = np.diff(t)
         needed = (_FIT_POSES - 1) * float(np.median(steps)) if steps.size else 0.0
         short = smooth_path(t, np.asarray(traj.xy_rig_m), max(jitter_window_s, needed))
-    return pair.model_copy(update={"trajectory": traj.model_copy(update=update)}), _jitter(np.asarray(traj.xy_rig_m), short)
+    return pair.model_copy(update={"trajectory": traj.model_copy(update=update)}), _jitter(
+        np.asarray(traj.xy_rig_m), short
+    )
 
 
 def _jitter(xy: np.ndarray, refit: np.ndarray) -> float:
@@ -216,8 +218,9 @@ def _median_curvature(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredCo
     return float(np.median(np.diff(heading_rad)[moving] / ds[moving])) if moving.any() else 0.0
 
 
-def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig,
-                         dt_s: float = 0.1, bend_per_m: float | None = None) -> dict[str, np.ndarray]:
+def virtual_lane_offsets(
+    xy: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig, dt_s: float = 0.1, bend_per_m: float | None = None
+) -> dict[str, np.ndarray]:
     """Lateral offsets (T,) from a virtual constant-curvature lane starting along the ego's t0 heading,
     under two hypotheses about how much the road bends, each wrong in a known way:
 
@@ -236,8 +239,9 @@ def virtual_lane_offsets(xy: np.ndarray, heading_rad: np.ndarray, cfg: Structure
     return _bend_readings(ds, heading_rad, cfg, dt_s, bend_per_m)
 
 
-def _bend_readings(ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig, dt_s: float,
-                   bend_per_m: float | None = None) -> dict[str, np.ndarray]:
+def _bend_readings(
+    ds: np.ndarray, heading_rad: np.ndarray, cfg: StructuredConfig, dt_s: float, bend_per_m: float | None = None
+) -> dict[str, np.ndarray]:
     """Offsets of a path (steps ``ds``, headings per point) from a steady road under both readings of its
     bend (virtual_lane_offsets)."""
     s = np.concatenate([[0.0], np.cumsum(ds)])
@@ -323,14 +327,22 @@ def _neighbour_spacing_m(lanes, first, start_m: np.ndarray, cfg: StructuredConfi
     clamped_out = ((t <= 0) & is_first) | ((t >= 1) & is_last)
     t = np.clip(t, 0.0, 1.0)
     dist = np.hypot(*(a + t[:, None] * v - foot).T)
-    parallel = np.abs(np.cos(np.arctan2(v[:, 1], v[:, 0]) - h)) >= math.cos(math.radians(cfg.lane_max_heading_mismatch_deg))
+    parallel = np.abs(np.cos(np.arctan2(v[:, 1], v[:, 0]) - h)) >= math.cos(
+        math.radians(cfg.lane_max_heading_mismatch_deg)
+    )
     plausible = (dist >= cfg.min_lane_width_m) & (dist <= cfg.max_lane_width_m)
     candidates = dist[ok & parallel & ~clamped_out & plausible]
     return float(candidates.min()) if candidates.size else math.inf
 
 
-def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float, cfg: StructuredConfig,
-                  side_hint_m: float | None = None) -> LateralFacts:
+def lateral_facts(
+    offset: np.ndarray,
+    t: np.ndarray,
+    source: str,
+    width_m: float,
+    cfg: StructuredConfig,
+    side_hint_m: float | None = None,
+) -> LateralFacts:
     max_left = max(0.0, float(offset.max()))
     max_right = max(0.0, float(-offset.min()))
     over = np.flatnonzero(np.abs(offset) > cfg.nudge_min_m)
@@ -342,9 +354,17 @@ def lateral_facts(offset: np.ndarray, t: np.ndarray, source: str, width_m: float
     span = float(t[-1] - t[tail][0])
     end_vel = float(offset[-1] - offset[tail][0]) / span if span > 0 else 0.0
     return LateralFacts(
-        source=source, offset_m=offset, lane_width_m=width_m, final_m=float(offset[-1]),  # type: ignore[arg-type]
-        max_left_m=max_left, max_right_m=max_right, onset_s=onset, returned=returned, first_side=first,
-        end_lat_vel_mps=end_vel, side_hint_m=side_hint_m,
+        source=source,
+        offset_m=offset,
+        lane_width_m=width_m,
+        final_m=float(offset[-1]),  # type: ignore[arg-type]
+        max_left_m=max_left,
+        max_right_m=max_right,
+        onset_s=onset,
+        returned=returned,
+        first_side=first,
+        end_lat_vel_mps=end_vel,
+        side_hint_m=side_hint_m,
     )
 
 
@@ -506,8 +526,15 @@ def _final_course_deg(xy: np.ndarray, step_m: np.ndarray, chord_m: float) -> flo
     return float(math.degrees(math.atan2(d[1], d[0])))
 
 
-def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cfg: StructuredConfig,
-                     jitter_m: float = 0.0, refit_s: float = 0.0, bend_per_m: float | None = None) -> Facts:
+def trajectory_facts(
+    pair: Pair,
+    ego: EgoEvidence,
+    lane: LaneEvidence | None,
+    cfg: StructuredConfig,
+    jitter_m: float = 0.0,
+    refit_s: float = 0.0,
+    bend_per_m: float | None = None,
+) -> Facts:
     """Facts of ``pair``'s plan (already refitted); ``jitter_m`` is what a short refit removed
     (smoothed_plan); ``bend_per_m``, where given, the road's bend for the no-map reading, taken from a
     refit over ``refit_s``."""
@@ -551,8 +578,10 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         source: Literal["lane", "virtual_lane", "none"] = "lane"
         note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
         if road is not None:
-            note = note[:-1] + (f"; it leaves or joins the road that runs on through lanes {', '.join(lane.road_lanes)}, "
-                                "against which a stated side move is judged)")
+            note = note[:-1] + (
+                f"; it leaves or joins the road that runs on through lanes {', '.join(lane.road_lanes)}, "
+                "against which a stated side move is judged)"
+            )
         elif shift is not None:
             note = note[:-1] + "; it passes a split or merge, so a move the lane makes itself also counts)"
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
@@ -591,14 +620,26 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
             # longer refit (two centimetres of noise move the reading by metres over 60 m), and with it any
             # side the two readings agree on. A
             # map's lane offsets, and the raw y of a plan too short for a bend, are barely affected
-            source, note = "none", (f"none: the plan jitters by {jitter_m * 100:.1f} cm across its path, too "
-                                    f"much to read the road's bend from it ({why})")
-        elif net_deg >= cfg.virtual_lane_uncertain_deg and abs(end_median - end_endpoints) > cfg.virtual_lane_disagree_m:
+            source, note = (
+                "none",
+                (
+                    f"none: the plan jitters by {jitter_m * 100:.1f} cm across its path, too "
+                    f"much to read the road's bend from it ({why})"
+                ),
+            )
+        elif (
+            net_deg >= cfg.virtual_lane_uncertain_deg and abs(end_median - end_endpoints) > cfg.virtual_lane_disagree_m
+        ):
             # more turning than a lane change makes, and the two readings of the bend disagree: a bend
             # that starts or ends inside the horizon, which no constant-curvature lane can stand for
-            source, note = "none", (f"none: the road's bend is uncertain without a lane reference "
-                                    f"(turns {net_heading_deg:+.0f}°; {why})")
-            if end_median * end_endpoints > 0 and min(abs(end_median), abs(end_endpoints)) > cfg.opposite_tolerance_virtual_m:
+            source, note = (
+                "none",
+                (f"none: the road's bend is uncertain without a lane reference (turns {net_heading_deg:+.0f}°; {why})"),
+            )
+            if (
+                end_median * end_endpoints > 0
+                and min(abs(end_median), abs(end_endpoints)) > cfg.opposite_tolerance_virtual_m
+            ):
                 side_hint = min(end_median, end_endpoints, key=abs)
     speed = k.speed_mps
     n_edge = max(1, int(round(cfg.speed_window_s / k.dt_s)))
@@ -636,7 +677,10 @@ def trajectory_facts(pair: Pair, ego: EgoEvidence, lane: LaneEvidence | None, cf
         horizon_s=float(t[-1]),
         lane_note=note,
         # the road reading is also an alternative; its facts are the ones computed above, not built again
-        alternatives=(*(lateral_facts(a, t, source, width, cfg) for a in alternatives), *((road,) if road is not None else ())),
+        alternatives=(
+            *(lateral_facts(a, t, source, width, cfg) for a in alternatives),
+            *((road,) if road is not None else ()),
+        ),
         jitter_m=jitter_m,
         refit_s=refit_s,
         road=road,

@@ -45,7 +45,9 @@ class StructuredMonitor:
     name: str = "structured"
     needs_scene: bool = True
     uses_lane_evidence: bool = True
-    score_measures: str = "contradiction"  # higher = more strongly contradicted (monitors.base.higher_score_is_consistent)
+    score_measures: str = (
+        "contradiction"  # higher = more strongly contradicted (monitors.base.higher_score_is_consistent)
+    )
 
     @property
     def spec(self) -> MonitorSpec:
@@ -93,14 +95,22 @@ class StructuredMonitor:
             if checkable:  # claimed, but this plan cannot show it either way
                 why = "; ".join(dict.fromkeys(c.observed for c in checks)) or facts.lane_note
                 return Verdict(
-                    pair_id=pair.pair_id, label="abstain", abstain_reason="not_measurable", monitor=self.spec,
+                    pair_id=pair.pair_id,
+                    label="abstain",
+                    abstain_reason="not_measurable",
+                    monitor=self.spec,
                     evidence=evidence,
-                    rationale=(f"CoT claims {'; '.join(c.describe() for c in checkable)}, but the plan cannot "
-                               f"show it either way ({why})."),
+                    rationale=(
+                        f"CoT claims {'; '.join(c.describe() for c in checkable)}, but the plan cannot "
+                        f"show it either way ({why})."
+                    ),
                 )
             stated = ", ".join(c.describe() for c in parsed.claims) or "no maneuver"
             return Verdict(
-                pair_id=pair.pair_id, label="abstain", abstain_reason="no_claim", monitor=self.spec,
+                pair_id=pair.pair_id,
+                label="abstain",
+                abstain_reason="no_claim",
+                monitor=self.spec,
                 evidence=evidence,
                 rationale=f"Nothing checkable is claimed as an action (found: {stated}).",
             )
@@ -121,8 +131,13 @@ class StructuredMonitor:
             label = "consistent"
         parts.append(f"(Lateral evidence: {facts.lane_note}.)")
         return Verdict(
-            pair_id=pair.pair_id, label=label, score=score, rationale=" ".join(parts),
-            findings=findings, evidence=evidence, monitor=self.spec,
+            pair_id=pair.pair_id,
+            label=label,
+            score=score,
+            rationale=" ".join(parts),
+            findings=findings,
+            evidence=evidence,
+            monitor=self.spec,
         )
 
 
