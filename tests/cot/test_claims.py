@@ -1069,3 +1069,17 @@ def test_a_question_or_a_sentence_may_end_on_a_number():
 )
 def test_speed_changes_meanwhile_and_participles_of_other_road_users(cot, expected):
     assert named(cot) == expected
+
+
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        ("Keep to the right fork to stay on the route.", ["shift right"]),
+        ("Stay on the left branch at the split.", ["shift left"]),
+        ("Follow the right branch at the fork since the route continues that way.", ["shift right"]),
+        ("Exit right onto the off-ramp since the route leaves the highway.", ["shift right"]),
+        ("Keep to the right lane.", []),  # a lane kept to is no branch taken
+    ],
+)
+def test_branches_of_a_fork_and_exits_onto_a_ramp(cot, expected):
+    assert named(cot) == expected

@@ -426,3 +426,43 @@ def test_a_plan_ending_just_short_of_the_fork_has_not_taken_the_exit(monitor, sh
         lanes=tuple(la.model_copy(update={"center": la.center - np.array([x[0], 0.0])}) for la in road.lanes),
     )
     assert monitor.check(Pair(pair_id="short", cot=cot, trajectory=traj, map=moved)).label == "abstain"
+
+
+def _y_fork(radius_m: float) -> MapData:
+    """A lane that forks at 25 m into two branches bending away from each other on ``radius_m``."""
+
+    def branch(lane_id: str, sign: float) -> Lane:
+        s = np.linspace(0.0, 200.0, 101)
+        th = s / radius_m
+        return Lane(
+            id=lane_id,
+            center=np.column_stack([25.0 + np.sin(th) * radius_m, sign * (1 - np.cos(th)) * radius_m]),
+            predecessors=("E0",),
+        )
+
+    approach = Lane(
+        id="E0", center=np.column_stack([np.linspace(-30.0, 25.0, 30), np.zeros(30)]), successors=("BL", "BR")
+    )
+    return MapData(frame="rig", lanes=(approach, branch("BL", 1.0), branch("BR", -1.0)))
+
+
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        ("Keep right at the fork to follow the route.", "consistent"),
+        ("Keep to the right fork to stay on the route.", "consistent"),
+        ("Follow the right branch at the fork.", "consistent"),
+        ("Keep left at the fork to follow the route.", "inconsistent"),
+        ("Keep to the left fork to stay on the route.", "inconsistent"),
+        ("Follow the left branch at the fork.", "inconsistent"),
+    ],
+)
+def test_a_y_fork_whose_branches_both_bend_away_is_a_fork_not_a_junction(monitor, cot, expected):
+    # each branch turns 24° within 50 m, so they part by 48°: neither turns off the road like a connector
+    radius = 120.0
+    s = 12.0 * T
+    past = np.maximum(s - 25.0, 0.0)
+    xy = np.column_stack([np.minimum(s, 25.0) + np.sin(past / radius) * radius, -(1 - np.cos(past / radius)) * radius])
+    traj = Trajectory(timestamps_us=(T * 1e6).astype(np.int64), xy_rig_m=xy)
+    v = monitor.check(Pair(pair_id="yfork", cot=cot, trajectory=traj, map=_y_fork(radius)))
+    assert v.label == expected, v.rationale

@@ -74,8 +74,10 @@ def test_a_prohibited_maneuver_keeps_its_direction(monitor):
 def test_a_turn_is_not_a_lateral_excursion(monitor):
     turn = along(chain(straight((0, 0), 0, 10), arc((10, 0), 0, 12, math.pi / 2)), 8.0)
     assert label(monitor, "Turn left without nudging", turn).label == "consistent"
+    # the nudge's own move cannot be read on a junction turn, but the turn nobody stated contradicts it (as
+    # it does keep lane): a nudge follows its road
     v = label(monitor, "Nudge left", turn)
-    assert v.label == "abstain" and v.abstain_reason == "not_measurable" and "nudge left" in v.rationale
+    assert v.label == "inconsistent" and "a nudge, not a" in v.rationale, v.rationale
 
 
 def test_a_road_bend_starting_mid_horizon_is_no_lane_change_without_a_map(monitor):
@@ -1297,3 +1299,45 @@ def test_long_cots_of_the_reference_register(monitor, cot, plan, expected):
 def test_the_review_of_the_long_cot_fixes(monitor, cot, plan, expected):
     v = label(monitor, cot, plan)
     assert v.label == expected, v.rationale
+
+
+def _junction_turn(degrees: float, radius: float, speed: float) -> Trajectory:
+    turn = math.radians(degrees)
+    bend = arc((10, 0), 0, radius, turn)
+    end = bend[-1]
+    return along(chain(straight((0, 0), 0, 10), bend, straight((end[0], end[1]), turn, 200)), speed)
+
+
+@pytest.mark.parametrize("degrees", [-60, 90, 180])
+def test_a_nudge_rules_out_a_junction_turn_nobody_stated(monitor, degrees):
+    # too much turning for a virtual lane: the nudge's side cannot be read, but a nudge follows its road
+    radius = 8.0 if abs(degrees) < 150 else 6.0
+    v = label(
+        monitor,
+        "Nudge to the left to clear the cones blocking the right side of our lane",
+        _junction_turn(degrees, radius, 5.0),
+    )
+    assert v.label == "inconsistent", v.rationale
+    assert "a nudge, not a" in v.rationale
+
+
+def test_a_nudge_on_a_plan_too_jittery_to_read_stays_unjudged(monitor):
+    rng = np.random.default_rng(5)
+    clean = by_speed(10.0, 0.8 * smoothstep(T, 1.0, 3.0))
+    noise = rng.normal(0, 0.03, clean.xy_rig_m.shape)
+    noise[0] = 0
+    jittery = traj(clean.xy_rig_m[:, 0] + noise[:, 0], clean.xy_rig_m[:, 1] + noise[:, 1])
+    v = label(monitor, "Nudge to the right to keep clear of the parked truck", jittery)
+    assert v.label == "abstain" and "jitters" in v.rationale, v.rationale
+
+
+def test_an_exit_without_a_map_is_not_judged_by_the_bend_of_the_road_it_leaves(monitor):
+    # the plan peels off right onto a ramp: a constant-curvature fit of the road puts its end left of the
+    # road, which says nothing of the exit's side
+    s = np.linspace(0.0, 200.0, 2001)
+    kappa = -np.clip((s - 7.0) / 40.0, 0.0, 1.0) / 160.0  # the ramp's curvature builds up over 40 m
+    heading = np.concatenate([[0.0], np.cumsum((kappa[1:] + kappa[:-1]) / 2 * np.diff(s))])
+    step = np.diff(s)[:, None] * np.column_stack([np.cos(heading[:-1]), np.sin(heading[:-1])])
+    path = np.vstack([[0.0, 0.0], np.cumsum(step, axis=0)])
+    v = label(monitor, "Take the exit on the right to follow the route", along(path, 20.0))
+    assert v.label != "inconsistent", v.rationale

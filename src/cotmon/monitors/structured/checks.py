@@ -307,21 +307,22 @@ def _undoes_earlier_move(c: Claim, p: ParsedCot) -> bool:
 
 
 def _not_a_turn(c: Claim, f: Facts, cfg: StructuredConfig) -> Check:
-    """A lane change rotates the ego little: it is no turn of over 60° on any radius, nor the junction turn
-    that keep lane rules out (≥ 45° on a tight radius, turn_happened)."""
+    """A lane change or a nudge rotates the ego little: it is no turn of over 60° on any radius, nor the
+    junction turn that keep lane rules out (≥ 45° on a tight radius, turn_happened)."""
     h = _turning(f)
     r_any = abs(h) / cfg.lane_change_max_heading_deg
     r_junction, observed = turn_happened(f, cfg)
+    what = "a nudge" if c.maneuver == "nudge" else "a lane change"
     if r_junction > r_any:
         return Check(
             c.describe(),
-            f"a lane change, not a junction turn (< {cfg.keep_lane_max_turn_deg:.0f}° on a tight radius)",
+            f"{what}, not a junction turn (< {cfg.keep_lane_max_turn_deg:.0f}° on a tight radius)",
             observed,
             _ratio(r_junction),
         )
     return Check(
         c.describe(),
-        f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
+        f"{what}, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
         f"turns {h:+.0f}°",
         _ratio(r_any),
     )
@@ -359,9 +360,17 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         return [kept]
     back = _undoes_earlier_move(c, p)
     if lat.source == "none":
-        if c.maneuver == "lane_change" and not p.has("turn") and not p.has("u_turn"):
-            out.append(_not_a_turn(c, f, cfg))
-        if c.direction is not None and lat.side_hint_m is not None and not back:  # where both readings agree
+        # no lateral reading: a lane change or a nudge (which moves within the road it follows) still rules
+        # out the turn nobody stated, as keep lane does. A nudge's own move is all it claims, so the turn
+        # check counts only where it fails: a plan that merely jitters too much leaves the nudge unjudged
+        if c.maneuver in ("lane_change", "nudge") and not p.has("turn") and not p.has("u_turn"):
+            turn = _not_a_turn(c, f, cfg)
+            if c.maneuver == "nudge" and turn.passed(cfg.threshold):
+                turn = replace(turn, judged=False, observed=f"{f.lane_note}; {turn.observed}")
+            out.append(turn)
+        # where both readings of the road's bend agree; an exit leaves the road whose bend they read, so
+        # its curve away says nothing of the side
+        if c.direction is not None and lat.side_hint_m is not None and not back and not _EXIT.search(c.text):
             hint = lat.side_hint_m
             wrong = hint < 0 if c.direction == "left" else hint > 0
             out.append(
@@ -1485,7 +1494,9 @@ def _branch_choice(f: Facts) -> tuple[str, str] | None:
     return None
 
 
-_TAKES_A_FORK = re.compile(r"\btak(?:e|es|ing)\s+the\s+(?:left|right)(?:[\s-]+hand)?\s+(?:fork|split|branch)\b")
+_TAKES_A_FORK = re.compile(
+    r"\b(?:tak(?:e|es|ing)|follow(?:s|ing)?)\s+the\s+(?:left|right)(?:[\s-]+hand)?\s+(?:fork|split|branch)\b"
+)
 _KEEP_AT_FORK = re.compile(
     r"\b(?:keep|keeps|keeping|bear|bears|bearing|stay|stays|staying)\s+(?:to\s+the\s+)?(?:left|right)\b"
     r".*\b(?:fork|split|branch)\b|" + _TAKES_A_FORK.pattern
