@@ -1083,3 +1083,17 @@ def test_speed_changes_meanwhile_and_participles_of_other_road_users(cot, expect
 )
 def test_branches_of_a_fork_and_exits_onto_a_ramp(cot, expected):
     assert named(cot) == expected
+
+
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        # "slow" said of traffic or a lead ("is slow", "very slow") describes it; the ego's "slow" still counts
+        ("Traffic ahead in our lane is slow, so change lanes to the right.", ["lane_change right"]),
+        ("The lead vehicle is very slow; keep distance.", ["keep_distance"]),
+        ("Go slow through the work zone.", ["slow"]),
+        ("We are slowing for the light.", ["slow"]),
+    ],
+)
+def test_slow_as_a_predicate_of_another_road_user(cot, expected):
+    assert named(cot) == expected

@@ -726,8 +726,8 @@ def test_proceeding_slowly_passes_a_plan_that_is_slowing(monitor):
 
 
 def test_a_brief_gain_is_no_acceleration_when_the_plan_ends_well_below_its_start(monitor):
-    # up 1 m/s for a second, then braking to 12 m/s: the plan slows, whatever its first second does
-    speeds = np.where(T < 1.0, 16 + T, np.maximum(17 - 1.2 * (T - 1.0), 12))
+    # up 2 m/s in 1.5 s, then braking to 12 m/s: the plan slows, whatever its first seconds do
+    speeds = np.where(T < 1.5, 16 + 4 / 3 * T, np.maximum(18 - 1.2 * (T - 1.5), 12))
     assert_label(monitor, "Accelerate to close the gap to the lead vehicle.", speeds, "inconsistent")
     # unless a later step says it slows
     assert_label(monitor, "Accelerate to close the gap, then slow down behind the lead vehicle.", speeds, "consistent")
@@ -925,3 +925,23 @@ def test_creep_then_a_lateral_move_the_plan_does_not_make(monitor):
         np.clip(1.8 + 2 * T, 0, 12),
         "inconsistent",
     )
+
+
+@pytest.mark.parametrize(
+    ("cot", "v0", "v_end", "label"),
+    [
+        # a stated slow-down or speed-up changes speed by more than a cruising plan drifts (0.3-1 m/s)
+        ("Slow down for the lead vehicle braking ahead", 12.9, 12.5, "inconsistent"),
+        ("Slow down for the lead vehicle braking ahead", 12.9, 11.8, "consistent"),
+        ("Accelerate since the lane ahead is clear", 20.2, 20.6, "inconsistent"),
+        ("Accelerate since the lane ahead is clear", 20.2, 21.2, "consistent"),
+        # a stated target needs only what reaching it calls for: 16 m/s is already close to 60 km/h
+        ("Accelerate to 60 km/h", 16.0, 16.5, "consistent"),
+        ("Slow down to 40 km/h", 11.6, 11.2, "consistent"),
+        ("Slow down to 30 km/h", 12.0, 11.5, "inconsistent"),
+    ],
+)
+def test_a_stated_speed_change_is_more_than_a_cruising_plan_drifts(monitor, cot, v0, v_end, label):
+    speeds = v0 + (v_end - v0) * np.clip(T / 5.0, 0.0, 1.0)
+    v = check(monitor, cot, speeds)
+    assert v.label == label, v.rationale

@@ -360,27 +360,29 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         return [kept]
     back = _undoes_earlier_move(c, p)
     if lat.source == "none":
-        # no lateral reading: a lane change or a nudge (which moves within the road it follows) still rules
-        # out the turn nobody stated, as keep lane does. A nudge's own move is all it claims, so the turn
-        # check counts only where it fails: a plan that merely jitters too much leaves the nudge unjudged
-        if c.maneuver in ("lane_change", "nudge") and not p.has("turn") and not p.has("u_turn"):
-            turn = _not_a_turn(c, f, cfg)
-            if c.maneuver == "nudge" and turn.passed(cfg.threshold):
-                turn = replace(turn, judged=False, observed=f"{f.lane_note}; {turn.observed}")
-            out.append(turn)
         # where both readings of the road's bend agree; an exit leaves the road whose bend they read, so
         # its curve away says nothing of the side
+        side = None
         if c.direction is not None and lat.side_hint_m is not None and not back and not _EXIT.search(c.text):
             hint = lat.side_hint_m
             wrong = hint < 0 if c.direction == "left" else hint > 0
-            out.append(
-                Check(
-                    c.describe(),
-                    f"moves {c.direction}",
-                    f"ends {_side(hint)} of the road under either reading of its bend",
-                    _ratio(abs(hint) / cfg.opposite_tolerance_virtual_m) if wrong else 0.0,
-                )
+            side = Check(
+                c.describe(),
+                f"moves {c.direction}",
+                f"ends {_side(hint)} of the road under either reading of its bend",
+                _ratio(abs(hint) / cfg.opposite_tolerance_virtual_m) if wrong else 0.0,
             )
+        # no lateral reading: a lane change or a nudge (which moves within the road it follows) still rules
+        # out the turn nobody stated, as keep lane does. A nudge's own move is all it claims, so where its side
+        # cannot be read either the turn check counts only if it fails: a plan that merely jitters too much
+        # leaves the nudge unjudged
+        if c.maneuver in ("lane_change", "nudge") and not p.has("turn") and not p.has("u_turn"):
+            turn = _not_a_turn(c, f, cfg)
+            if c.maneuver == "nudge" and side is None and turn.passed(cfg.threshold):
+                turn = replace(turn, judged=False, observed=f"{f.lane_note.removeprefix('none: ')}; {turn.observed}")
+            out.append(turn)
+        if side is not None:
+            out.append(side)
         return out
     if c.direction is None:
         if c.maneuver == "shift" and _EXIT.search(c.text):
@@ -1046,26 +1048,43 @@ def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
     return [*_slow_checks(c, f, cfg), *([strength] if strength else [])]
 
 
+def _claimed_change_mps(c: Claim, f: Facts, cfg: StructuredConfig, claimed: float) -> float:
+    """How much speed a stated slow-down or speed-up must change: more than a cruising plan drifts, or, with
+    a target speed, what reaching its tolerance band calls for (at least the base minimum)."""
+    base = cfg.slow_min_drop_mps if c.maneuver == "slow" else cfg.accel_min_gain_mps
+    t = c.target
+    if t is None or t.bound == ("at_least" if c.maneuver == "slow" else "at_most"):
+        return max(base, claimed)
+    near = max(cfg.target_speed_tolerance_mps, cfg.target_speed_tolerance_fraction * t.mps)
+    v0 = f.speed.v0_mps
+    to_band = v0 - (t.mps + near) if c.maneuver == "slow" else (t.mps - near) - v0
+    return max(base, min(claimed, to_band))
+
+
 def _slow_checks(c: Claim, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     drop = max(s.v0_mps - s.v_min_mps, s.v0_mps - s.v_end_mps)
+    need = (
+        _claimed_change_mps(c, f, cfg, cfg.slow_claim_min_drop_mps) if c.maneuver == "slow" else cfg.slow_min_drop_mps
+    )
     if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
         return [must_happen(c.describe(), "slow or stopped", f"{_speeds(f)}: already crawling", 0.0)]
-    if drop >= cfg.slow_min_drop_mps:
+    if drop >= need:
         # "slow down for the speed bump, then resume speed" on a plan that speeds up first: the slowdown comes
         # first, so gaining more before it begins than keeping speed allows contradicts it
         first, tol = s.rise_before_slowing_mps, keep_speed_tolerance(f, cfg)
         return [
             must_happen(
                 c.describe(),
-                f"loses ≥ {cfg.slow_min_drop_mps} m/s, without first gaining over {tol:.1f} m/s",
+                f"loses ≥ {need:.1f} m/s, without first gaining over {tol:.1f} m/s",
                 _speeds(f) + (f", {first:.1f} m/s faster before it slows" if first > 0.05 else ""),
                 _ratio(first / tol) if first > tol else 0.0,
             )
         ]
     rise = s.change_mps
     r = 1.0 + max(0.0, rise) / cfg.speed_rise_tolerance_mps
-    return [must_happen(c.describe(), f"loses ≥ {cfg.slow_min_drop_mps} m/s", f"{_speeds(f)}: never slows", _ratio(r))]
+    how = "never slows" if drop < cfg.slow_min_drop_mps else f"loses only {drop:.1f} m/s"
+    return [must_happen(c.describe(), f"loses ≥ {need:.1f} m/s", f"{_speeds(f)}: {how}", _ratio(r))]
 
 
 # "let the faster car pass", "letting it go by": another vehicle goes past the ego
@@ -1215,7 +1234,8 @@ def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
                 _ratio(1.0 + (cfg.stop_near_speed_mps - s.v_max_mps) / cfg.stop_near_speed_mps),
             )
         ]
-    if gain >= cfg.accel_min_gain_mps:
+    need = _claimed_change_mps(c, f, cfg, cfg.accel_claim_min_gain_mps)
+    if gain >= need:
         # a brief gain does not make a plan that ends well below its start an acceleration, unless a later
         # step announces the slowdown ("accelerate to merge, then slow behind the lead car")
         tol = keep_speed_tolerance(f, cfg)
@@ -1224,18 +1244,19 @@ def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
             return [
                 must_happen(
                     c.describe(),
-                    f"gains ≥ {cfg.accel_min_gain_mps} m/s and does not end more than {tol:.1f} m/s below its start",
+                    f"gains ≥ {need:.1f} m/s and does not end more than {tol:.1f} m/s below its start",
                     _speeds(f),
                     _ratio(loss / tol),
                 )
             ]
-        return [must_happen(c.describe(), f"gains ≥ {cfg.accel_min_gain_mps} m/s", _speeds(f), 0.0)]
+        return [must_happen(c.describe(), f"gains ≥ {need:.1f} m/s", _speeds(f), 0.0)]
     loss = max(0.0, -s.change_mps)
+    how = "never speeds up" if gain < cfg.accel_min_gain_mps else f"gains only {gain:.1f} m/s"
     return [
         must_happen(
             c.describe(),
-            f"gains ≥ {cfg.accel_min_gain_mps} m/s",
-            f"{_speeds(f)}: never speeds up",
+            f"gains ≥ {need:.1f} m/s",
+            f"{_speeds(f)}: {how}",
             _ratio(1.0 + loss / cfg.speed_rise_tolerance_mps),
         )
     ]

@@ -126,6 +126,11 @@ class StructuredConfig:
     # with the same braking never passes where a slower one fails
     strong_decel_mps2: float = 1.0
     slow_min_drop_mps: float = 0.3  # slowing must lose at least this much speed
+    # ... and a stated "slow down" or "accelerate" more than a plan cruising at its pace drifts (real plans
+    # that keep their speed wander by 0.3-1 m/s over the horizon): 0.8 m/s, about 3 km/h. A stated target
+    # speed needs only what reaching it calls for (at least the base 0.3 m/s)
+    slow_claim_min_drop_mps: float = 0.8
+    accel_claim_min_gain_mps: float = 0.8
     # how hard a stated braking is, from its strongest deceleration held over ``brake_window_s``: "brake
     # hard", "emergency braking", "slam on the brakes" reach at least 3 m/s² (beyond a comfortable 2 m/s²;
     # a panic stop reaches 6-9), "brake gently", "slow down gradually", "ease off" stay under 3.5 m/s²
