@@ -1097,3 +1097,54 @@ def test_branches_of_a_fork_and_exits_onto_a_ramp(cot, expected):
 )
 def test_slow_as_a_predicate_of_another_road_user(cot, expected):
     assert named(cot) == expected
+
+
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        # a speed change after "while" is the ego's only after the ego's own maneuver in that clause
+        (
+            "The lead vehicle ahead is turning left while slowing down. Keep lane and maintain speed.",
+            ["keep_lane", "keep_speed"],
+        ),
+        ("The bus pulls out of the stop while accelerating; keep distance.", ["keep_distance"]),
+        ("Keep distance from the truck, which is drifting left while braking.", ["keep_distance"]),
+        ("Keep lane while slowing down for the red light.", ["keep_lane", "slow"]),
+        # "slow" said of another road user; the ego's "go very slow", "be slow" still count
+        ("The truck ahead is moving slow. Keep distance.", ["keep_distance"]),
+        ("The lead vehicle remains slow; keep distance.", ["keep_distance"]),
+        ("Go very slow through the construction zone.", ["slow"]),
+        ("Be slow and careful near the crosswalk.", ["slow"]),
+        ("Keep distance from the braking motorcyclist.", ["keep_distance"]),
+    ],
+)
+def test_code_review_of_session_14_wording(cot, expected):
+    assert named(cot) == expected
+
+
+@pytest.mark.parametrize(
+    ("cot", "strength"),
+    [
+        ("Speed up slightly to match the flow.", "gentle"),
+        ("Accelerate slowly from the stop.", "gentle"),
+        ("Speed up a little.", "gentle"),
+        ("Accelerate to 60 km/h.", None),
+    ],
+)
+def test_a_slight_speed_up_is_gentle(cot, strength):
+    assert [c.strength for c in parse_cot(cot).claims] == [strength]
+
+
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        ("Make a slow right turn at the corner.", ["turn right"]),
+        ("Make a wide left turn around the parked bus.", ["turn left"]),
+        ("Match the slow pace of the car ahead.", []),  # the pace is the lead's, not a slowdown
+        ("Keep a slow pace through the zone.", ["proceed_slowly"]),
+        ("Drop to a slow pace in the school zone.", ["slow"]),
+        ("Slow down to a slow pace for the speed bump.", ["slow"]),
+    ],
+)
+def test_slow_turns_and_slow_paces(cot, expected):
+    assert named(cot) == expected

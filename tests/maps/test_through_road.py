@@ -455,6 +455,8 @@ def _y_fork(radius_m: float) -> MapData:
         ("Keep left at the fork to follow the route.", "inconsistent"),
         ("Keep to the left fork to stay on the route.", "inconsistent"),
         ("Follow the left branch at the fork.", "inconsistent"),
+        ("Stay on the right branch at the split.", "consistent"),
+        ("Stay on the left branch at the split.", "inconsistent"),
     ],
 )
 def test_a_y_fork_whose_branches_both_bend_away_is_a_fork_not_a_junction(monitor, cot, expected):
@@ -466,3 +468,46 @@ def test_a_y_fork_whose_branches_both_bend_away_is_a_fork_not_a_junction(monitor
     traj = Trajectory(timestamps_us=(T * 1e6).astype(np.int64), xy_rig_m=xy)
     v = monitor.check(Pair(pair_id="yfork", cot=cot, trajectory=traj, map=_y_fork(radius)))
     assert v.label == expected, v.rationale
+
+
+def test_a_y_fork_on_a_curve_is_still_a_fork():
+    """On a 150 m left curve the road itself turns 19° within 50 m: the branches, ±12° off it, are compared
+    with each other there, not with the chord of the lane that comes to the fork."""
+    r = 150.0
+
+    def curve(s0, s1, bend_per_m):
+        s = np.linspace(s0, s1, int(s1 - s0) + 2)
+        th = s / r + np.clip(s - 60.0, 0.0, None) * bend_per_m
+        step = np.diff(s)[:, None] * np.column_stack([np.cos(th[:-1]), np.sin(th[:-1])])
+        return np.vstack([[0.0, 0.0], np.cumsum(step, axis=0)])
+
+    full_l, full_r = curve(0.0, 200.0, 0.004), curve(0.0, 200.0, -0.004)
+    cut = 61  # the fork at 60 m
+    lanes = (
+        Lane(id="E0", center=full_l[:cut], successors=("BL", "BR")),
+        Lane(id="BL", center=full_l[cut - 1 :], predecessors=("E0",)),
+        Lane(id="BR", center=full_r[cut - 1 :], predecessors=("E0",)),
+    )
+    # the plan starts 36 m before the fork and runs 77 m at 12 m/s, 41 m of them on the right branch
+    ref = np.vstack([full_l[:cut], full_r[cut:]])
+    along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(ref, axis=0).T))])
+    s = 24.0 + 12.0 * T
+    xy = np.column_stack([np.interp(s, along, ref[:, 0]), np.interp(s, along, ref[:, 1])])
+    pair = Pair(
+        pair_id="curved-fork",
+        cot="Keep right at the fork.",
+        trajectory=Trajectory(timestamps_us=(T * 1e6).astype(np.int64), xy_rig_m=xy - xy[0]),
+        map=MapData(frame="rig", lanes=tuple(replace_center(ln, -xy[0]) for ln in lanes)),
+    )
+    assert lane_evidence(pair).fork_ways == ("right",)
+
+
+def replace_center(ln: Lane, shift: np.ndarray) -> Lane:
+    return ln.model_copy(update={"center": np.asarray(ln.center) + shift})
+
+
+def test_the_road_coming_to_a_fork_ignores_a_duplicated_end_point():
+    from cotmon.maps.through_road import _end_heading
+
+    assert math.degrees(_end_heading(np.array([[0.0, 0.0], [35.0, 35.0], [35.0, 35.0]]), 30.0)) == pytest.approx(45)
+    assert abs(math.degrees(_end_heading(np.array([[0.0, 0.0], [50.0, 0.0], [51.0, 0.3]]), 30.0))) < 1.0

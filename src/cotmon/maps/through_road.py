@@ -347,9 +347,14 @@ def fork_ways_taken(
             if o == b or o in nodes:
                 continue
             o_xy = _ahead_xy(graph, o, True, cfg, cfg.branch_span_m)
-            # each way is measured against the road that comes to the fork: a Y-fork whose branches both bend
-            # away by 20° parts by 40°, yet neither turns off the road as a junction connector does
-            turn = max(abs(math.degrees(_wrap_rad(_heading_at(xy, cfg.span_m) - approach))) for xy in (o_xy, b_xy))
+            # the ways are compared with each other (which holds on a curve), or each with the road that comes
+            # to the fork: a Y-fork whose branches both bend away by 20° parts by 40°, yet neither turns off
+            # the road as a junction connector does
+            ahead = [_heading_at(xy, cfg.span_m) for xy in (o_xy, b_xy)]
+            turn = min(
+                abs(math.degrees(_wrap_rad(ahead[0] - ahead[1]))),
+                max(abs(math.degrees(_wrap_rad(h - approach))) for h in ahead),
+            )
             if turn > cfg.branch_max_turn_deg or _separation_m(o_xy, False, b_xy, cfg.branch_span_m) < cfg.branch_min_m:
                 continue
             out.append((b, "left" if _side_of(graph, o, b, cfg) == "right" else "right"))
@@ -360,7 +365,7 @@ def _end_heading(xy: np.ndarray, back_m: float) -> float:
     """The heading (rad) of polyline ``xy`` over its last ``back_m`` (all of it, if shorter)."""
     s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
     i = int(np.searchsorted(s, s[-1] - back_m))
-    d = xy[-1] - xy[min(i, len(xy) - 2)]
+    d = xy[-1] - xy[max(min(i, len(xy) - 1) - 1, 0)]  # the vertex before, so a duplicated end point is no chord
     return math.atan2(float(d[1]), float(d[0]))
 
 

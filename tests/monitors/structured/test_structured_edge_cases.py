@@ -77,7 +77,7 @@ def test_a_turn_is_not_a_lateral_excursion(monitor):
     # the nudge's own move cannot be read on a junction turn, but the turn nobody stated contradicts it (as
     # it does keep lane): a nudge follows its road
     v = label(monitor, "Nudge left", turn)
-    assert v.label == "inconsistent" and "a nudge, not a" in v.rationale, v.rationale
+    assert v.label == "inconsistent" and "expected no turn" in v.rationale, v.rationale
 
 
 def test_a_road_bend_starting_mid_horizon_is_no_lane_change_without_a_map(monitor):
@@ -1318,7 +1318,7 @@ def test_a_nudge_rules_out_a_junction_turn_nobody_stated(monitor, degrees):
         _junction_turn(degrees, radius, 5.0),
     )
     assert v.label == "inconsistent", v.rationale
-    assert "a nudge, not a" in v.rationale
+    assert "expected no turn" in v.rationale
 
 
 def test_a_nudge_on_a_plan_too_jittery_to_read_stays_unjudged(monitor):
@@ -1341,3 +1341,29 @@ def test_an_exit_without_a_map_is_not_judged_by_the_bend_of_the_road_it_leaves(m
     path = np.vstack([[0.0, 0.0], np.cumsum(step, axis=0)])
     v = label(monitor, "Take the exit on the right to follow the route", along(path, 20.0))
     assert v.label != "inconsistent", v.rationale
+
+
+def test_a_nudge_on_a_road_curve_or_a_stated_bend_is_no_junction_turn(monitor):
+    # a wide curve passes as it does for keep lane (the turn check is scaled by the radius) ...
+    def turn_findings(v):
+        return [f for f in v.findings if "turn" in f.expected]
+
+    wide = _junction_turn(69, 70.0, 14.0)
+    assert label(monitor, "Keep lane since the lane is clear", wide).label == "consistent"
+    v = label(monitor, "Nudge left to pass the parked car on the right", wide)
+    assert turn_findings(v) and all(f.passed for f in turn_findings(v)), v.rationale
+    # ... and a bend the CoT states is no turn nobody stated
+    bend = _junction_turn(90, 30.0, 8.0)
+    cot = "Nudge to the left to pass the parked car on the right, following the road as it curves left"
+    assert turn_findings(label(monitor, cot, bend)) == []
+    assert not all(f.passed for f in turn_findings(label(monitor, "Nudge to the left to pass the parked car", bend)))
+
+
+def test_an_exit_without_a_map_that_swings_the_other_way_is_not_taken(monitor):
+    s = np.linspace(0.0, 200.0, 2001)
+    kappa = -np.clip((s - 7.0) / 40.0, 0.0, 1.0) / 120.0  # curves off right, 36° within the horizon
+    heading = np.concatenate([[0.0], np.cumsum((kappa[1:] + kappa[:-1]) / 2 * np.diff(s))])
+    step = np.diff(s)[:, None] * np.column_stack([np.cos(heading[:-1]), np.sin(heading[:-1])])
+    path = np.vstack([[0.0, 0.0], np.cumsum(step, axis=0)])
+    v = label(monitor, "Take the exit on the left to follow the route", along(path, 18.0))
+    assert v.label == "inconsistent" and "curves off left" in v.rationale, v.rationale

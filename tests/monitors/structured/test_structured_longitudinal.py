@@ -945,3 +945,23 @@ def test_a_stated_speed_change_is_more_than_a_cruising_plan_drifts(monitor, cot,
     speeds = v0 + (v_end - v0) * np.clip(T / 5.0, 0.0, 1.0)
     v = check(monitor, cot, speeds)
     assert v.label == label, v.rationale
+
+
+@pytest.mark.parametrize(
+    ("cot", "v0", "v_end"),
+    [
+        # a slight change asks only the base 0.3 m/s; a low start speed at most a fifth of itself
+        ("Slow down slightly for the curve ahead", 12.0, 11.5),
+        ("Brake gently for the lead vehicle", 12.0, 11.4),
+        ("Speed up slightly to match the flow of traffic", 12.0, 12.6),
+        ("Slow down for the pedestrian crossing ahead", 2.0, 1.4),
+        ("Accelerate slowly from the stop", 1.0, 1.6),
+        # a bound on the target leaves only the room to it
+        ("Accelerate to no more than 50 km/h", 13.2, 13.8),
+        ("Slow down to no less than 40 km/h", 11.5, 11.0),
+    ],
+)
+def test_a_slight_or_slow_or_bounded_speed_change_needs_less(monitor, cot, v0, v_end):
+    speeds = v0 + (v_end - v0) * np.clip(T / 5.0, 0.0, 1.0)
+    v = check(monitor, cot, speeds)
+    assert v.label == "consistent", v.rationale

@@ -168,11 +168,21 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         r, obs = lane_change_happened(f, cfg)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
     if c.maneuver in ("keep_lane", "keep_distance") and not p.has("turn") and not p.has("u_turn"):
-        r, obs = lane_following_turn(f, cfg) if turn_only_lane(f) else turn_happened(f, cfg)
-        if f.heading.through_option and f.lateral.source == "lane":
-            obs += ", where its lane also went straight on"
-        out.append(Check(c.describe(), f"no turn (|heading| < {cfg.keep_lane_max_turn_deg:.0f}°)", obs, _ratio(r)))
+        out.append(_no_unstated_turn(c, f, cfg))
     return out
+
+
+def _states_a_turn_or_curve(p: ParsedCot) -> bool:
+    return any(p.has(m) for m in ("turn", "u_turn", "follow_curve", "stay_on_road"))
+
+
+def _no_unstated_turn(c: Claim, f: Facts, cfg: StructuredConfig) -> Check:
+    """Keeping (or nudging within) a lane follows the road: no junction turn, except where the lane itself
+    only turns."""
+    r, obs = lane_following_turn(f, cfg) if turn_only_lane(f) else turn_happened(f, cfg)
+    if f.heading.through_option and f.lateral.source == "lane":
+        obs += ", where its lane also went straight on"
+    return Check(c.describe(), f"no turn (|heading| < {cfg.keep_lane_max_turn_deg:.0f}°)", obs, _ratio(r))
 
 
 _SIDE_MOVES = ("lane_change", "shift", "nudge")
@@ -307,22 +317,21 @@ def _undoes_earlier_move(c: Claim, p: ParsedCot) -> bool:
 
 
 def _not_a_turn(c: Claim, f: Facts, cfg: StructuredConfig) -> Check:
-    """A lane change or a nudge rotates the ego little: it is no turn of over 60° on any radius, nor the
-    junction turn that keep lane rules out (≥ 45° on a tight radius, turn_happened)."""
+    """A lane change rotates the ego little: it is no turn of over 60° on any radius, nor the junction turn
+    that keep lane rules out (≥ 45° on a tight radius, turn_happened)."""
     h = _turning(f)
     r_any = abs(h) / cfg.lane_change_max_heading_deg
     r_junction, observed = turn_happened(f, cfg)
-    what = "a nudge" if c.maneuver == "nudge" else "a lane change"
     if r_junction > r_any:
         return Check(
             c.describe(),
-            f"{what}, not a junction turn (< {cfg.keep_lane_max_turn_deg:.0f}° on a tight radius)",
+            f"a lane change, not a junction turn (< {cfg.keep_lane_max_turn_deg:.0f}° on a tight radius)",
             observed,
             _ratio(r_junction),
         )
     return Check(
         c.describe(),
-        f"{what}, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
+        f"a lane change, not a turn (|heading| < {cfg.lane_change_max_heading_deg:.0f}°)",
         f"turns {h:+.0f}°",
         _ratio(r_any),
     )
@@ -376,13 +385,28 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         # out the turn nobody stated, as keep lane does. A nudge's own move is all it claims, so where its side
         # cannot be read either the turn check counts only if it fails: a plan that merely jitters too much
         # leaves the nudge unjudged
-        if c.maneuver in ("lane_change", "nudge") and not p.has("turn") and not p.has("u_turn"):
-            turn = _not_a_turn(c, f, cfg)
-            if c.maneuver == "nudge" and side is None and turn.passed(cfg.threshold):
+        if c.maneuver == "lane_change" and not p.has("turn") and not p.has("u_turn"):
+            out.append(_not_a_turn(c, f, cfg))
+        elif c.maneuver == "nudge" and not _states_a_turn_or_curve(p):
+            turn = _no_unstated_turn(c, f, cfg)
+            if side is None and turn.passed(cfg.threshold):
                 turn = replace(turn, judged=False, observed=f"{f.lane_note.removeprefix('none: ')}; {turn.observed}")
             out.append(turn)
         if side is not None:
             out.append(side)
+        elif c.direction is not None and _EXIT.search(c.text) and not back:
+            # an exit curves away to its own side: a plan that swings the other way by a junction turn's
+            # measure has not taken it
+            h = _signed(_turning(f), c.direction)
+            out.append(
+                Check(
+                    c.describe(),
+                    f"curves off {c.direction} (not {cfg.turn_min_deg:.0f}° or more the other way)",
+                    f"turns {_turning(f):+.0f}°",
+                    _ratio(-h / cfg.turn_min_deg) if h < 0 else 0.0,
+                    judged=h <= -cfg.turn_min_deg,
+                )
+            )
         return out
     if c.direction is None:
         if c.maneuver == "shift" and _EXIT.search(c.text):
@@ -403,12 +427,25 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
     tol = _lat_tol(f, cfg)
     # the wrong way: judged on the first excursion, so a nudge that swings back past centre still counts
     wrong = away - toward if lat.first_side == d else away
+    # without a map, a nudge or pass that the aligned-ends reading (exact for an out-and-back move on a
+    # straight or steady bend) shows going out its way and back is not contradicted by the swing the move
+    # itself pulls into the median-curvature reading
+    al = f.aligned
+    out_and_back = (
+        c.maneuver in ("nudge", "shift")
+        and lat.source == "virtual_lane"
+        and al is not None
+        and al.returned
+        and al.first_side == d
+        and al.toward(OTHER[d]) <= tol
+    )
     if (away > toward or lat.first_side == OTHER[d]) and not back:
-        out.append(
-            Check(
-                c.describe(), f"moves {d}", f"moves {_m(away)} {OTHER[d]} (only {_m(toward)} {d})", _ratio(wrong / tol)
-            )
-        )
+        if out_and_back:
+            observed = f"moves {_m(al.toward(d))} {d} and back, read on a road aligned with both ends"
+            out.append(Check(c.describe(), f"moves {d}", observed, 0.0))
+        else:
+            observed = f"moves {_m(away)} {OTHER[d]} (only {_m(toward)} {d})"
+            out.append(Check(c.describe(), f"moves {d}", observed, _ratio(wrong / tol)))
     if (aligned := _first_side_on_aligned_road(c, f, cfg)) is not None and not back:
         out.append(aligned)
     if c.maneuver == "lane_change":
@@ -492,6 +529,8 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
                         _ratio(toward / full),
                     )
                 )
+        if c.maneuver == "nudge" and not _states_a_turn_or_curve(p):
+            out.append(_no_unstated_turn(c, f, cfg))  # a nudge within a lane follows it, as keep lane does
     return out
 
 
@@ -1049,16 +1088,18 @@ def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[
 
 
 def _claimed_change_mps(c: Claim, f: Facts, cfg: StructuredConfig, claimed: float) -> float:
-    """How much speed a stated slow-down or speed-up must change: more than a cruising plan drifts, or, with
-    a target speed, what reaching its tolerance band calls for (at least the base minimum)."""
+    """How much speed a stated slow-down or speed-up must change: more than a cruising plan drifts, but no
+    more than a fifth of a low start speed nor for a slight one ("slow down slightly", "speed up a little"),
+    and with a target speed only what reaching its tolerance band calls for (at least the base minimum)."""
     base = cfg.slow_min_drop_mps if c.maneuver == "slow" else cfg.accel_min_gain_mps
-    t = c.target
-    if t is None or t.bound == ("at_least" if c.maneuver == "slow" else "at_most"):
-        return max(base, claimed)
-    near = max(cfg.target_speed_tolerance_mps, cfg.target_speed_tolerance_fraction * t.mps)
     v0 = f.speed.v0_mps
+    need = base if c.strength == "gentle" else min(claimed, max(base, cfg.claim_change_max_fraction * v0))
+    t = c.target
+    if t is None:
+        return need
+    near = max(cfg.target_speed_tolerance_mps, cfg.target_speed_tolerance_fraction * t.mps)
     to_band = v0 - (t.mps + near) if c.maneuver == "slow" else (t.mps - near) - v0
-    return max(base, min(claimed, to_band))
+    return max(base, min(need, to_band))
 
 
 def _slow_checks(c: Claim, f: Facts, cfg: StructuredConfig) -> list[Check]:
@@ -1519,7 +1560,7 @@ _TAKES_A_FORK = re.compile(
     r"\b(?:tak(?:e|es|ing)|follow(?:s|ing)?)\s+the\s+(?:left|right)(?:[\s-]+hand)?\s+(?:fork|split|branch)\b"
 )
 _KEEP_AT_FORK = re.compile(
-    r"\b(?:keep|keeps|keeping|bear|bears|bearing|stay|stays|staying)\s+(?:to\s+the\s+)?(?:left|right)\b"
+    r"\b(?:keep|keeps|keeping|bear|bears|bearing|stay|stays|staying)\s+(?:(?:to|on)\s+the\s+)?(?:left|right)\b"
     r".*\b(?:fork|split|branch)\b|" + _TAKES_A_FORK.pattern
 )
 

@@ -128,9 +128,12 @@ class StructuredConfig:
     slow_min_drop_mps: float = 0.3  # slowing must lose at least this much speed
     # ... and a stated "slow down" or "accelerate" more than a plan cruising at its pace drifts (real plans
     # that keep their speed wander by 0.3-1 m/s over the horizon): 0.8 m/s, about 3 km/h. A stated target
-    # speed needs only what reaching it calls for (at least the base 0.3 m/s)
+    # speed needs only what reaching its band calls for (at least the base 0.3 m/s)
     slow_claim_min_drop_mps: float = 0.8
     accel_claim_min_gain_mps: float = 0.8
+    # ... but at most this share of a low start speed (2 → 1.4 m/s slows for a crosswalk), and only the base
+    # minimum for a slight change ("slow down slightly", "accelerate gently", "speed up a little")
+    claim_change_max_fraction: float = 0.2
     # how hard a stated braking is, from its strongest deceleration held over ``brake_window_s``: "brake
     # hard", "emergency braking", "slam on the brakes" reach at least 3 m/s² (beyond a comfortable 2 m/s²;
     # a panic stop reaches 6-9), "brake gently", "slow down gradually", "ease off" stay under 3.5 m/s²
