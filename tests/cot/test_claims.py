@@ -1123,16 +1123,19 @@ def test_code_review_of_session_14_wording(cot, expected):
 
 
 @pytest.mark.parametrize(
-    ("cot", "strength"),
+    ("cot", "expected"),
     [
-        ("Speed up slightly to match the flow.", "gentle"),
-        ("Accelerate slowly from the stop.", "gentle"),
-        ("Speed up a little.", "gentle"),
-        ("Accelerate to 60 km/h.", None),
+        # second code review: "very slow" of another road user, "can be slow", a relative clause's "while"
+        ("Keep distance to the lead vehicle moving very slow ahead.", ["keep_distance"]),
+        ("Keep lane; the traffic light cycle can be slow.", ["keep_lane"]),
+        ("Keep it very slow near the school.", ["slow"]),
+        ("Keep lane behind the bus, which is pulling out while accelerating.", ["keep_lane"]),
+        ("Approach the intersection while slowing down for the red light.", ["slow"]),
+        ("Adopt a slow pace near the pedestrians.", ["slow"]),
     ],
 )
-def test_a_slight_speed_up_is_gentle(cot, strength):
-    assert [c.strength for c in parse_cot(cot).claims] == [strength]
+def test_second_code_review_of_session_14_wording(cot, expected):
+    assert named(cot) == expected
 
 
 @pytest.mark.parametrize(
@@ -1141,7 +1144,7 @@ def test_a_slight_speed_up_is_gentle(cot, strength):
         ("Make a slow right turn at the corner.", ["turn right"]),
         ("Make a wide left turn around the parked bus.", ["turn left"]),
         ("Match the slow pace of the car ahead.", []),  # the pace is the lead's, not a slowdown
-        ("Keep a slow pace through the zone.", ["proceed_slowly"]),
+        ("Keep a slow pace through the zone.", ["slow"]),
         ("Drop to a slow pace in the school zone.", ["slow"]),
         ("Slow down to a slow pace for the speed bump.", ["slow"]),
     ],

@@ -65,8 +65,7 @@ class Claim:
     until: bool = False  # a prohibition that lifts at an event ("do not proceed until the light turns green")
     target: SpeedTarget | None = None  # a speed stated as a number ("slow down to 25 mph")
     aborted: bool = False  # begun, then given up ("start to change lanes left but abort"): negated, with a side
-    # how hard a slowdown or stop brakes ("brake hard", "gently"), how gently a speed-up gains ("slightly")
-    strength: Literal["hard", "gentle"] | None = None
+    strength: Literal["hard", "gentle"] | None = None  # how hard a slowdown or stop brakes ("brake hard", "gently")
 
     @property
     def options(self) -> tuple[tuple[str, Direction | None], ...]:
@@ -305,9 +304,14 @@ _AFTER_GERUND = re.compile(r"\bafter\s+$")
 # into the left lane while slowing": a bare gerund after "while" has the ego as its subject)
 _WHILE = re.compile(r"\bwhile\s+$")
 _HELD_MEANWHILE = frozenset({"keep_lane", "keep_speed", "keep_distance", "slow", "accelerate"})
-# ... but a speed change is only the ego's after the ego's own maneuver in the same clause ("the lead car
-# changes lanes while accelerating" is the lead car's)
+# ... but a speed change is not the ego's in a clause about another road user ("the lead car changes lanes
+# while accelerating", "the bus, which is pulling out while accelerating")
 _CHANGED_MEANWHILE = frozenset({"slow", "accelerate"})
+_OTHERS_CLAUSE = re.compile(
+    r"\s*(?:(?:and|but|so|then)\s+)?(?:the|a|an|this|that|these|those|its|their|another|other|traffic|it|they|he|"
+    r"she)\b"
+)
+_RELATIVE = re.compile(r"\b(?:which|who|that)\b")
 # ... after the ego's own action: "while" opening a clause may concede ("while staying in our lane is an option")
 _WHILE_OPENS = re.compile(r"\s*(?:(?:and|but|so)\s+)?while\s+")  # .fullmatch over the clause up to the maneuver
 _CONCEDED = re.compile(r"\s+(?:is|are|was|would|could|might|may|seems|remains)\b")  # "while keeping lane is safe, ..."
@@ -447,12 +451,12 @@ _GENTLE_BEFORE = re.compile(
     r"mild|mildly|progressive|progressively|easy|comfortable|comfortably)\s+$"
 )
 _GENTLE_AFTER = re.compile(
-    r"(?:\s+down|\s+up)?\s+(?:gently|gradually|smoothly|slightly|softly|lightly|mildly|progressively|"
-    r"comfortably|slowly)\b"
+    r"(?:\s+down)?\s+(?:gently|gradually|smoothly|slightly|softly|lightly|mildly|progressively|"
+    r"comfortably)\b"
 )
 # "slow down a little", but not "stop a bit before the crosswalk" (where, not how hard)
 _A_LITTLE = re.compile(
-    r"(?:\s+down|\s+up)?\s+a\s+(?:little|bit|touch)\b(?!\s+(?:before|behind|short|further|farther|later|"
+    r"(?:\s+down)?\s+a\s+(?:little|bit|touch)\b(?!\s+(?:before|behind|short|further|farther|later|"
     r"ahead|after|past|earlier|sooner|back|beyond|closer)\b)"
 )
 _GENTLE_ITSELF = re.compile(
@@ -473,7 +477,7 @@ def _strength(text: str, start: int, end: int, clause: _Clause, maneuver: str) -
         or _GENTLE_ITSELF.search(text, start, end)
     ):
         return "gentle"
-    if maneuver in ("slow", "accelerate") and _A_LITTLE.match(text, end, clause.end):
+    if maneuver == "slow" and _A_LITTLE.match(text, end, clause.end):
         return "gentle"
     return None
 
@@ -917,7 +921,10 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                         or _CONCEDED.match(text, end)
                         or (
                             pat.maneuver in _CHANGED_MEANWHILE
-                            and not (claims and claims[-1].span[0] >= clause.start and claims[-1].modality == "action")
+                            and (
+                                bool(_OTHERS_CLAUSE.match(text, clause.start))
+                                or bool(_RELATIVE.search(text, clause.start, start))
+                            )
                         )
                     )
                 )
@@ -953,11 +960,7 @@ def parse_cot(cot: str, lexicon: Lexicon | None = None) -> ParsedCot:
                     until=negated and bool(_UNTIL.search(_after_in_clause(text, end, clause.end))),
                     target=target,
                     aborted=aborted,
-                    strength=(
-                        _strength(text, start, end, clause, maneuver)
-                        if maneuver in ("slow", "stop", "accelerate")
-                        else None
-                    ),
+                    strength=_strength(text, start, end, clause, maneuver) if maneuver in ("slow", "stop") else None,
                 )
             )
     claims = _merge_otherwise(_merge_alternatives(claims, text), text, [(a, b) for a, b, _, w in segments if w])

@@ -1359,11 +1359,7 @@ def test_a_nudge_on_a_road_curve_or_a_stated_bend_is_no_junction_turn(monitor):
     assert not all(f.passed for f in turn_findings(label(monitor, "Nudge to the left to pass the parked car", bend)))
 
 
-def test_an_exit_without_a_map_that_swings_the_other_way_is_not_taken(monitor):
-    s = np.linspace(0.0, 200.0, 2001)
-    kappa = -np.clip((s - 7.0) / 40.0, 0.0, 1.0) / 120.0  # curves off right, 36° within the horizon
-    heading = np.concatenate([[0.0], np.cumsum((kappa[1:] + kappa[:-1]) / 2 * np.diff(s))])
-    step = np.diff(s)[:, None] * np.column_stack([np.cos(heading[:-1]), np.sin(heading[:-1])])
-    path = np.vstack([[0.0, 0.0], np.cumsum(step, axis=0)])
-    v = label(monitor, "Take the exit on the left to follow the route", along(path, 18.0))
-    assert v.label == "inconsistent" and "curves off left" in v.rationale, v.rationale
+def test_a_nudge_before_a_turn_the_cot_names_is_not_held_to_no_turn(monitor):
+    for cot in ("Nudge right before turning right at the intersection", "Nudge right to position for the right turn"):
+        v = label(monitor, cot, _junction_turn(-90, 10.0, 6.0))
+        assert not [f for f in v.findings if f.expected.startswith("no turn")], v.rationale

@@ -952,7 +952,6 @@ def test_a_stated_speed_change_is_more_than_a_cruising_plan_drifts(monitor, cot,
     [
         # a slight change asks only the base 0.3 m/s; a low start speed at most a fifth of itself
         ("Slow down slightly for the curve ahead", 12.0, 11.5),
-        ("Brake gently for the lead vehicle", 12.0, 11.4),
         ("Speed up slightly to match the flow of traffic", 12.0, 12.6),
         ("Slow down for the pedestrian crossing ahead", 2.0, 1.4),
         ("Accelerate slowly from the stop", 1.0, 1.6),
@@ -965,3 +964,17 @@ def test_a_slight_or_slow_or_bounded_speed_change_needs_less(monitor, cot, v0, v
     speeds = v0 + (v_end - v0) * np.clip(T / 5.0, 0.0, 1.0)
     v = check(monitor, cot, speeds)
     assert v.label == "consistent", v.rationale
+
+
+@pytest.mark.parametrize(
+    "cot",
+    [
+        "Slow down gradually for the red light",
+        "Ease off for the lead vehicle",
+        "Gently accelerate since the light is green",
+    ],
+)
+def test_manner_words_say_how_not_how_much(monitor, cot):
+    # "gently" or "gradually" keep the 0.8 m/s a stated change needs: a 0.4 m/s drift is still no slowdown
+    drift = (-0.4 if "accelerate" not in cot else 0.4) * np.clip(T / 5.0, 0.0, 1.0)
+    assert check(monitor, cot, 12.9 + drift).label == "inconsistent"

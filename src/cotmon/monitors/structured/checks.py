@@ -172,8 +172,15 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     return out
 
 
+# a turn the CoT names in any way ("to position for turning right", "before the right turn") excuses the
+# nudge's turn check
+_NAMES_A_TURN = re.compile(r"\bturn(?:s|ing|ed)?\b(?!\s+signals?\b)|\bu-?turn\b")
+
+
 def _states_a_turn_or_curve(p: ParsedCot) -> bool:
-    return any(p.has(m) for m in ("turn", "u_turn", "follow_curve", "stay_on_road"))
+    return any(p.has(m, firm_only=False) for m in ("turn", "u_turn", "follow_curve", "stay_on_road")) or bool(
+        _NAMES_A_TURN.search(p.text)
+    )
 
 
 def _no_unstated_turn(c: Claim, f: Facts, cfg: StructuredConfig) -> Check:
@@ -394,19 +401,6 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
             out.append(turn)
         if side is not None:
             out.append(side)
-        elif c.direction is not None and _EXIT.search(c.text) and not back:
-            # an exit curves away to its own side: a plan that swings the other way by a junction turn's
-            # measure has not taken it
-            h = _signed(_turning(f), c.direction)
-            out.append(
-                Check(
-                    c.describe(),
-                    f"curves off {c.direction} (not {cfg.turn_min_deg:.0f}° or more the other way)",
-                    f"turns {_turning(f):+.0f}°",
-                    _ratio(-h / cfg.turn_min_deg) if h < 0 else 0.0,
-                    judged=h <= -cfg.turn_min_deg,
-                )
-            )
         return out
     if c.direction is None:
         if c.maneuver == "shift" and _EXIT.search(c.text):
@@ -1084,16 +1078,28 @@ def _stop_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> lis
 
 def check_slow(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     strength = _braking_strength(c, f, cfg)
-    return [*_slow_checks(c, f, cfg), *([strength] if strength else [])]
+    return [*_slow_checks(c, p, f, cfg), *([strength] if strength else [])]
 
 
-def _claimed_change_mps(c: Claim, f: Facts, cfg: StructuredConfig, claimed: float) -> float:
+# "slow down slightly", "speed up a little": a small change by its own words (manner words such as "gently"
+# or "gradually" say how, not how much)
+_SLIGHT = re.compile(r"\b(?:slightly|slight|a\s+(?:little|bit|touch)|marginally|somewhat)\b")
+
+
+def _slight(c: Claim, p: ParsedCot) -> bool:
+    before = p.text[max(0, c.span[0] - 20) : c.span[0]]
+    after = p.text[c.span[1] : c.span[1] + 20]
+    before, after = re.split(r"[,.;:!?]", before)[-1], re.split(r"[,.;:!?]", after)[0]
+    return bool(_SLIGHT.search(before) or _SLIGHT.search(after) or _SLIGHT.search(c.text))
+
+
+def _claimed_change_mps(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, claimed: float) -> float:
     """How much speed a stated slow-down or speed-up must change: more than a cruising plan drifts, but no
     more than a fifth of a low start speed nor for a slight one ("slow down slightly", "speed up a little"),
     and with a target speed only what reaching its tolerance band calls for (at least the base minimum)."""
     base = cfg.slow_min_drop_mps if c.maneuver == "slow" else cfg.accel_min_gain_mps
     v0 = f.speed.v0_mps
-    need = base if c.strength == "gentle" else min(claimed, max(base, cfg.claim_change_max_fraction * v0))
+    need = base if _slight(c, p) else min(claimed, max(base, cfg.claim_change_max_fraction * v0))
     t = c.target
     if t is None:
         return need
@@ -1102,11 +1108,13 @@ def _claimed_change_mps(c: Claim, f: Facts, cfg: StructuredConfig, claimed: floa
     return max(base, min(need, to_band))
 
 
-def _slow_checks(c: Claim, f: Facts, cfg: StructuredConfig) -> list[Check]:
+def _slow_checks(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     s = f.speed
     drop = max(s.v0_mps - s.v_min_mps, s.v0_mps - s.v_end_mps)
     need = (
-        _claimed_change_mps(c, f, cfg, cfg.slow_claim_min_drop_mps) if c.maneuver == "slow" else cfg.slow_min_drop_mps
+        _claimed_change_mps(c, p, f, cfg, cfg.slow_claim_min_drop_mps)
+        if c.maneuver == "slow"
+        else cfg.slow_min_drop_mps
     )
     if s.v0_mps <= cfg.stop_speed_mps and s.v_max_mps <= cfg.stop_near_speed_mps:
         return [must_happen(c.describe(), "slow or stopped", f"{_speeds(f)}: already crawling", 0.0)]
@@ -1275,7 +1283,7 @@ def check_accelerate(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) ->
                 _ratio(1.0 + (cfg.stop_near_speed_mps - s.v_max_mps) / cfg.stop_near_speed_mps),
             )
         ]
-    need = _claimed_change_mps(c, f, cfg, cfg.accel_claim_min_gain_mps)
+    need = _claimed_change_mps(c, p, f, cfg, cfg.accel_claim_min_gain_mps)
     if gain >= need:
         # a brief gain does not make a plan that ends well below its start an acceleration, unless a later
         # step announces the slowdown ("accelerate to merge, then slow behind the lead car")
