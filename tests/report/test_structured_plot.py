@@ -152,3 +152,11 @@ def test_past_a_branch_the_road_that_runs_on_is_drawn_as_the_reading_that_judges
     # the same reading is not drawn a second time as an anonymous alternative
     dashed = [ln for ln in fig.axes[0].get_lines() if ln.get_linestyle() == "--" and len(ln.get_xdata()) > 2]
     assert not any(np.allclose(ln.get_ydata(), analysis.facts.road.offset_m) for ln in dashed)
+
+
+def test_on_a_map_a_stated_keep_lane_draws_its_own_tighter_limit(pairs):
+    pair = pairs["demo-lane-change-left-match1"].model_copy(update={"cot": "Keep lane since the lane is clear."})
+    analysis, verdict, fig = _figure(pair)
+    assert analysis.facts.lateral.source == "lane" and verdict.label == "inconsistent"
+    cfg, w = StructuredConfig(), analysis.facts.lateral.lane_width_m
+    assert cfg.keep_lane_done_lane_fraction * w == pytest.approx(sorted(_levels(fig.axes[0]))[-2])

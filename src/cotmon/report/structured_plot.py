@@ -63,6 +63,8 @@ def _thresholds(ax, a: StructuredAnalysis, t: np.ndarray, cfg: StructuredConfig)
     ]
     if lat.source == "virtual_lane":  # without a map, a nudge may go further before it counts as a lane change
         levels.append((cfg.nudge_max_virtual_lane_fraction * w, _NUDGE, ":", "a nudge's limit without a map"))
+    if lat.source == "lane" and any(c.maneuver == "keep_lane" for c in a.parsed.firm):  # checks.check_stay_in_lane
+        levels.append((cfg.keep_lane_done_lane_fraction * w, _FULL, "--", "what the stated keep lane rules out"))
     side = 1.0 if lat.final_m >= 0 else -1.0
     for y, color, ls, text in levels:
         for sign in (1, -1):

@@ -124,7 +124,7 @@ def test_a_rig_frame_map_gives_its_lane_width(monitor):
     ("neighbours", "points", "width"),
     [
         ((3.0, -3.0), 50, 3.0),  # lanes of one road, 3.0 m apart
-        ((-3.4,), 50, 3.4),  # a neighbour on one side only: 2.4 m is short of 0.75 of its width
+        ((-3.4,), 50, 3.4),  # a neighbour on one side only: 2.4 m is past 0.7 of its width
         ((), 50, 3.6),  # nothing alongside: the default
         ((8.0,), 50, 3.6),  # too far to be the next lane
         ((3.0,), 2, 3.0),  # a neighbour drawn as one long segment
@@ -142,7 +142,8 @@ def test_a_map_without_edges_takes_its_lane_width_from_the_lanes_alongside(monit
     v = label(monitor, "Keep lane", shifted, map=MapData(frame="rig", lanes=lanes))
     assert v.evidence["facts"]["lateral_source"] == "lane"
     assert v.evidence["facts"]["lane_width_m"] == pytest.approx(width, abs=0.05)
-    assert v.label == ("inconsistent" if 0.75 * width <= 2.4 else "consistent"), v.rationale
+    # a stated keep lane on a map is broken at 0.7 lane widths (keep_lane_done_lane_fraction)
+    assert v.label == ("inconsistent" if 0.7 * width <= 2.4 else "consistent"), v.rationale
 
 
 def test_a_score_shown_as_one_is_a_contradiction(monitor):
@@ -1363,3 +1364,15 @@ def test_a_nudge_before_a_turn_the_cot_names_is_not_held_to_no_turn(monitor):
     for cot in ("Nudge right before turning right at the intersection", "Nudge right to position for the right turn"):
         v = label(monitor, cot, _junction_turn(-90, 10.0, 6.0))
         assert not [f for f in v.findings if f.expected.startswith("no turn")], v.rationale
+
+
+def test_on_a_map_a_stated_keep_lane_ends_at_0_7_lane_widths(monitor):
+    # a move of 2.5 m in a 3.5 m lane (0.71 lane widths), settled by the horizon: the ego's centre is 0.75 m
+    # past its lane's edge. A stated keep lane on the map is broken; keep distance, which states no lane,
+    # and keep lane without a map (the virtual lane errs by more) keep the 0.75 bound
+    x = np.linspace(0.0, 12.0 * 6.4, 65)
+    moved = traj(x, 2.5 * smoothstep(T, 0.5, 4.0))
+    on_map = label(monitor, "Keep lane since the lane is clear ahead", moved, map=_two_lanes())
+    assert on_map.label == "inconsistent", on_map.rationale
+    assert label(monitor, "Keep distance to the lead vehicle ahead", moved, map=_two_lanes()).label == "consistent"
+    assert label(monitor, "Keep lane since the lane is clear ahead", moved).label == "consistent"

@@ -76,7 +76,7 @@ def _no_lateral(f: Facts) -> str:
     return f"gives no lateral reading: {f.lane_note.removeprefix('none: ')}"
 
 
-def lane_change_happened(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
+def lane_change_happened(f: Facts, cfg: StructuredConfig, done_fraction: float | None = None) -> tuple[float, str]:
     """(ratio, text): a sustained lateral move of most of a lane width that does not come back, or one
     well under way at the horizon (past a third of a lane and still moving out)."""
     lat = f.lateral
@@ -85,7 +85,8 @@ def lane_change_happened(f: Facts, cfg: StructuredConfig) -> tuple[float, str]:
         return 0.0, _no_lateral(f)
     if lat.returned:
         return 0.0, text + ", returned"
-    done = abs(lat.final_m) / (cfg.lane_change_done_lane_fraction * lat.lane_width_m)
+    fraction = cfg.lane_change_done_lane_fraction if done_fraction is None else done_fraction
+    done = abs(lat.final_m) / (fraction * lat.lane_width_m)
     outward = lat.end_lat_vel_mps * (1 if lat.final_m >= 0 else -1)
     under_way = abs(lat.final_m) >= cfg.lane_change_under_way_lane_fraction * lat.lane_width_m
     if under_way and outward >= cfg.lane_change_begun_mps:
@@ -165,7 +166,8 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         )
     )
     if not claimed_lat:
-        r, obs = lane_change_happened(f, cfg)
+        kept = c.maneuver == "keep_lane" and f.lateral.source == "lane"
+        r, obs = lane_change_happened(f, cfg, cfg.keep_lane_done_lane_fraction if kept else None)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
     if c.maneuver in ("keep_lane", "keep_distance") and not p.has("turn") and not p.has("u_turn"):
         out.append(_no_unstated_turn(c, f, cfg))

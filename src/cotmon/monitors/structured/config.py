@@ -23,6 +23,11 @@ class StructuredConfig:
     # ending this far over and staying there is a lane change (so a nudge must stay under it, and keep lane
     # must not reach it); short of it, a drift only counts while still moving out (under way, below)
     lane_change_done_lane_fraction: float = 0.75
+    # ... but a stated "keep lane", read against a mapped lane whose width is known, is broken once the ego
+    # ends 0.7 lane widths over: its centre 0.2 lane widths past its lane's edge, most of the car in the next
+    # lane. Without a map the virtual lane errs by more than that (a bend entered mid-horizon reads 0.7 lane
+    # widths over), and keep distance, which states no lane, keeps the wider bound
+    keep_lane_done_lane_fraction: float = 0.7
     # the same boundary for a nudge without a map, wider because the virtual lane is less certain: most of a
     # default lane (3.2 m of 3.6 m), so a move into a narrower neighbouring lane still counts
     nudge_max_virtual_lane_fraction: float = 0.9
