@@ -1151,3 +1151,17 @@ def test_second_code_review_of_session_14_wording(cot, expected):
 )
 def test_slow_turns_and_slow_paces(cot, expected):
     assert named(cot) == expected
+
+
+@pytest.mark.parametrize(
+    ("cot", "expected"),
+    [
+        # driving on "in our lane" states the lane, whatever road it follows
+        ("Continue along the left-curving road in our lane since it is clear.", ["keep_lane"]),
+        ("Continue straight in the current lane.", ["keep_lane"]),
+        ("Drive on in our lane past the parked cars.", ["keep_lane"]),
+        ("Proceed through the intersection in our lane.", ["proceed"]),  # the crossing is the claim
+    ],
+)
+def test_driving_on_in_our_lane_keeps_it(cot, expected):
+    assert named(cot) == expected
