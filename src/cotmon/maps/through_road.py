@@ -341,11 +341,12 @@ def fork_ways_taken(
     nodes = list(route_nodes)
     out = []
     for a, b in pairwise(nodes):
+        others = [o for o in graph.successors(a) if o != b and o not in nodes]
+        if not others:
+            continue  # no other way at this step: nothing to measure
         b_xy = _ahead_xy(graph, b, True, cfg, cfg.branch_span_m + cfg.span_m)
         approach = _end_heading(graph.xy(a), cfg.fit_m)
-        for o in graph.successors(a):
-            if o == b or o in nodes:
-                continue
+        for o in others:
             o_xy = _ahead_xy(graph, o, True, cfg, cfg.branch_span_m)
             # the ways are compared with each other (which holds on a curve), or each with the road that comes
             # to the fork: a Y-fork whose branches both bend away by 20° parts by 40°, yet neither turns off

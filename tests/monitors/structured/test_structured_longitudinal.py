@@ -45,6 +45,11 @@ def accel(v0, a, t0=0.0):
     return v0 + a * np.clip(T - t0, 0, None)
 
 
+def ramp(v0, v_end, over_s=5.0):
+    """From v0 to v_end at a steady rate over ``over_s``, then held."""
+    return v0 + (v_end - v0) * np.clip(T / over_s, 0.0, 1.0)
+
+
 def rest_then_go(t_hold, a, vmax):
     return np.clip(np.minimum(a * (T - t_hold), vmax), 0, None)
 
@@ -942,8 +947,7 @@ def test_creep_then_a_lateral_move_the_plan_does_not_make(monitor):
     ],
 )
 def test_a_stated_speed_change_is_more_than_a_cruising_plan_drifts(monitor, cot, v0, v_end, label):
-    speeds = v0 + (v_end - v0) * np.clip(T / 5.0, 0.0, 1.0)
-    v = check(monitor, cot, speeds)
+    v = check(monitor, cot, ramp(v0, v_end))
     assert v.label == label, v.rationale
 
 
@@ -961,8 +965,7 @@ def test_a_stated_speed_change_is_more_than_a_cruising_plan_drifts(monitor, cot,
     ],
 )
 def test_a_slight_or_slow_or_bounded_speed_change_needs_less(monitor, cot, v0, v_end):
-    speeds = v0 + (v_end - v0) * np.clip(T / 5.0, 0.0, 1.0)
-    v = check(monitor, cot, speeds)
+    v = check(monitor, cot, ramp(v0, v_end))
     assert v.label == "consistent", v.rationale
 
 
@@ -976,5 +979,5 @@ def test_a_slight_or_slow_or_bounded_speed_change_needs_less(monitor, cot, v0, v
 )
 def test_manner_words_say_how_not_how_much(monitor, cot):
     # "gently" or "gradually" keep the 0.8 m/s a stated change needs: a 0.4 m/s drift is still no slowdown
-    drift = (-0.4 if "accelerate" not in cot else 0.4) * np.clip(T / 5.0, 0.0, 1.0)
-    assert check(monitor, cot, 12.9 + drift).label == "inconsistent"
+    drift = -0.4 if "accelerate" not in cot else 0.4
+    assert check(monitor, cot, ramp(12.9, 12.9 + drift)).label == "inconsistent"

@@ -13,6 +13,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from cotmon.cot.claims import SPEED_TARGETED, Claim, ParsedCot, option_text, sentence_around
+from cotmon.cot.speeds import SpeedTarget
 from cotmon.monitors.structured.config import StructuredConfig
 from cotmon.monitors.structured.facts import Facts
 
@@ -169,7 +170,7 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
         kept = c.maneuver == "keep_lane" and f.lateral.source == "lane"
         r, obs = lane_change_happened(f, cfg, cfg.keep_lane_done_lane_fraction if kept else None)
         out.append(Check(c.describe(), "stays in its lane (no lane change)", obs, _ratio(r)))
-    if c.maneuver in ("keep_lane", "keep_distance") and not p.has("turn") and not p.has("u_turn"):
+    if c.maneuver in ("keep_lane", "keep_distance") and not _states_a_turn(p):
         out.append(_no_unstated_turn(c, f, cfg))
     return out
 
@@ -177,6 +178,11 @@ def check_stay_in_lane(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
 # a turn the CoT names in any way ("to position for turning right", "before the right turn") excuses the
 # nudge's turn check
 _NAMES_A_TURN = re.compile(r"\bturn(?:s|ing|ed)?\b(?!\s+signals?\b)|\bu-?turn\b")
+
+
+def _states_a_turn(p: ParsedCot) -> bool:
+    """A firm turn or U-turn: the turn that keep lane and a lane change rule out is then the CoT's own."""
+    return p.has("turn") or p.has("u_turn")
 
 
 def _states_a_turn_or_curve(p: ParsedCot) -> bool:
@@ -394,7 +400,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
         # out the turn nobody stated, as keep lane does. A nudge's own move is all it claims, so where its side
         # cannot be read either the turn check counts only if it fails: a plan that merely jitters too much
         # leaves the nudge unjudged
-        if c.maneuver == "lane_change" and not p.has("turn") and not p.has("u_turn"):
+        if c.maneuver == "lane_change" and not _states_a_turn(p):
             out.append(_not_a_turn(c, f, cfg))
         elif c.maneuver == "nudge" and not _states_a_turn_or_curve(p):
             turn = _no_unstated_turn(c, f, cfg)
@@ -487,7 +493,7 @@ def check_side_move(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> 
                     _ratio(1.0 + (done - toward) / done),
                 )
             )
-        if not p.has("turn") and not p.has("u_turn") and f.speed.path_m >= cfg.min_path_for_heading_m:
+        if not _states_a_turn(p) and f.speed.path_m >= cfg.min_path_for_heading_m:
             out.append(_not_a_turn(c, f, cfg))
     else:
         need = cfg.nudge_min_m
@@ -775,7 +781,7 @@ def check_follow_shift(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
 
 
 def check_straight(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
-    if p.has("turn") or p.has("u_turn") or f.speed.path_m < cfg.min_path_for_heading_m:
+    if _states_a_turn(p) or f.speed.path_m < cfg.min_path_for_heading_m:
         return []
     h = _turning(f)
     out = [
@@ -1095,6 +1101,11 @@ def _slight(c: Claim, p: ParsedCot) -> bool:
     return bool(_SLIGHT.search(before) or _SLIGHT.search(after) or _SLIGHT.search(c.text))
 
 
+def _target_tolerance_mps(t: SpeedTarget, cfg: StructuredConfig) -> float:
+    """How near a stated speed counts as reaching it (check_speed_target's band)."""
+    return max(cfg.target_speed_tolerance_mps, cfg.target_speed_tolerance_fraction * t.mps)
+
+
 def _claimed_change_mps(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig, claimed: float) -> float:
     """How much speed a stated slow-down or speed-up must change: more than a cruising plan drifts, but no
     more than a fifth of a low start speed nor for a slight one ("slow down slightly", "speed up a little"),
@@ -1105,7 +1116,7 @@ def _claimed_change_mps(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig,
     t = c.target
     if t is None:
         return need
-    near = max(cfg.target_speed_tolerance_mps, cfg.target_speed_tolerance_fraction * t.mps)
+    near = _target_tolerance_mps(t, cfg)
     to_band = v0 - (t.mps + near) if c.maneuver == "slow" else (t.mps - near) - v0
     return max(base, min(need, to_band))
 
@@ -1371,7 +1382,7 @@ def check_speed_target(c: Claim, p: ParsedCot, f: Facts, cfg: StructuredConfig) 
     floor = t.bound != "at_most" and not any(_slows(o) for o in after)
     cap = t.bound != "at_least" and not any(m == "accelerate" for o in after for m, _ in o.options)
     s = f.speed
-    near = max(cfg.target_speed_tolerance_mps, cfg.target_speed_tolerance_fraction * t.mps)
+    near = _target_tolerance_mps(t, cfg)
     overdo = max(cfg.target_speed_overdo_mps, cfg.target_speed_overdo_fraction * t.mps)
     below = near if c.maneuver != "slow" else overdo  # slowing past the target overdoes it
     above = near if c.maneuver != "accelerate" else overdo
@@ -2015,7 +2026,7 @@ def checks_for(p: ParsedCot, f: Facts, cfg: StructuredConfig) -> list[Check]:
     # "keep lane through the intersection" in a lane that only turns follows the lane: only a stated
     # "straight" asks the plan to go straight there
     through_only = turn_only_lane(f) and not any(c.maneuver == "proceed" and "straight" in c.text for c in p.firm)
-    if p.straight_intent and not p.has("turn") and not p.has("u_turn") and not through_only:
+    if p.straight_intent and not _states_a_turn(p) and not through_only:
         probe = next((c for c in p.firm if c.axis == "longitudinal"), None) or (p.firm[0] if p.firm else None)
         if probe is not None:
             out.extend(check_straight(probe, p, f, cfg))
