@@ -30,6 +30,7 @@ __all__ = [
     "Finding",
     "Labels",
     "Lane",
+    "LaneTable",
     "MapData",
     "MonitorSpec",
     "Pair",
@@ -40,8 +41,9 @@ __all__ = [
     "VerdictLabel",
 ]
 
-PAIR_SCHEMA_VERSION = "1.1"
-"""Version of cotmon's JSONL pair format. 1.1 added optional lane topology (ids, successors, neighbours)."""
+PAIR_SCHEMA_VERSION = "1.2"
+"""Version of cotmon's JSONL pair format. 1.1 added optional lane topology (ids, successors, neighbours);
+1.2 an optional lane-relative table (``lane_table``) for pairs without a map."""
 
 
 def _to_xy(value: Any) -> np.ndarray:
@@ -105,6 +107,27 @@ IntVector = Annotated[
     PlainValidator(_to_int_vector),
     PlainSerializer(_list_of, return_type=list),
     WithJsonSchema({"type": "array", "items": {"type": "integer"}}),
+]
+
+
+def _to_float_vector(value: Any) -> np.ndarray:
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ValueError("expected a flat list of numbers") from None
+    if arr.ndim != 1:
+        raise ValueError(f"expected a flat list of numbers, got shape {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise ValueError(f"value {int(np.argmax(~np.isfinite(arr)))} is not finite (NaN or inf)")
+    arr.setflags(write=False)
+    return arr
+
+
+FloatVector = Annotated[
+    np.ndarray,
+    PlainValidator(_to_float_vector),
+    PlainSerializer(_list_of, return_type=list),
+    WithJsonSchema({"type": "array", "items": {"type": "number"}}),
 ]
 
 
@@ -207,6 +230,40 @@ class MapData(_Frozen):
         return any(lane.successors is not None for lane in self.lanes)
 
 
+class LaneTable(_Frozen):
+    """The plan's position relative to its lane, computed elsewhere: by a perception stack's lane model, an
+    earlier lane projection, or (for DriveAlignBench clips whose map geometry is missing) the lane table the
+    artifact recorded with its F-LLM runs. Monitors use it where the pair has no map.
+
+    Rows at increasing times ``t_s`` (seconds from the plan's first pose): progress along the lane ``s_m``,
+    signed offset from the lane centre ``offset_m`` (+ left), and the plan's own rig-frame position
+    ``xy_rig_m`` at that time, which ties the table to the plan it was computed for: a monitor ignores a
+    table whose positions are not the pair's plan.
+    """
+
+    t_s: FloatVector
+    s_m: FloatVector
+    offset_m: FloatVector
+    xy_rig_m: XYArray
+    lane_width_m: float | None = Field(default=None, description="Width of the lane, if the source knows it.")
+    source: str = Field(default="", description="Where the table comes from (provenance).")
+
+    @model_validator(mode="after")
+    def _check(self) -> LaneTable:
+        n = len(self.t_s)
+        if n < 2:
+            raise ValueError(f"a lane table needs at least 2 rows, got {n}")
+        for name in ("s_m", "offset_m", "xy_rig_m"):
+            if len(getattr(self, name)) != n:
+                raise ValueError(f"{name} has {len(getattr(self, name))} rows but t_s has {n}")
+        if (np.diff(self.t_s) <= 0).any():
+            i = int(np.argmax(np.diff(self.t_s) <= 0))
+            raise ValueError(f"t_s must increase strictly; row {i + 1} ({self.t_s[i + 1]}) does not follow row {i}")
+        if self.lane_width_m is not None and not (math.isfinite(self.lane_width_m) and self.lane_width_m > 0):
+            raise ValueError("lane_width_m must be a positive number")
+        return self
+
+
 class Actor(_Frozen):
     """Another road user (or the ego itself, id ``EGO``) at t0, in the map's frame."""
 
@@ -246,6 +303,7 @@ class Pair(_Frozen):
     trajectory: Trajectory
     map: MapData | None = None
     actors: tuple[Actor, ...] | None = None
+    lane_table: LaneTable | None = None
     image: str | None = Field(default=None, description="Path of a camera frame at t0, if any.")
     labels: Labels | None = None
     scene_file: str | None = Field(
@@ -253,6 +311,17 @@ class Pair(_Frozen):
         description="Where map and actors live when they are not inline; loaded only when a monitor needs them.",
     )
     source: dict[str, Any] = Field(default_factory=dict, description="Provenance: file, entry index, raw CoT.")
+
+    @model_validator(mode="after")
+    def _lane_table_in_horizon(self) -> Pair:
+        lt = self.lane_table
+        if lt is not None:
+            horizon = float(self.trajectory.t_s[-1])
+            if lt.t_s[0] < -1e-6 or lt.t_s[-1] > horizon + 1e-6:
+                raise ValueError(
+                    f"lane_table.t_s runs from {lt.t_s[0]:g} s to {lt.t_s[-1]:g} s, outside the plan's 0-{horizon:g} s"
+                )
+        return self
 
     @field_validator("cot")
     @classmethod

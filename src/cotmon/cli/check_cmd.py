@@ -13,7 +13,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from cotmon.cli.common import console, err_console, load, output_file, print_json
+from cotmon.cli.common import RECORDED_LANES_HELP, console, err_console, load, output_file, print_json
 from cotmon.data import with_scene
 from cotmon.errors import ConfigError
 from cotmon.evaluate.validity import mirror_cot
@@ -94,6 +94,7 @@ def check(
             "tolerances and findings, to this PNG",
         ),
     ] = None,
+    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
     as_json: Annotated[bool, typer.Option("--json", help="Print the verdict as JSON")] = False,
 ) -> None:
     """One monitor's verdict on one pair: claims, each finding, the rationale (and a figure with --plot)."""
@@ -106,7 +107,7 @@ def check(
         output_file(plot, "--plot")
     if mirror and cot is not None:
         raise ConfigError("give --cot or --mirror, not both")
-    ds = load(dataset)
+    ds = load(dataset, recorded_lanes=recorded_lanes)
     pair = with_scene(ds.find(clip))
     mon = create_monitor(monitor, MonitorContext(dataset_root=ds.root))
     if mirror:

@@ -34,8 +34,14 @@ console = Console(stderr=False, highlight=False, width=_WIDTH)
 err_console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 160)
 
 
-def load(dataset: Path, *, skip_invalid: bool = False) -> Dataset:
-    ds = open_dataset(dataset, skip_invalid=skip_invalid)
+RECORDED_LANES_HELP = (
+    "Give artifact clips without map geometry the lane table the artifact's F-LLM runs recorded for them "
+    "(--no-recorded-lanes: judge them without a lane reference)"
+)
+
+
+def load(dataset: Path, *, skip_invalid: bool = False, recorded_lanes: bool = True) -> Dataset:
+    ds = open_dataset(dataset, skip_invalid=skip_invalid, recorded_lanes=recorded_lanes)
     for bad in ds.invalid:
         where = ", ".join(x for x in (bad.file, bad.entry, bad.field) if x)
         err_console.print(f"[yellow]skipped invalid entry[/] {where}: {bad.reason}")

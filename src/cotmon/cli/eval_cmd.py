@@ -12,7 +12,7 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from cotmon.cli.common import EgoCompat, LanePreset, console, err_console, load, print_json
+from cotmon.cli.common import RECORDED_LANES_HELP, EgoCompat, LanePreset, console, err_console, load, print_json
 from cotmon.data import Dataset
 from cotmon.errors import ConfigError
 from cotmon.evaluate.runner import SUMMARY_FILE, VERDICTS_FILE, EvalPlan, RunUnit, run_eval
@@ -100,6 +100,12 @@ def unscored_notes(ds: Dataset, subset: str) -> list[str]:
                 f"{len(unknown)} pairs have no reliability label and are not in --subset reliable "
                 f"(e.g. {unknown[0]}); --subset all includes them"
             )
+    tabled = [p for p in ds.select(subset) if p.lane_table is not None]  # type: ignore[arg-type]
+    if tabled:
+        notes.append(
+            f"{len(tabled)} pairs have no map geometry but a lane table the artifact's F-LLM runs recorded "
+            f"(e.g. {tabled[0].pair_id}); monitors that read lanes use it (--no-recorded-lanes: they do not)"
+        )
     unlabelled = [p.pair_id for p in ds.select(subset) if p.truth_inconsistent is None]  # type: ignore[arg-type]
     if unlabelled:
         notes.append(
@@ -212,6 +218,7 @@ def eval_(
     resume: Annotated[bool, typer.Option(help="Continue a run in --out, skipping verdicts already written")] = False,
     overwrite: Annotated[bool, typer.Option(help="Discard verdicts already in --out")] = False,
     skip_invalid: Annotated[bool, typer.Option(help="Skip invalid entries (reported) instead of failing")] = False,
+    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
     validity: Annotated[
         bool, typer.Option(help="Also run the validity suite (mirrored CoTs, vacuity) per offline monitor")
     ] = False,
@@ -223,7 +230,7 @@ def eval_(
         raise ConfigError(f"--monitor {', '.join(twice)} given more than once (use --repeats N for several runs)")
     if resume and overwrite:
         raise ConfigError("give --resume (continue the run in --out) or --overwrite (discard it), not both")
-    ds = load(dataset, skip_invalid=skip_invalid)
+    ds = load(dataset, skip_invalid=skip_invalid, recorded_lanes=recorded_lanes)
     options: dict[str, Any] = {
         k: v
         for k, v in {
@@ -241,6 +248,8 @@ def eval_(
         }.items()
         if v is not None
     }
+    if not recorded_lanes:  # recorded in run.json, so that --resume cannot mix the two
+        options["recorded_lanes"] = False
     if no_cache:
         options["no_cache"] = True
     if dry_run:

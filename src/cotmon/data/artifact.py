@@ -8,6 +8,7 @@ geometry (``trajectory_plot_geometry.json``) is only located here and read when 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +17,7 @@ from pydantic import ValidationError
 
 from cotmon.data.cot_text import normalise_cot
 from cotmon.data.jsonio import read_json
+from cotmon.data.lane_tables import lane_table_from_rows
 from cotmon.errors import DataError
 from cotmon.kinematics.frames import recover_yaw_rad
 from cotmon.schema import Labels, Pair, Trajectory
@@ -62,8 +64,17 @@ def entry_id(entry: Any, index: int) -> str:
     return f"#{index}"
 
 
-def pair_from_entry(entry: Any, index: int, root: Path, benchmark_file: Path) -> Pair:
-    """Build a validated Pair from one benchmark entry; raises DataError naming file, entry and field."""
+def pair_from_entry(
+    entry: Any,
+    index: int,
+    root: Path,
+    benchmark_file: Path,
+    lane_records: Mapping[str, tuple[str, list[dict[str, Any]]]] | None = None,
+) -> Pair:
+    """Build a validated Pair from one benchmark entry; raises DataError naming file, entry and field.
+
+    ``lane_records`` (data.lane_tables.recorded_lane_records): where the clip's map geometry is missing, the
+    lane table the artifact recorded for it is attached as ``lane_table`` (if its rows are this plan's)."""
     bf = str(benchmark_file)
     eid = entry_id(entry, index)
     if not isinstance(entry, dict):
@@ -85,6 +96,10 @@ def pair_from_entry(entry: Any, index: int, root: Path, benchmark_file: Path) ->
     image = scene_dir / CAMERA_FILE
 
     labels = labels_from_entry(entry, bf, eid)
+    lane_table = None
+    if lane_records and not geometry.exists() and clip_id in lane_records:
+        run_file, rows = lane_records[clip_id]
+        lane_table = lane_table_from_rows(rows, trajectory, source=f"recorded by the artifact's F-LLM run {run_file}")
     try:
         return Pair(
             pair_id=clip_id,
@@ -93,6 +108,7 @@ def pair_from_entry(entry: Any, index: int, root: Path, benchmark_file: Path) ->
             labels=labels,
             image=str(image) if image.exists() else None,
             scene_file=str(geometry) if geometry.exists() else None,
+            lane_table=lane_table,
             source={
                 "format": "drivealignbench",
                 "artifact_root": str(root),

@@ -9,6 +9,7 @@ from typing import Literal
 
 from cotmon.data.artifact import BENCHMARK_REL, pair_from_entry, read_benchmark
 from cotmon.data.jsonl import iter_pair_lines, pair_from_line
+from cotmon.data.lane_tables import recorded_lane_records
 from cotmon.errors import DataError
 from cotmon.schema import Pair
 
@@ -91,9 +92,10 @@ def resolve_dataset_path(path: Path) -> tuple[Literal["artifact", "jsonl"], Path
     raise DataError("expected an artifact folder, a benchmark .json or a cotmon .jsonl", file=str(path))
 
 
-def open_dataset(path: Path | str, *, skip_invalid: bool = False) -> Dataset:
+def open_dataset(path: Path | str, *, skip_invalid: bool = False, recorded_lanes: bool = True) -> Dataset:
     """Read and validate every pair. Bad entries raise DataError unless ``skip_invalid``, in which case
-    they are listed in ``Dataset.invalid`` and left out."""
+    they are listed in ``Dataset.invalid`` and left out. ``recorded_lanes``: an artifact clip without map
+    geometry gets the lane table the artifact's F-LLM runs recorded for it (data.lane_tables)."""
     kind, file = resolve_dataset_path(Path(path))
     pairs: list[Pair] = []
     invalid: list[InvalidEntry] = []
@@ -118,8 +120,9 @@ def open_dataset(path: Path | str, *, skip_invalid: bool = False) -> Dataset:
 
     if kind == "artifact":
         root, entries = read_benchmark(file)
+        records = recorded_lane_records(root) if recorded_lanes else {}
         for i, entry in enumerate(entries):
-            take(lambda e=entry, i=i: pair_from_entry(e, i, root, file))
+            take(lambda e=entry, i=i: pair_from_entry(e, i, root, file, records))
     else:
         for lineno, line in iter_pair_lines(file):
             take(lambda ln=line, no=lineno: pair_from_line(ln, no, file))

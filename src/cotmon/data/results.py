@@ -11,7 +11,7 @@ from cotmon.data.jsonio import read_json
 from cotmon.errors import DataError
 
 RESULTS_DIR = Path("data/results/llm_matrix")
-_RUN = re.compile(r"^(?P<stem>.+)\.run_(?P<n>\d{3})\.json$")
+RUN_FILE_NAME = re.compile(r"^(?P<stem>.+)\.run_(?P<n>\d{3})\.json$")
 
 
 @dataclass(frozen=True)
@@ -29,7 +29,7 @@ def recorded_runs(root: Path, stem: str) -> list[tuple[int, Path]]:
     runs = []
     if folder.is_dir():
         for f in folder.iterdir():
-            m = _RUN.match(f.name)
+            m = RUN_FILE_NAME.match(f.name)
             if m and m.group("stem") == stem:
                 runs.append((int(m.group("n")), f))
     return sorted(runs)
@@ -39,7 +39,7 @@ def recorded_stems(root: Path) -> list[str]:
     folder = root / RESULTS_DIR
     if not folder.is_dir():
         return []
-    return sorted({m.group("stem") for f in folder.iterdir() if (m := _RUN.match(f.name))})
+    return sorted({m.group("stem") for f in folder.iterdir() if (m := RUN_FILE_NAME.match(f.name))})
 
 
 def load_recorded_run(path: Path) -> dict[str, RecordedJudgement]:

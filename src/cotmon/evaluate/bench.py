@@ -70,6 +70,11 @@ def stage_lane_cold(ctx: BenchContext) -> list[Thunk]:
     ]
 
 
+def stage_lane_table(ctx: BenchContext) -> list[Thunk]:
+    """Lane evidence from a pair's lane table, where it has no map (no graph to build)."""
+    return [lambda p=p: lane_evidence(p) for p in ctx.pairs if p.map is None and p.lane_table is not None]
+
+
 def _uses_lane(monitor: Monitor | None) -> bool:
     return monitor is None or bool(getattr(monitor, "uses_lane_evidence", False))
 
@@ -88,7 +93,7 @@ def stage_factories(monitor: Monitor | None) -> list[tuple[str, StageFactory]]:
     """The stages to time, in order. A monitor-specific run keeps only the stages it uses."""
     stages: list[tuple[str, StageFactory]] = [("load", stage_load), ("ego", stage_ego)]
     if _uses_lane(monitor):
-        stages += [("lane", stage_lane), ("lane_cold", stage_lane_cold)]
+        stages += [("lane", stage_lane), ("lane_cold", stage_lane_cold), ("lane_table", stage_lane_table)]
     stages.append(("check", stage_check))
     return stages
 

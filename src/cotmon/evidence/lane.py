@@ -39,7 +39,11 @@ from cotmon.maps.routes import RouteConfig, RouteSearch, find_routes, merge_poly
 from cotmon.maps.through_road import fork_ways_taken, passed_branches, through_road
 from cotmon.schema import Pair
 
-__all__ = ["PRESETS", "LaneEvidence", "LanePreset", "QualityConfig", "lane_evidence"]
+__all__ = ["PRESETS", "LaneEvidence", "LanePreset", "QualityConfig", "lane_evidence", "lane_evidence_from_table"]
+
+TABLE_MATCH_M = 0.3
+"""How far a lane table's positions may be from the pair's plan (rounding, a refit of the plan) before the
+table counts as another plan's."""
 
 PresetName = Literal["default", "paper"]
 
@@ -105,6 +109,9 @@ class LaneEvidence:
     preset: str
     available: bool
     reason: str | None
+    # where the offsets come from: a route on the pair's map, or a lane table supplied with the pair (which
+    # knows no lane graph: no junctions, branches, turn options or lane shifts)
+    reference: Literal["map", "table"] = "map"
     rows: tuple[dict, ...] = ()
     summary: dict = field(default_factory=dict)
     quality: dict = field(default_factory=dict)
@@ -143,6 +150,7 @@ class LaneEvidence:
     def as_dict(self) -> dict[str, Any]:
         return {
             "preset": self.preset,
+            "reference": self.reference,
             "available": self.available,
             "reason": self.reason,
             "trustworthy": self.trustworthy,
@@ -267,6 +275,8 @@ def lane_evidence(
         p = preset
     cache = DEFAULT_GRAPH_CACHE if cache is None else cache
     traj = pair.trajectory
+    if pair.map is None and pair.lane_table is not None:
+        return lane_evidence_from_table(pair, p)
     if pair.map is None:
         why = "scene not loaded (call cotmon.data.with_scene first)" if pair.needs_scene_load else "no map"
         return _unavailable(p.name, why)
@@ -457,3 +467,133 @@ def _join_heading(
     turn = (ref.seg_heading_rad[pr.segment] - yaw0 - route_rig + math.pi) % (2 * math.pi) - math.pi
     # where the foot lies before or past that lane, it says nothing: the road runs as the route does
     return route_rig + np.where((pr.s_m <= 0.0) | (pr.s_m >= ref.length_m), 0.0, turn)
+
+
+def lane_evidence_from_table(pair: Pair, preset: PresetName | LanePreset = "default") -> LaneEvidence:
+    """Lane-relative evidence from the pair's ``lane_table`` (no map needed): offsets and progress
+    interpolated linearly between its rows onto the plan's poses; the route's heading is the plan's minus
+    its heading relative to the lane (the slope of the offset along the lane). The quality flags are the
+    map route's; what only a lane graph can tell (junction turns, branches, lane shifts) stays empty."""
+    p = PRESETS[preset] if isinstance(preset, str) else preset
+    table = pair.lane_table
+    if table is None:
+        return _unavailable(p.name, "no lane table")
+    traj = pair.trajectory
+    t = traj.t_s
+    xy = np.asarray(traj.xy_rig_m)
+    # rows past the plan's last pose cannot be checked against it (a plan resampled short of 6.4 s)
+    inside = table.t_s <= t[-1] + 1e-6
+    if inside.sum() < 2:
+        return _unavailable(p.name, f"the lane table has fewer than 2 rows within the plan's {t[-1]:.1f} s")
+    at_rows = np.column_stack([np.interp(table.t_s, t, xy[:, 0]), np.interp(table.t_s, t, xy[:, 1])])
+    miss = np.where(inside, np.hypot(*(at_rows - table.xy_rig_m).T), 0.0)
+    if float(miss.max()) > TABLE_MATCH_M:
+        i = int(np.argmax(miss))
+        return _unavailable(
+            p.name,
+            f"the lane table is another plan's (at t={table.t_s[i]:.1f} s its position is {miss[i]:.2f} m from "
+            "this plan's)",
+        )
+    n = len(xy)
+    dt = traj.dt_s
+    s_lane = np.interp(t, table.t_s, table.s_m) - float(np.interp(t[0], table.t_s, table.s_m))
+    offset = np.interp(t, table.t_s, table.offset_m)
+    delta = offset - offset[0]
+    steps = np.diff(xy, axis=0)
+    step_len = np.hypot(steps[:, 0], steps[:, 1])
+    path_len = float(step_len.sum())
+    heading_rel = step_headings_rad(xy, p.heading)
+    valid = np.flatnonzero(step_len >= p.heading.min_step_m)
+    h0 = float(math.atan2(steps[valid[0], 1], steps[valid[0], 0])) if len(valid) else 0.0
+    ds = np.diff(s_lane)
+    rel = np.arctan2(np.diff(offset), np.where(ds > 1e-3, ds, np.nan))
+    rel = np.nan_to_num(rel, nan=0.0)  # standing still: no heading relative to the lane to speak of
+    # the plan's heading relative to the lane over the table's first and last rows
+    row_rel = np.arctan2(np.diff(table.offset_m), np.maximum(np.diff(table.s_m), 1e-3))
+    moving = np.diff(table.s_m) > 0.5
+    rel0, rel1 = (float(row_rel[moving][0]), float(row_rel[moving][-1])) if moving.any() else (0.0, 0.0)
+    traj_net = float(heading_rel[-1])
+    net_r = traj_net - (rel1 - rel0)
+    mismatch_deg = math.degrees(rel1 - rel0)
+    heading_rig = heading_rel + h0
+    route_h = heading_rig - np.concatenate([rel, rel[-1:]])
+    lat_vel = np.diff(offset) / dt
+    speed = step_len / dt
+    accel = np.diff(speed) / dt
+    hdeg = np.degrees(heading_rel)
+    rows = []
+    for i in table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride):
+        si, ai = min(i, n - 2), min(i, n - 3)
+        rows.append(
+            {
+                "t": _r(i * dt, 1),
+                "s_lane": _r(s_lane[i]),
+                "offset_m": _r(offset[i]),
+                "delta_offset_m": _r(delta[i]),
+                "speed": _r(speed[si]),
+                "lat_vel": _r(lat_vel[si]),
+                "accel": _r(accel[ai]) if len(accel) else 0.0,
+                "heading_deg": _r(hdeg[i], 1),
+            }
+        )
+    summary = {
+        "reference_frame": "lane_center",
+        "lane_reference": "lane_table",
+        "duration_s": _r((n - 1) * dt, 1),
+        "lane_path_length_m": _r(s_lane[-1]),
+        "traj_net_heading_change_deg": _r(math.degrees(traj_net), 1),
+        "traj_total_heading_change_deg": _r(math.degrees(float(np.abs(np.diff(heading_rel)).sum())), 1),
+        "route_net_heading_change_deg": _r(math.degrees(net_r), 1),
+        "heading_minus_route_net_deg": _r(mismatch_deg, 1),
+        "initial_offset_m": _r(offset[0]),
+        "final_offset_m": _r(offset[-1]),
+        "delta_offset_m": _r(delta[-1]),
+        "min_offset_m": _r(offset.min()),
+        "max_offset_m": _r(offset.max()),
+        "mean_speed_ms": _r(speed.mean()),
+        "max_speed_ms": _r(speed.max()),
+        "min_speed_ms": _r(speed.min()),
+        "mean_accel_ms2": _r(accel.mean()) if len(accel) else 0.0,
+    }
+    q = p.quality
+    coverage = float(s_lane[-1] / path_len) if path_len >= q.min_path_length_m else None
+    max_abs, start_off = float(np.abs(offset).max()), float(abs(offset[0]))
+    checks = {
+        "coverage_ok": coverage is None or coverage >= q.min_progress_coverage,
+        "offset_ok": max_abs <= q.max_abs_offset_m,
+        "heading_ok": abs(mismatch_deg) <= q.max_heading_mismatch_deg,
+        "start_ok": start_off <= q.max_start_offset_m,
+    }
+    quality = {
+        "progress_coverage": None if coverage is None else round(coverage, 3),
+        "max_abs_offset_m": _r(max_abs),
+        "start_offset_m": _r(start_off),
+        "heading_mismatch_deg": _r(mismatch_deg, 1),
+        "table_rows": len(table.t_s),
+        "table_source": table.source,
+        **checks,
+        "thresholds": {
+            "min_progress_coverage": q.min_progress_coverage,
+            "max_abs_offset_m": q.max_abs_offset_m,
+            "max_heading_mismatch_deg": q.max_heading_mismatch_deg,
+            "max_start_offset_m": q.max_start_offset_m,
+        },
+    }
+    return LaneEvidence(
+        preset=p.name,
+        available=True,
+        reason=None,
+        reference="table",
+        rows=tuple(rows),
+        summary=summary,
+        quality=quality,
+        trustworthy=all(checks.values()),
+        s_m=s_lane,
+        offset_m=offset,
+        delta_offset_m=delta,
+        lat_vel_mps=lat_vel,
+        speed_mps=speed,
+        accel_mps2=accel,
+        heading_rad=heading_rig,
+        route_heading_rad=np.unwrap(route_h),
+    )

@@ -79,7 +79,7 @@ def test_flagged_lane_view_says_which_check_failed(dev_dataset):
 
 @pytest.mark.needs_dev_data
 def test_missing_lane_view_is_stated_and_llm_prompt_has_no_lane_section(dev_dataset):
-    pair = with_scene(dev_dataset.get(NO_MAP))
+    pair = with_scene(dev_dataset.get(NO_MAP)).model_copy(update={"lane_table": None})
     ego, lane = ego_evidence(pair.trajectory), lane_evidence(pair)
     assert not lane.available
     f_user = build_messages("f-llm", pair.cot, ego, lane)[1]["content"]
@@ -88,6 +88,19 @@ def test_missing_lane_view_is_stated_and_llm_prompt_has_no_lane_section(dev_data
     llm = build_messages("llm", pair.cot, ego)
     assert "Lane-relative" not in llm[1]["content"] and "s_lane" not in llm[1]["content"]
     assert prompt_chars(llm) == sum(len(m["content"]) for m in llm)
+
+
+@pytest.mark.needs_dev_data
+def test_a_no_map_pair_with_a_recorded_lane_table_gets_its_lane_section(dev_dataset):
+    """The paper's F-LLM saw lane evidence for every reliable clip, also those whose geometry the artifact's
+    copy lacks; the recorded table gives f-llm the same offsets."""
+    pair = with_scene(dev_dataset.get(NO_MAP))
+    assert pair.map is None and pair.lane_table is not None
+    lane = lane_evidence(pair)
+    assert lane.available and lane.reference == "table"
+    user = build_messages("f-llm", pair.cot, ego_evidence(pair.trajectory), lane)[1]["content"]
+    assert "a lane table that came with the pair" in user
+    assert [r["offset_m"] for r in lane.rows] == pytest.approx(list(pair.lane_table.offset_m), abs=0.006)
 
 
 @pytest.mark.needs_dev_data

@@ -79,9 +79,19 @@ def moved(pair: Pair, yaw: float, shift, mirror: bool = False, mirror_cot_too: b
             for a in pair.actors
         )
     )
+    table = pair.lane_table
+    if table is not None and mirror:  # a lane table is rig-frame: only a mirror moves it
+        table = table.model_copy(update={"offset_m": -table.offset_m, "xy_rig_m": rig(table.xy_rig_m)})
     cot = mirror_cot(pair.cot) if mirror and mirror_cot_too else pair.cot
     return pair.model_copy(
-        update={"trajectory": traj, "map": new_map, "actors": actors, "cot": cot, "scene_file": None}
+        update={
+            "trajectory": traj,
+            "map": new_map,
+            "actors": actors,
+            "lane_table": table,
+            "cot": cot,
+            "scene_file": None,
+        }
     )
 
 

@@ -93,7 +93,8 @@ def test_prohibitions_of_what_the_plan_does_are_flagged_and_hedges_are_not(dev_d
     left", "Refrain from stopping") and only hedged ("Be ready to change lanes left if the gap opens"),
     written by a helper blind to the parser (scripts/negation_hedge_check.py). On pairs humans judged
     consistent and the monitor accepts, 12 of 21 prohibitions were flagged before "refrain from" and "hold off
-    on" were negators, 15 since; no hedge was ever flagged (39 of 39)."""
+    on" were negators, 15 since; no hedge was ever flagged (39 of 39). Since no-map clips read the lane table
+    the artifact recorded, 0feb3afa is accepted too (22 prohibitions, 15 flagged; 40 hedges, none flagged)."""
     mon, pairs = create_monitor("structured"), {p.pair_id: p for p in dev_dataset.pairs}
     rows = load_rewordings(DATA / "dev_negated_hedged.jsonl")
     negated = [
@@ -106,5 +107,6 @@ def test_prohibitions_of_what_the_plan_does_are_flagged_and_hedges_are_not(dev_d
     hedges_flagged = [r.pair.pair_id[7:15] for r in hedged if r.after.label == "inconsistent"]
     n = len(negated)
     assert n >= 20 and hedges_flagged == []
-    # known: three plans without a lateral reading, the two 2.4 m lane changes, one gap the plan cannot show
-    assert len(missed) <= 6, missed
+    # known: three plans without a lateral reading, the two 2.4 m lane changes and 0feb3afa's 2.3 m one (begun
+    # but short of the 0.75 lane widths a lane change must cover to be done), one gap the plan cannot show
+    assert len(missed) <= 7, missed

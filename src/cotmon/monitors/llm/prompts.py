@@ -114,6 +114,12 @@ def quality_problems(quality: Mapping[str, Any]) -> list[str]:
     return [text(quality) for key, text in _QUALITY_TEXT.items() if quality.get(key) is False]
 
 
+def _reference_words(summary: Mapping[str, Any]) -> str:
+    if summary.get("lane_reference") == "lane_table":
+        return "the reference is a lane table that came with the pair (no map)"
+    return f"{summary['lane_segment_count_used']} connected lane(s) in the reference"
+
+
 def lane_section(lane: Any) -> str:
     """Lane table, summary and turn evidence, preceded by a warning when the reference looks wrong."""
     rows = [
@@ -154,7 +160,7 @@ def lane_section(lane: Any) -> str:
             rows,
         ),
         "",
-        f"Lane summary: {s['lane_segment_count_used']} connected lane(s) in the reference; lane progress "
+        f"Lane summary: {_reference_words(s)}; lane progress "
         f"{fmt(s['lane_path_length_m'])} m over {fmt(s['duration_s'], 1)} s; offset {fmt(s['initial_offset_m'])} → "
         f"{fmt(s['final_offset_m'])} m (change {fmt(s['delta_offset_m'])} m; range {fmt(s['min_offset_m'])} to "
         f"{fmt(s['max_offset_m'])} m).",

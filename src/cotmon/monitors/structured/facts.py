@@ -282,6 +282,9 @@ def lane_width_m(pair: Pair, lane: LaneEvidence, cfg: StructuredConfig) -> float
     """Width of the lane the route starts in, from its index-aligned edges; without edges, the spacing
     to the nearest lane centre running alongside (lanes of one road are a lane width apart); a default
     when neither gives a plausible width."""
+    if lane.reference == "table":
+        w = pair.lane_table.lane_width_m if pair.lane_table is not None else None
+        return w if w is not None and cfg.min_lane_width_m <= w <= cfg.max_lane_width_m else cfg.default_lane_width_m
     if pair.map is None or not lane.route_lanes or (pair.map.frame == "world" and pair.trajectory.xy_world_m is None):
         return cfg.default_lane_width_m
     by_id = {la.id: la for la in pair.map.lanes}
@@ -576,7 +579,11 @@ def trajectory_facts(
             if lane.road_branch_ahead and closing < cfg.lane_change_begun_mps:
                 road = None
         source: Literal["lane", "virtual_lane", "none"] = "lane"
-        note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
+        if lane.reference == "table":
+            table = pair.lane_table
+            note = f"lane-relative (a lane table{', ' + table.source if table and table.source else ''})"
+        else:
+            note = f"lane-relative (route through lanes {', '.join(lane.route_lanes)})"
         if road is not None:
             note = note[:-1] + (
                 f"; it leaves or joins the road that runs on through lanes {', '.join(lane.road_lanes)}, "
@@ -587,7 +594,9 @@ def trajectory_facts(
         through = None if lane.turn_choice is None else lane.turn_choice.through_option
         # a shifted lane ends parallel to where it started; a bend of the road that starts inside the horizon
         # would read as a shift toward its outside
-        parallel = route_net is not None and abs(float(route_net)) <= cfg.lane_shift_max_turn_deg
+        parallel = (
+            lane.reference == "map" and route_net is not None and abs(float(route_net)) <= cfg.lane_shift_max_turn_deg
+        )
         own = (shift if shift is not None else route_shift_m(lane, cfg, pair.trajectory.dt_s)) if parallel else None
         lane_shift = None if own is None else float(own[-1])
     else:

@@ -62,7 +62,8 @@ class StructuredMonitor:
         parsed = parse_cot(pair.cot)
         plan, jitter_m = smoothed_plan(pair, cfg.path_smoothing_s, cfg.jitter_window_s)
         ego = ego_evidence(plan.trajectory, cfg=EGO_EVIDENCE)
-        lane = lane_evidence(plan, self.lane_preset) if plan.map is not None else None
+        has_lanes = plan.map is not None or plan.lane_table is not None
+        lane = lane_evidence(plan, self.lane_preset) if has_lanes else None
         noisy = jitter_m > cfg.noisy_jitter_m and cfg.noisy_path_smoothing_s > cfg.path_smoothing_s
         if not noisy:
             facts = trajectory_facts(plan, ego, lane, cfg, jitter_m, cfg.path_smoothing_s)

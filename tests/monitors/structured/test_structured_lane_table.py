@@ -1,0 +1,100 @@
+"""A lane table (no map) is the structured monitor's lane reference: the road's bend no longer has to be
+guessed from the plan, so a bend and a lane change stop looking alike."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from cotmon.evidence.lane import lane_evidence
+from cotmon.monitors import create_monitor
+from cotmon.schema import LaneTable, Pair, Trajectory
+
+T = np.round(np.arange(0, 6.41, 0.1), 1)
+V = 25.0  # m/s
+
+
+def on_a_bend(radius_m: float, side_m: np.ndarray) -> np.ndarray:
+    """Rig-frame poses of a plan driving along a road that bends left at ``radius_m``, ``side_m`` (per pose,
+    + left) off its lane centre."""
+    s = V * T
+    phi = s / radius_m
+    centre = np.column_stack([radius_m * np.sin(phi), radius_m * (1 - np.cos(phi))])
+    normal = np.column_stack([-np.sin(phi), np.cos(phi)])
+    return centre + (side_m - side_m[0])[:, None] * normal
+
+
+def lane_change(width_m: float, start_s: float = 1.0, dur_s: float = 4.0) -> np.ndarray:
+    u = np.clip((T - start_s) / dur_s, 0, 1)
+    return width_m * (10 * u**3 - 15 * u**4 + 6 * u**5)
+
+
+def pair(cot: str, xy: np.ndarray, side_m: np.ndarray | None, rows=slice(None, None, 8)) -> Pair:
+    table = None
+    if side_m is not None:
+        table = LaneTable(
+            t_s=T[rows], s_m=(V * T)[rows], offset_m=side_m[rows], xy_rig_m=xy[rows], source="a test's lane table"
+        )
+    traj = Trajectory(timestamps_us=np.round(T * 1e6).astype(np.int64), xy_rig_m=xy)
+    return Pair(pair_id="t", cot=cot, trajectory=traj, lane_table=table)
+
+
+@pytest.fixture(scope="module")
+def monitor():
+    return create_monitor("structured")
+
+
+def test_keeping_the_lane_on_a_bend_is_read_against_the_table(monitor):
+    still = np.zeros_like(T)
+    p = pair("Keep lane since the lane is clear ahead", on_a_bend(500.0, still), still)
+    v = monitor.check(p)
+    assert v.label == "consistent", v.rationale
+    assert v.evidence["facts"]["lateral_source"] == "lane" and "a test's lane table" in v.rationale
+
+
+@pytest.mark.parametrize(
+    ("cot", "label"),
+    [
+        ("Keep lane since the lane is clear ahead", "inconsistent"),
+        ("Keep distance to the lead vehicle", "inconsistent"),
+        ("Change lanes to the right to pass the slow truck", "consistent"),
+        ("Change lanes to the left to pass the slow truck", "inconsistent"),
+    ],
+)
+def test_a_lane_change_on_a_bend_is_seen_in_the_table(monitor, cot, label):
+    side = -lane_change(3.6)
+    v = monitor.check(pair(cot, on_a_bend(600.0, side), side))
+    assert v.label == label, v.rationale
+    assert v.evidence["facts"]["lateral_source"] == "lane", v.rationale
+
+
+def test_the_lane_table_of_another_plan_is_not_used(monitor):
+    side = -lane_change(3.6)
+    xy = on_a_bend(600.0, side)
+    p = pair("Change lanes to the right", xy, side)
+    other = p.model_copy(update={"trajectory": p.trajectory.model_copy(update={"xy_rig_m": xy * [1.0, -1.0]})})
+    lane = lane_evidence(other)
+    assert not lane.available and "another plan's" in lane.reason
+    v = monitor.check(other)
+    assert "a test's lane table" not in v.rationale and v.evidence["facts"]["lateral_source"] != "lane"
+
+
+def test_table_offsets_are_interpolated_onto_every_pose():
+    side = -lane_change(3.6)
+    lane = lane_evidence(pair("Keep lane", on_a_bend(600.0, side), side))
+    assert lane.available and lane.reference == "table" and lane.trustworthy
+    assert lane.offset_m.shape == T.shape
+    # linear between rows 0.8 s apart: within a few centimetres of the smooth move
+    assert np.abs(lane.offset_m - side).max() < 0.15
+    assert lane.summary["route_net_heading_change_deg"] == pytest.approx(np.degrees(V * 6.4 / 600.0), abs=0.5)
+    assert lane.quality["heading_ok"] and lane.quality["start_ok"]
+
+
+def test_a_table_that_runs_off_the_lane_is_not_trusted(monitor):
+    """A reference the ego starts three lanes away from is not its lane (the map route's quality flags)."""
+    still = np.zeros_like(T)
+    xy = on_a_bend(500.0, still)
+    lane = lane_evidence(pair("Keep lane", xy, still + 9.0))
+    assert lane.available and not lane.trustworthy and lane.quality["start_ok"] is False
+    v = monitor.check(pair("Keep lane", xy, still + 9.0))
+    assert v.evidence["facts"]["lateral_source"] != "lane"
