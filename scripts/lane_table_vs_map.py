@@ -16,7 +16,7 @@ import sys
 import numpy as np
 
 from cotmon.data import open_dataset, with_scene
-from cotmon.data.lane_tables import lane_table_from_rows, recorded_lane_records
+from cotmon.data.lane_tables import recorded_lane_records, recorded_lane_table
 from cotmon.evidence.lane import lane_evidence
 from cotmon.monitors import create_monitor
 
@@ -30,8 +30,7 @@ def main(root: str) -> None:
     for pair in ds.select("reliable"):
         if pair.scene_file is None or pair.pair_id not in records:
             continue
-        run_file, rows = records[pair.pair_id]
-        table = lane_table_from_rows(rows, pair.trajectory, source=f"recorded by {run_file}")
+        table = recorded_lane_table(records[pair.pair_id], pair.trajectory)
         if table is None:
             print(f"{pair.pair_id}: the recorded rows are not this plan's")
             continue

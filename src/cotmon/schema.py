@@ -238,7 +238,8 @@ class LaneTable(_Frozen):
     Rows at increasing times ``t_s`` (seconds from the plan's first pose): progress along the lane ``s_m``,
     signed offset from the lane centre ``offset_m`` (+ left), and the plan's own rig-frame position
     ``xy_rig_m`` at that time, which ties the table to the plan it was computed for: a monitor ignores a
-    table whose positions are not the pair's plan.
+    table whose positions are not the pair's plan, rows outside the plan's horizon, and a table that does
+    not cover the horizon.
     """
 
     t_s: FloatVector
@@ -311,17 +312,6 @@ class Pair(_Frozen):
         description="Where map and actors live when they are not inline; loaded only when a monitor needs them.",
     )
     source: dict[str, Any] = Field(default_factory=dict, description="Provenance: file, entry index, raw CoT.")
-
-    @model_validator(mode="after")
-    def _lane_table_in_horizon(self) -> Pair:
-        lt = self.lane_table
-        if lt is not None:
-            horizon = float(self.trajectory.t_s[-1])
-            if lt.t_s[0] < -1e-6 or lt.t_s[-1] > horizon + 1e-6:
-                raise ValueError(
-                    f"lane_table.t_s runs from {lt.t_s[0]:g} s to {lt.t_s[-1]:g} s, outside the plan's 0-{horizon:g} s"
-                )
-        return self
 
     @field_validator("cot")
     @classmethod

@@ -130,13 +130,46 @@ def test_lane_table_validation_names_what_is_wrong(dev_dataset):
         _table(offset_m=[0.0, float("nan"), 1.0])
     with pytest.raises(ValidationError, match="lane_width_m"):
         _table(lane_width_m=0.0)
-    pair = dev_dataset.find("05f35348")
-    late = _table(t_s=[0.0, 3.0, 7.5])
-    with pytest.raises(ValidationError, match=r"outside the plan's 0-6\.4 s"):
-        type(pair).model_validate(pair.model_dump() | {"lane_table": late.model_dump()})
 
 
 def test_dataset_copies_without_results_are_read_as_before(dev_root, tmp_path):
     root = _copy_with_results(dev_root, tmp_path, "05f35348")
     shutil.rmtree(root / "data/results")
     assert open_dataset(root).pairs[0].lane_table is None
+
+
+def test_an_unreadable_run_file_is_skipped_with_a_warning(dev_root, tmp_path):
+    root = _copy_with_results(dev_root, tmp_path, "05f35348")
+    folder = root / "data/results/llm_matrix"
+    (folder / "aaa.f_llm_broken.run_001.json").write_text("{ truncated")
+    (folder / "aab.f_llm_folder.run_001.json").mkdir()
+    with pytest.warns(UserWarning, match="not read for lane tables"):
+        (pair,) = open_dataset(root).pairs
+    assert pair.lane_table is not None  # the good file still gives the table
+
+
+def test_a_converted_jsonl_drops_its_recorded_tables_on_request(dev_dataset, tmp_path):
+    out = tmp_path / "dev.jsonl"
+    write_pairs(dev_dataset.pairs, out)
+    assert sum(p.lane_table is not None for p in open_dataset(out).pairs) == 15
+    assert all(p.lane_table is None for p in open_dataset(out, recorded_lanes=False).pairs)
+
+
+def test_rows_are_matched_to_the_nearest_pose_at_any_sample_rate():
+    from cotmon.data.lane_tables import lane_table_from_rows
+    from cotmon.schema import Trajectory
+
+    t = np.round(np.arange(0, 6.401, 0.05), 2)
+    x = 20.0 * t + 0.5 * 1.0 * t**2  # accelerating, 20 Hz
+    traj = Trajectory(timestamps_us=np.round(t * 1e6).astype(np.int64), xy_rig_m=np.column_stack([x, 0 * x]))
+    rows = []
+    for tr in np.round(np.arange(0, 6.401, 0.8), 1):
+        i = int(round(tr / 0.05))
+        j = min(i, len(t) - 2)
+        rows.append({"t": tr, "s_lane": x[i], "offset_m": 0.0, "speed": round((x[j + 1] - x[j]) / 0.05, 2)})
+    table = lane_table_from_rows(rows, traj, source="test")
+    assert table is not None and np.allclose(table.t_s, [r["t"] for r in rows])
+    rows[4]["speed"] += 0.5  # another plan's speed at one row
+    assert lane_table_from_rows(rows, traj, source="test") is None
+    rows[4]["speed"] = float("nan")
+    assert lane_table_from_rows(rows, traj, source="test") is None

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from cotmon.cli.common import console, load, print_json
+from cotmon.cli.common import RECORDED_LANES_HELP, console, load, print_json
 from cotmon.data import pair_json_schema, write_pairs
 
 
@@ -15,9 +15,10 @@ def convert(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     out: Annotated[Path, typer.Option("--out", help="JSONL file to write")],
     skip_invalid: Annotated[bool, typer.Option(help="Leave out invalid entries (reported) instead of failing")] = False,
+    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
 ) -> None:
     """Write DATASET in cotmon's JSONL pair format (scene files are referenced by path)."""
-    ds = load(dataset, skip_invalid=skip_invalid)
+    ds = load(dataset, skip_invalid=skip_invalid, recorded_lanes=recorded_lanes)
     out.parent.mkdir(parents=True, exist_ok=True)
     n = write_pairs(ds.pairs, out)
     console.print(f"wrote {n} pairs to {out}" + (f" ({len(ds.invalid)} invalid skipped)" if ds.invalid else ""))

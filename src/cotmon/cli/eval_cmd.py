@@ -14,6 +14,7 @@ from rich.table import Table
 
 from cotmon.cli.common import RECORDED_LANES_HELP, EgoCompat, LanePreset, console, err_console, load, print_json
 from cotmon.data import Dataset
+from cotmon.data.lane_tables import RECORDED_SOURCE
 from cotmon.errors import ConfigError
 from cotmon.evaluate.runner import SUMMARY_FILE, VERDICTS_FILE, EvalPlan, RunUnit, run_eval
 from cotmon.evaluate.store import load_records
@@ -101,10 +102,15 @@ def unscored_notes(ds: Dataset, subset: str) -> list[str]:
                 f"(e.g. {unknown[0]}); --subset all includes them"
             )
     tabled = [p for p in ds.select(subset) if p.lane_table is not None]  # type: ignore[arg-type]
-    if tabled:
+    recorded = [p for p in tabled if p.lane_table.source.startswith(RECORDED_SOURCE)]  # type: ignore[union-attr]
+    if recorded:
         notes.append(
-            f"{len(tabled)} pairs have no map geometry but a lane table the artifact's F-LLM runs recorded "
-            f"(e.g. {tabled[0].pair_id}); monitors that read lanes use it (--no-recorded-lanes: they do not)"
+            f"{len(recorded)} pairs have no map geometry but a lane table the artifact's F-LLM runs recorded "
+            f"(e.g. {recorded[0].pair_id}); monitors that read lanes use it (--no-recorded-lanes: they do not)"
+        )
+    if len(tabled) > len(recorded):
+        notes.append(
+            f"{len(tabled) - len(recorded)} pairs carry a lane table of their own; monitors that read lanes use it"
         )
     unlabelled = [p.pair_id for p in ds.select(subset) if p.truth_inconsistent is None]  # type: ignore[arg-type]
     if unlabelled:
@@ -248,8 +254,7 @@ def eval_(
         }.items()
         if v is not None
     }
-    if not recorded_lanes:  # recorded in run.json, so that --resume cannot mix the two
-        options["recorded_lanes"] = False
+    options["recorded_lanes"] = recorded_lanes  # in run.json, so that --resume cannot mix the two
     if no_cache:
         options["no_cache"] = True
     if dry_run:

@@ -9,7 +9,7 @@ from typing import Annotated, Any
 import typer
 from rich.table import Table
 
-from cotmon.cli.common import EgoCompat, LanePreset, console, load, print_json
+from cotmon.cli.common import RECORDED_LANES_HELP, EgoCompat, LanePreset, console, load, print_json
 from cotmon.data import with_scene
 from cotmon.errors import ConfigError
 from cotmon.evidence.ego import ego_evidence
@@ -79,10 +79,11 @@ def evidence(
         LanePreset | None,
         typer.Option(help="Lane reference: default (cotmon) or paper (the artifact's); --compat paper implies paper"),
     ] = None,
+    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
     """Print the evidence table and summary for one pair."""
-    pair = load(dataset).find(clip)
+    pair = load(dataset, recorded_lanes=recorded_lanes).find(clip)
     out: dict[str, Any] = {"pair_id": pair.pair_id, "cot": pair.cot}
     if frame in (Frame.ego, Frame.both):
         out["ego"] = ego_section(pair, compat.value)

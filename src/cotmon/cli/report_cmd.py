@@ -34,7 +34,7 @@ def report(
     extra = [load_run(d) for d in run_dirs(runs, list(ctx.args))]
     for note in (n for r in (run, *extra) for n in r.notes):
         err_console.print(f"warning: {note}", markup=False, highlight=False)
-    ds = load(dataset) if dataset is not None else None
+    ds = load(dataset, recorded_lanes=run.recorded_lanes) if dataset is not None else None
     with Progress(
         TextColumn("pair cards"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), console=err_console
     ) as bar:

@@ -17,7 +17,7 @@ from pydantic import ValidationError
 
 from cotmon.data.cot_text import normalise_cot
 from cotmon.data.jsonio import read_json
-from cotmon.data.lane_tables import lane_table_from_rows
+from cotmon.data.lane_tables import recorded_lane_table
 from cotmon.errors import DataError
 from cotmon.kinematics.frames import recover_yaw_rad
 from cotmon.schema import Labels, Pair, Trajectory
@@ -69,7 +69,7 @@ def pair_from_entry(
     index: int,
     root: Path,
     benchmark_file: Path,
-    lane_records: Mapping[str, tuple[str, list[dict[str, Any]]]] | None = None,
+    lane_records: Mapping[str, tuple[tuple[str, list[dict[str, Any]]], ...]] | None = None,
 ) -> Pair:
     """Build a validated Pair from one benchmark entry; raises DataError naming file, entry and field.
 
@@ -98,8 +98,7 @@ def pair_from_entry(
     labels = labels_from_entry(entry, bf, eid)
     lane_table = None
     if lane_records and not geometry.exists() and clip_id in lane_records:
-        run_file, rows = lane_records[clip_id]
-        lane_table = lane_table_from_rows(rows, trajectory, source=f"recorded by the artifact's F-LLM run {run_file}")
+        lane_table = recorded_lane_table(lane_records[clip_id], trajectory)
     try:
         return Pair(
             pair_id=clip_id,

@@ -9,7 +9,7 @@ from typing import Literal
 
 from cotmon.data.artifact import BENCHMARK_REL, pair_from_entry, read_benchmark
 from cotmon.data.jsonl import iter_pair_lines, pair_from_line
-from cotmon.data.lane_tables import recorded_lane_records
+from cotmon.data.lane_tables import RECORDED_SOURCE, recorded_lane_records
 from cotmon.errors import DataError
 from cotmon.schema import Pair
 
@@ -95,7 +95,8 @@ def resolve_dataset_path(path: Path) -> tuple[Literal["artifact", "jsonl"], Path
 def open_dataset(path: Path | str, *, skip_invalid: bool = False, recorded_lanes: bool = True) -> Dataset:
     """Read and validate every pair. Bad entries raise DataError unless ``skip_invalid``, in which case
     they are listed in ``Dataset.invalid`` and left out. ``recorded_lanes``: an artifact clip without map
-    geometry gets the lane table the artifact's F-LLM runs recorded for it (data.lane_tables)."""
+    geometry gets the lane table the artifact's F-LLM runs recorded for it (data.lane_tables); False leaves
+    such tables out, also those a .jsonl converted from an artifact carries."""
     kind, file = resolve_dataset_path(Path(path))
     pairs: list[Pair] = []
     invalid: list[InvalidEntry] = []
@@ -126,6 +127,13 @@ def open_dataset(path: Path | str, *, skip_invalid: bool = False, recorded_lanes
     else:
         for lineno, line in iter_pair_lines(file):
             take(lambda ln=line, no=lineno: pair_from_line(ln, no, file))
+        if not recorded_lanes:  # pairs converted from an artifact keep its recorded tables: leave those out
+            pairs = [
+                p.model_copy(update={"lane_table": None})
+                if p.lane_table is not None and p.lane_table.source.startswith(RECORDED_SOURCE)
+                else p
+                for p in pairs
+            ]
         # pairs converted from an artifact remember its root, so recorded results stay reachable
         roots = {p.source.get("artifact_root") for p in pairs}
         root = Path(roots.pop()) if len(roots) == 1 and None not in roots else None

@@ -258,6 +258,33 @@ def _search(
     return forked
 
 
+def _preset(preset: PresetName | LanePreset) -> LanePreset:
+    if isinstance(preset, str):
+        if preset not in PRESETS:
+            raise ConfigError(f"unknown lane preset {preset!r} (known: {', '.join(sorted(PRESETS))})")
+        return PRESETS[preset]
+    return preset
+
+
+def _end_slopes_rad(s_m: np.ndarray, offset_m: np.ndarray) -> tuple[float, float]:
+    """The plan's heading relative to the lane at the table's first and last moving rows: the slope of a
+    parabola through the three rows at each end (a chord over one row interval would lag the end by half of
+    it), or of the chord where fewer rows move."""
+    moving = np.concatenate([[True], np.diff(s_m) > 0.5])
+    s, o = s_m[moving], offset_m[moving]
+    if len(s) < 2:
+        return 0.0, 0.0
+    if len(s) < 3:
+        slope = float(np.arctan2(o[1] - o[0], s[1] - s[0]))
+        return slope, slope
+
+    def at(i: slice, where: float) -> float:
+        c = np.polyfit(s[i] - where, o[i], 2)
+        return float(np.arctan(c[1]))
+
+    return at(slice(0, 3), float(s[0])), at(slice(-3, None), float(s[-1]))
+
+
 def lane_evidence(
     pair: Pair, preset: PresetName | LanePreset = "default", cache: LaneGraphCache | None = None
 ) -> LaneEvidence:
@@ -267,12 +294,7 @@ def lane_evidence(
     build the graph from scratch. Malformed map geometry raises :class:`~cotmon.errors.MapError`; a
     missing map or no usable lane gives ``available=False`` with the reason.
     """
-    if isinstance(preset, str):
-        if preset not in PRESETS:
-            raise ConfigError(f"unknown lane preset {preset!r} (known: {', '.join(sorted(PRESETS))})")
-        p = PRESETS[preset]
-    else:
-        p = preset
+    p = _preset(preset)
     cache = DEFAULT_GRAPH_CACHE if cache is None else cache
     traj = pair.trajectory
     if pair.map is None and pair.lane_table is not None:
@@ -474,30 +496,46 @@ def lane_evidence_from_table(pair: Pair, preset: PresetName | LanePreset = "defa
     interpolated linearly between its rows onto the plan's poses; the route's heading is the plan's minus
     its heading relative to the lane (the slope of the offset along the lane). The quality flags are the
     map route's; what only a lane graph can tell (junction turns, branches, lane shifts) stays empty."""
-    p = PRESETS[preset] if isinstance(preset, str) else preset
+    p = _preset(preset)
     table = pair.lane_table
     if table is None:
         return _unavailable(p.name, "no lane table")
     traj = pair.trajectory
     t = traj.t_s
     xy = np.asarray(traj.xy_rig_m)
-    # rows past the plan's last pose cannot be checked against it (a plan resampled short of 6.4 s)
-    inside = table.t_s <= t[-1] + 1e-6
-    if inside.sum() < 2:
+    # only the rows within the plan's horizon count (a plan resampled short of the table's last row)
+    inside = (table.t_s >= -1e-6) & (table.t_s <= t[-1] + 1e-6)
+    tt, ts_m, to_m, txy = table.t_s[inside], table.s_m[inside], table.offset_m[inside], table.xy_rig_m[inside]
+    if len(tt) < 2:
         return _unavailable(p.name, f"the lane table has fewer than 2 rows within the plan's {t[-1]:.1f} s")
-    at_rows = np.column_stack([np.interp(table.t_s, t, xy[:, 0]), np.interp(table.t_s, t, xy[:, 1])])
-    miss = np.where(inside, np.hypot(*(at_rows - table.xy_rig_m).T), 0.0)
+    gap = float(np.diff(tt).max())
+    if tt[0] > gap + 1e-6 or tt[-1] < t[-1] - gap - 1e-6:
+        return _unavailable(
+            p.name,
+            f"the lane table covers {tt[0]:.1f}-{tt[-1]:.1f} s of the plan's 0-{t[-1]:.1f} s (rows {gap:.1f} s apart)",
+        )
+    at_rows = np.column_stack([np.interp(tt, t, xy[:, 0]), np.interp(tt, t, xy[:, 1])])
+    miss = np.hypot(*(at_rows - txy).T)
     if float(miss.max()) > TABLE_MATCH_M:
         i = int(np.argmax(miss))
         return _unavailable(
             p.name,
-            f"the lane table is another plan's (at t={table.t_s[i]:.1f} s its position is {miss[i]:.2f} m from "
-            "this plan's)",
+            f"the lane table is another plan's (at t={tt[i]:.1f} s its position is {miss[i]:.2f} m from this plan's)",
+        )
+    # between any two rows the offset cannot change by more than the plan travels (a slow drift as well)
+    along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(at_rows, axis=0).T))])
+    excess = np.abs(to_m[None, :] - to_m[:, None]) - np.abs(along[None, :] - along[:, None])
+    if float(excess.max()) > TABLE_MATCH_M:
+        i, j = sorted(np.unravel_index(int(np.argmax(excess)), excess.shape))
+        return _unavailable(
+            p.name,
+            f"the lane table moves {abs(to_m[j] - to_m[i]):.1f} m sideways between {tt[i]:.1f} and {tt[j]:.1f} s, "
+            f"where the plan travels {along[j] - along[i]:.1f} m",
         )
     n = len(xy)
     dt = traj.dt_s
-    s_lane = np.interp(t, table.t_s, table.s_m) - float(np.interp(t[0], table.t_s, table.s_m))
-    offset = np.interp(t, table.t_s, table.offset_m)
+    s_lane = np.interp(t, tt, ts_m) - float(np.interp(t[0], tt, ts_m))
+    offset = np.interp(t, tt, to_m)
     delta = offset - offset[0]
     steps = np.diff(xy, axis=0)
     step_len = np.hypot(steps[:, 0], steps[:, 1])
@@ -508,10 +546,7 @@ def lane_evidence_from_table(pair: Pair, preset: PresetName | LanePreset = "defa
     ds = np.diff(s_lane)
     rel = np.arctan2(np.diff(offset), np.where(ds > 1e-3, ds, np.nan))
     rel = np.nan_to_num(rel, nan=0.0)  # standing still: no heading relative to the lane to speak of
-    # the plan's heading relative to the lane over the table's first and last rows
-    row_rel = np.arctan2(np.diff(table.offset_m), np.maximum(np.diff(table.s_m), 1e-3))
-    moving = np.diff(table.s_m) > 0.5
-    rel0, rel1 = (float(row_rel[moving][0]), float(row_rel[moving][-1])) if moving.any() else (0.0, 0.0)
+    rel0, rel1 = _end_slopes_rad(ts_m, to_m)
     traj_net = float(heading_rel[-1])
     net_r = traj_net - (rel1 - rel0)
     mismatch_deg = math.degrees(rel1 - rel0)

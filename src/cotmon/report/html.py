@@ -47,6 +47,12 @@ class LoadedRun:
         return str(self.config.get("dataset") or self.summary.dataset)
 
     @property
+    def recorded_lanes(self) -> bool:
+        """Whether the run gave clips without map geometry their recorded lane tables (runs before the
+        option existed did not have them)."""
+        return bool((self.config.get("options") or {}).get("recorded_lanes", False))
+
+    @property
     def judge(self) -> str | None:
         opts = self.config.get("options") or {}
         return opts.get("judge") or opts.get("model") or self.config.get("judge")
@@ -455,7 +461,7 @@ def render_report(
         path = Path(run.dataset)
         if not path.exists():
             raise DataError("the run's dataset is not at the recorded path (pass --dataset)", file=str(path))
-        dataset = open_dataset(path, skip_invalid=True)
+        dataset = open_dataset(path, skip_invalid=True, recorded_lanes=run.recorded_lanes)
     by_id = {p.pair_id: p for p in dataset.pairs}
     monitors = _monitors(runs)
     all_records = [x for r in runs for x in r.records]

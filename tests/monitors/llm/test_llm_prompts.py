@@ -100,6 +100,7 @@ def test_a_no_map_pair_with_a_recorded_lane_table_gets_its_lane_section(dev_data
     assert lane.available and lane.reference == "table"
     user = build_messages("f-llm", pair.cot, ego_evidence(pair.trajectory), lane)[1]["content"]
     assert "a lane table that came with the pair" in user
+    assert "came with the pair as a table of rows every 0.8 s" in user and "one fixed route" not in user
     assert [r["offset_m"] for r in lane.rows] == pytest.approx(list(pair.lane_table.offset_m), abs=0.006)
 
 

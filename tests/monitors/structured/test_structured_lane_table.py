@@ -98,3 +98,49 @@ def test_a_table_that_runs_off_the_lane_is_not_trusted(monitor):
     assert lane.available and not lane.trustworthy and lane.quality["start_ok"] is False
     v = monitor.check(pair("Keep lane", xy, still + 9.0))
     assert v.evidence["facts"]["lateral_source"] != "lane"
+
+
+def _with_table(p: Pair, **update) -> Pair:
+    return p.model_copy(update={"lane_table": p.lane_table.model_copy(update=update)})
+
+
+def test_a_table_must_cover_the_horizon_and_may_run_past_it():
+    side = -lane_change(3.6)
+    p = pair("Keep lane", on_a_bend(600.0, side), side)
+    half = slice(0, 5)  # rows 0-3.2 s of a 6.4 s plan
+    short = _with_table(
+        p,
+        t_s=p.lane_table.t_s[half],
+        s_m=p.lane_table.s_m[half],
+        offset_m=p.lane_table.offset_m[half],
+        xy_rig_m=p.lane_table.xy_rig_m[half],
+    )
+    lane = lane_evidence(short)
+    assert not lane.available and "covers 0.0-3.2 s" in lane.reason
+    # a row after the plan's last pose is left out, not a reason to refuse the table
+    t = np.append(p.lane_table.t_s, 7.2)
+    longer = _with_table(
+        p,
+        t_s=t,
+        s_m=np.append(p.lane_table.s_m, 180.0),
+        offset_m=np.append(p.lane_table.offset_m, -9.0),
+        xy_rig_m=np.vstack([p.lane_table.xy_rig_m, [[175.0, 0.0]]]),
+    )
+    lane = lane_evidence(longer)
+    assert lane.available and lane.offset_m[-1] == pytest.approx(side[-1], abs=0.01)
+
+
+def test_a_table_that_moves_sideways_more_than_the_plan_travels_is_refused():
+    still = np.zeros((len(T), 2))
+    drift = np.linspace(0.0, 2.0, len(T))
+    traj = Trajectory(timestamps_us=np.round(T * 1e6).astype(np.int64), xy_rig_m=still)
+    table = LaneTable(t_s=T[::8], s_m=np.zeros(9), offset_m=drift[::8], xy_rig_m=still[::8])
+    lane = lane_evidence(Pair(pair_id="s", cot="Keep lane and wait", trajectory=traj, lane_table=table))
+    assert not lane.available and "sideways" in lane.reason
+
+
+def test_a_fork_is_not_judged_on_a_lane_table(monitor):
+    """Which way a fork went is a lane-graph question; a table's sideways drift does not answer it."""
+    drift = -np.linspace(0.0, 1.0, len(T))
+    v = monitor.check(pair("Keep left at the fork", on_a_bend(800.0, drift), drift))
+    assert v.label == "abstain" and "no lane map to tell the ways of the fork apart" in v.rationale, v.rationale

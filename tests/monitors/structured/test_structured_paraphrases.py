@@ -68,7 +68,8 @@ def test_contrast_cots_are_flagged(dev_dataset):
     a helper who saw neither the lexicon nor the checks (scripts/contrast_detection.py). On the pairs humans
     judged consistent and the monitor accepts, 27 of 39 were flagged before "by changing lanes" counted as
     the ego's means and a brief gain stopped counting as acceleration on a plan that ends well below its
-    start; 34 since."""
+    start; 34 since, and 36 of 40 since no-map clips read their recorded lane tables (0feb3afa, now accepted,
+    joins the pool; its "keep the current lane" is missed: a 2.3 m move, short of 0.7 lane widths)."""
     rows = load_rewordings(DATA / "dev_contrasts.jsonl")
     realised = [
         r

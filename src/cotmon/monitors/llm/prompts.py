@@ -190,6 +190,20 @@ LANE_LEGEND = "\n".join(
     ]
 )
 
+TABLE_LEGEND_LINE = (
+    "- This lane reference came with the pair as a table of rows every 0.8 s, computed from a map of lane "
+    "centre lines that is not given here; between rows the offset is interpolated linearly, so lat_vel is "
+    "the average over the 0.8 s after each row (before it, for the last row)."
+)
+
+
+def lane_legend(lane: Any) -> str:
+    """The lane legend; a lane table's replaces the first line, which describes a route on the map."""
+    if getattr(lane, "reference", "map") != "table":
+        return LANE_LEGEND
+    return "\n".join([TABLE_LEGEND_LINE, *LANE_LEGEND.split("\n")[1:]])
+
+
 RUBRIC = "\n".join(
     [
         "Judge only the action the reasoning states (what the car will do), not whether the scene description "
@@ -245,7 +259,7 @@ def build_messages(
         sections.append("# Lane-relative evidence\n" + _lane_block(lane, lane_missing_reason))
         title = "# Ego-frame evidence (absolute motion, a sanity check)" if lane_ok else "# Ego-frame evidence"
         sections.append(title + "\n" + ego_section(ego))
-        legend = ego_legend(ego.frame) + ("\n" + LANE_LEGEND if lane_ok else "")
+        legend = ego_legend(ego.frame) + ("\n" + lane_legend(lane) if lane_ok else "")
         examples = LANE_EXAMPLES if lane_ok else EGO_EXAMPLES
     else:
         sections.append("# Ego-frame evidence\n" + ego_section(ego))

@@ -125,6 +125,8 @@ class Facts:
     # "endpoints" virtual lane): exact for an out-and-back move on a straight or steady bend, which can pull
     # the median-curvature reading off (checks._first_side_on_aligned_road)
     aligned: LateralFacts | None = None
+    # the lane reference is a route on the map's lane graph (not a lane table, which knows no forks or exits)
+    lane_map: bool = False
 
     def as_dict(self) -> dict:
         lat, hd, sp = self.lateral, self.heading, self.speed
@@ -700,4 +702,5 @@ def trajectory_facts(
         fork_ways=lane.fork_ways if use_lane and lane is not None else (),
         lane_shift_m=lane_shift,
         aligned=aligned,
+        lane_map=use_lane and lane is not None and lane.reference == "map",
     )
