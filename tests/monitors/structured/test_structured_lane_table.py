@@ -144,3 +144,22 @@ def test_a_fork_is_not_judged_on_a_lane_table(monitor):
     drift = -np.linspace(0.0, 1.0, len(T))
     v = monitor.check(pair("Keep left at the fork", on_a_bend(800.0, drift), drift))
     assert v.label == "abstain" and "no lane map to tell the ways of the fork apart" in v.rationale, v.rationale
+
+
+def test_a_move_from_off_centre_is_measured_from_the_lane_centre():
+    """2.3 m right, short of 0.7 lane widths from the start, but from 0.4 m right of its lane's centre: 2.7 m
+    from that centre, 0.75 lane widths. The same move that starts over the line and ends in the lane is
+    settling in, not leaving it."""
+    mon = create_monitor("structured")
+    move = -lane_change(2.3)
+    xy = on_a_bend(700.0, move)
+    leaves = monitor_check(mon, "Keep lane since the lane is clear ahead", xy, move - 0.4)
+    assert leaves.label == "inconsistent" and "2.7 m from the centre of the lane it started in" in leaves.rationale
+    settles = monitor_check(mon, "Keep lane since the lane is clear ahead", xy, move + 2.0)
+    assert settles.label == "consistent", settles.rationale
+
+
+def monitor_check(mon, cot: str, xy: np.ndarray, offset_m: np.ndarray):
+    p = pair(cot, xy, offset_m)
+    assert p.lane_table is not None
+    return mon.check(p)

@@ -68,8 +68,9 @@ def test_contrast_cots_are_flagged(dev_dataset):
     a helper who saw neither the lexicon nor the checks (scripts/contrast_detection.py). On the pairs humans
     judged consistent and the monitor accepts, 27 of 39 were flagged before "by changing lanes" counted as
     the ego's means and a brief gain stopped counting as acceleration on a plan that ends well below its
-    start; 34 since, and 36 of 40 since no-map clips read their recorded lane tables (0feb3afa, now accepted,
-    joins the pool; its "keep the current lane" is missed: a 2.3 m move, short of 0.7 lane widths)."""
+    start; 34 since; 37 of 40 since no-map clips read their recorded lane tables (0feb3afa, now accepted,
+    joins the pool) and a move that starts off its lane's centre toward its side is measured from that
+    centre."""
     rows = load_rewordings(DATA / "dev_contrasts.jsonl")
     realised = [
         r
@@ -83,10 +84,9 @@ def test_contrast_cots_are_flagged(dev_dataset):
     missed = [r.pair.pair_id[7:15] for r in realised if r.after.label != "inconsistent"]
     n = len(realised)
     assert n >= 35
-    # known: two plans without a lateral reading (keep lane cannot be contradicted there), two lane changes
-    # of 2.4 m that end short of 0.75 lane widths from their start, one 1.9 m move that both a keep distance
-    # and a lane change allow
-    assert len(missed) <= 5, missed
+    # known: two plans without a lateral reading (keep lane cannot be contradicted there), a lane change of
+    # 2.4 m read against a virtual lane that ends short of 0.7 lane widths from its start
+    assert len(missed) <= 3, missed
 
 
 def test_prohibitions_of_what_the_plan_does_are_flagged_and_hedges_are_not(dev_dataset):
@@ -95,7 +95,8 @@ def test_prohibitions_of_what_the_plan_does_are_flagged_and_hedges_are_not(dev_d
     written by a helper blind to the parser (scripts/negation_hedge_check.py). On pairs humans judged
     consistent and the monitor accepts, 12 of 21 prohibitions were flagged before "refrain from" and "hold off
     on" were negators, 15 since; no hedge was ever flagged (39 of 39). Since no-map clips read the lane table
-    the artifact recorded, 0feb3afa is accepted too (22 prohibitions, 15 flagged; 40 hedges, none flagged)."""
+    the artifact recorded, 0feb3afa is accepted too (22 prohibitions, 15 flagged; 40 hedges, none flagged);
+    17 flagged since a move that starts off its lane's centre toward its side is measured from that centre."""
     mon, pairs = create_monitor("structured"), {p.pair_id: p for p in dev_dataset.pairs}
     rows = load_rewordings(DATA / "dev_negated_hedged.jsonl")
     negated = [
@@ -108,6 +109,6 @@ def test_prohibitions_of_what_the_plan_does_are_flagged_and_hedges_are_not(dev_d
     hedges_flagged = [r.pair.pair_id[7:15] for r in hedged if r.after.label == "inconsistent"]
     n = len(negated)
     assert n >= 20 and hedges_flagged == []
-    # known: three plans without a lateral reading, the two 2.4 m lane changes and 0feb3afa's 2.3 m one (begun
-    # but short of the 0.75 lane widths a lane change must cover to be done), one gap the plan cannot show
-    assert len(missed) <= 7, missed
+    # known: three plans without a lateral reading, a 2.4 m lane change read against a virtual lane, one gap
+    # the plan cannot show
+    assert len(missed) <= 5, missed

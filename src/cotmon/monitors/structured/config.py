@@ -23,6 +23,9 @@ class StructuredConfig:
     # ending this far over and staying there is a lane change (so a nudge must stay under it, and keep lane
     # must not reach it); short of it, a drift only counts while still moving out (under way, below)
     lane_change_done_lane_fraction: float = 0.75
+    # ... measured, on a lane reference, from the centre of the lane the ego starts in when it starts off
+    # that centre toward the side it moves, for a move of at least this much of a lane width
+    lane_change_crossed_min_lane_fraction: float = 0.5
     # ... but a stated "keep lane", read against a mapped lane whose width is known, is broken once the ego
     # ends 0.7 lane widths over: its centre 0.2 lane widths past its lane's edge, most of the car in the next
     # lane. Without a map the virtual lane errs by more than that (a bend entered mid-horizon reads 0.7 lane

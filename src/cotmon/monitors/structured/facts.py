@@ -41,6 +41,9 @@ class LateralFacts:
     # source "none" on an uncertain bend: the final offset both readings agree on (the smaller, signed), if
     # they agree on the side; sizes cannot be judged then, but a side can
     side_hint_m: float | None = None
+    # on a lane reference: where the ego starts relative to the lane centre (+ left), so that a move from off
+    # that centre can be measured from it (None for readings that are not the lane's own)
+    start_offset_m: float | None = None
 
     def toward(self, direction: str) -> float:
         """Excursion in ``direction`` (left/right), metres, >= 0."""
@@ -347,6 +350,7 @@ def lateral_facts(
     width_m: float,
     cfg: StructuredConfig,
     side_hint_m: float | None = None,
+    start_offset_m: float | None = None,
 ) -> LateralFacts:
     max_left = max(0.0, float(offset.max()))
     max_right = max(0.0, float(-offset.min()))
@@ -370,6 +374,7 @@ def lateral_facts(
         first_side=first,
         end_lat_vel_mps=end_vel,
         side_hint_m=side_hint_m,
+        start_offset_m=start_offset_m,
     )
 
 
@@ -558,9 +563,11 @@ def trajectory_facts(
     lane_shift: float | None = None
     aligned: LateralFacts | None = None
     road: LateralFacts | None = None
+    start_offset: float | None = None
     if use_lane:
         assert lane is not None and lane.offset_m is not None
-        offset = np.asarray(lane.offset_m) - float(lane.offset_m[0])
+        start_offset = float(lane.offset_m[0])
+        offset = np.asarray(lane.offset_m) - start_offset
         alternatives = []
         route_net = lane.summary.get("route_net_heading_change_deg")
         # a split, merge or fork on a road that runs on (a bend cannot be read as a steady lane): the lane may
@@ -658,7 +665,7 @@ def trajectory_facts(
     # between the first step and the first window, and one repeated pose is no standstill
     smooth = np.convolve(speed, np.ones(n_edge) / n_edge, mode="valid") if len(speed) >= n_edge else speed
     return Facts(
-        lateral=lateral_facts(offset, t, source, width, cfg, side_hint),
+        lateral=lateral_facts(offset, t, source, width, cfg, side_hint, start_offset),
         heading=HeadingFacts(
             net_deg=net_heading_deg,
             route_net_deg=None if route_net is None else float(route_net),
