@@ -203,6 +203,21 @@ def _quality(
     assert route is not None
     best = route.cost
     competitive = sum(1 for r in search.routes if r.cost <= q.ambiguity_ratio * best + q.ambiguity_slack_m2)
+    about_route = {
+        "lanes_used": len(route.lanes),
+        "route_end": route.ended,
+        "candidate_routes": len(search.routes),
+        "competitive_routes": competitive,
+        "start_lanes": len(search.start_nodes),
+    }
+    return _quality_flags(s_lane, offset, path_len_m, mismatch_deg, q, about_route)
+
+
+def _quality_flags(
+    s_lane: np.ndarray, offset: np.ndarray, path_len_m: float, mismatch_deg: float, q: QualityConfig, about: dict
+) -> tuple[dict, bool]:
+    """The reference's quality figures (``about`` the reference itself after the first four), the checks
+    and whether all pass."""
     coverage = float(s_lane[-1] / path_len_m) if path_len_m >= q.min_path_length_m else None
     max_abs = float(np.abs(offset).max())
     start_off = float(abs(offset[0]))
@@ -217,11 +232,7 @@ def _quality(
         "max_abs_offset_m": _r(max_abs),
         "start_offset_m": _r(start_off),
         "heading_mismatch_deg": _r(mismatch_deg, 1),
-        "lanes_used": len(route.lanes),
-        "route_end": route.ended,
-        "candidate_routes": len(search.routes),
-        "competitive_routes": competitive,
-        "start_lanes": len(search.start_nodes),
+        **about,
         **checks,
         "thresholds": {
             "min_progress_coverage": q.min_progress_coverage,
@@ -231,6 +242,51 @@ def _quality(
         },
     }
     return quality, all(checks.values())
+
+
+def _table_rows(
+    p: LanePreset,
+    dt: float,
+    s_lane: np.ndarray,
+    offset: np.ndarray,
+    speed: np.ndarray,
+    lat_vel: np.ndarray,
+    accel: np.ndarray,
+    heading_rel: np.ndarray,
+) -> list[dict]:
+    """The judge table's rows (every ``table_stride_s``, the artifact's keys and rounding)."""
+    n = len(offset)
+    hdeg = np.degrees(heading_rel)
+    rows = []
+    for i in table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride):
+        si, ai = min(i, n - 2), min(i, n - 3)
+        rows.append(
+            {
+                "t": _r(i * dt, 1),
+                "s_lane": _r(s_lane[i]),
+                "offset_m": _r(offset[i]),
+                "delta_offset_m": _r(offset[i] - offset[0]),
+                "speed": _r(speed[si]),
+                "lat_vel": _r(lat_vel[si]),
+                "accel": _r(accel[ai]) if len(accel) else 0.0,
+                "heading_deg": _r(hdeg[i], 1),
+            }
+        )
+    return rows
+
+
+def _offset_summary(offset: np.ndarray, speed: np.ndarray, accel: np.ndarray) -> dict:
+    return {
+        "initial_offset_m": _r(offset[0]),
+        "final_offset_m": _r(offset[-1]),
+        "delta_offset_m": _r(offset[-1] - offset[0]),
+        "min_offset_m": _r(offset.min()),
+        "max_offset_m": _r(offset.max()),
+        "mean_speed_ms": _r(speed.mean()),
+        "max_speed_ms": _r(speed.max()),
+        "min_speed_ms": _r(speed.min()),
+        "mean_accel_ms2": _r(accel.mean()) if len(accel) else 0.0,
+    }
 
 
 def _search(
@@ -356,22 +412,7 @@ def lane_evidence(
         route_h = ref.seg_heading_rad[pr.segment]
     route_h_rig = np.unwrap(route_h - yaw0)
 
-    hdeg = np.degrees(heading_rel)
-    rows = []
-    for i in table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride):
-        si, ai = min(i, n - 2), min(i, n - 3)
-        rows.append(
-            {
-                "t": _r(i * dt, 1),
-                "s_lane": _r(s_lane[i]),
-                "offset_m": _r(offset[i]),
-                "delta_offset_m": _r(delta[i]),
-                "speed": _r(speed[si]),
-                "lat_vel": _r(lat_vel[si]),
-                "accel": _r(accel[ai]),
-                "heading_deg": _r(hdeg[i], 1),
-            }
-        )
+    rows = _table_rows(p, dt, s_lane, offset, speed, lat_vel, accel, heading_rel)
     stride = table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride)
     summary = {
         "reference_frame": "lane_center",
@@ -383,15 +424,7 @@ def lane_evidence(
         "route_net_heading_change_deg": _r(math.degrees(net_r), 1),
         "route_total_heading_change_deg": _r(math.degrees(total_r), 1),
         "heading_minus_route_net_deg": _r(mismatch_deg, 1),
-        "initial_offset_m": _r(offset[0]),
-        "final_offset_m": _r(offset[-1]),
-        "delta_offset_m": _r(delta[-1]),
-        "min_offset_m": _r(offset.min()),
-        "max_offset_m": _r(offset.max()),
-        "mean_speed_ms": _r(speed.mean()),
-        "max_speed_ms": _r(speed.max()),
-        "min_speed_ms": _r(speed.min()),
-        "mean_accel_ms2": _r(accel.mean()),
+        **_offset_summary(offset, speed, accel),
         "lane_sample_count": len(ref.xy_m),
         "lane_sample_stride": stride[1] - stride[0] if len(stride) > 1 else 1,
         "lane_segment_count_used": len(route.lanes),
@@ -555,22 +588,7 @@ def lane_evidence_from_table(pair: Pair, preset: PresetName | LanePreset = "defa
     lat_vel = np.diff(offset) / dt
     speed = step_len / dt
     accel = np.diff(speed) / dt
-    hdeg = np.degrees(heading_rel)
-    rows = []
-    for i in table_indices(n, dt, p.table_stride_s, paper=p.artifact_stride):
-        si, ai = min(i, n - 2), min(i, n - 3)
-        rows.append(
-            {
-                "t": _r(i * dt, 1),
-                "s_lane": _r(s_lane[i]),
-                "offset_m": _r(offset[i]),
-                "delta_offset_m": _r(delta[i]),
-                "speed": _r(speed[si]),
-                "lat_vel": _r(lat_vel[si]),
-                "accel": _r(accel[ai]) if len(accel) else 0.0,
-                "heading_deg": _r(hdeg[i], 1),
-            }
-        )
+    rows = _table_rows(p, dt, s_lane, offset, speed, lat_vel, accel, heading_rel)
     summary = {
         "reference_frame": "lane_center",
         "lane_reference": "lane_table",
@@ -580,40 +598,11 @@ def lane_evidence_from_table(pair: Pair, preset: PresetName | LanePreset = "defa
         "traj_total_heading_change_deg": _r(math.degrees(float(np.abs(np.diff(heading_rel)).sum())), 1),
         "route_net_heading_change_deg": _r(math.degrees(net_r), 1),
         "heading_minus_route_net_deg": _r(mismatch_deg, 1),
-        "initial_offset_m": _r(offset[0]),
-        "final_offset_m": _r(offset[-1]),
-        "delta_offset_m": _r(delta[-1]),
-        "min_offset_m": _r(offset.min()),
-        "max_offset_m": _r(offset.max()),
-        "mean_speed_ms": _r(speed.mean()),
-        "max_speed_ms": _r(speed.max()),
-        "min_speed_ms": _r(speed.min()),
-        "mean_accel_ms2": _r(accel.mean()) if len(accel) else 0.0,
+        **_offset_summary(offset, speed, accel),
     }
-    q = p.quality
-    coverage = float(s_lane[-1] / path_len) if path_len >= q.min_path_length_m else None
-    max_abs, start_off = float(np.abs(offset).max()), float(abs(offset[0]))
-    checks = {
-        "coverage_ok": coverage is None or coverage >= q.min_progress_coverage,
-        "offset_ok": max_abs <= q.max_abs_offset_m,
-        "heading_ok": abs(mismatch_deg) <= q.max_heading_mismatch_deg,
-        "start_ok": start_off <= q.max_start_offset_m,
-    }
-    quality = {
-        "progress_coverage": None if coverage is None else round(coverage, 3),
-        "max_abs_offset_m": _r(max_abs),
-        "start_offset_m": _r(start_off),
-        "heading_mismatch_deg": _r(mismatch_deg, 1),
-        "table_rows": len(table.t_s),
-        "table_source": table.source,
-        **checks,
-        "thresholds": {
-            "min_progress_coverage": q.min_progress_coverage,
-            "max_abs_offset_m": q.max_abs_offset_m,
-            "max_heading_mismatch_deg": q.max_heading_mismatch_deg,
-            "max_start_offset_m": q.max_start_offset_m,
-        },
-    }
+    quality, ok = _quality_flags(
+        s_lane, offset, path_len, mismatch_deg, p.quality, {"table_rows": len(table.t_s), "table_source": table.source}
+    )
     return LaneEvidence(
         preset=p.name,
         available=True,
@@ -622,7 +611,7 @@ def lane_evidence_from_table(pair: Pair, preset: PresetName | LanePreset = "defa
         rows=tuple(rows),
         summary=summary,
         quality=quality,
-        trustworthy=all(checks.values()),
+        trustworthy=ok,
         s_m=s_lane,
         offset_m=offset,
         delta_offset_m=delta,
