@@ -163,3 +163,17 @@ def monitor_check(mon, cot: str, xy: np.ndarray, offset_m: np.ndarray):
     p = pair(cot, xy, offset_m)
     assert p.lane_table is not None
     return mon.check(p)
+
+
+def test_settling_into_the_tables_lane_from_the_next_one_is_read_on_the_table(monitor):
+    """The second half of a lane change begun before t0: the table's lane is the one the plan ends in, 2.6 m
+    left of where it starts. Read on a virtual lane from its first heading (angled into the move) the side
+    would come out reversed."""
+    u = np.clip(T / 3.0, 0, 1)
+    side = 2.6 * (1 - (1 - u) ** 3)  # already moving left at t0, settled by 3 s
+    xy = on_a_bend(1e6, side)
+    table_offsets = side - 2.6  # from the centre of the lane it ends in
+    ok = monitor.check(pair("Change lanes to the left since the left lane is faster", xy, table_offsets))
+    assert ok.label == "consistent" and ok.evidence["facts"]["lateral_source"] == "lane", ok.rationale
+    wrong = monitor.check(pair("Change lanes to the right since the right lane is faster", xy, table_offsets))
+    assert wrong.label == "inconsistent", wrong.rationale

@@ -384,11 +384,14 @@ def _route_fits(lane: LaneEvidence | None, cfg: StructuredConfig, *, from_start:
     if lane is None or not lane.available or lane.offset_m is None:
         return False
     q = lane.quality
+    # a lane table names its lane: a plan that starts a lane or more from it and ends in it is settling into
+    # that lane (the second half of a lane change), not following some other road's route
+    settles = lane.reference == "table" and abs(float(lane.offset_m[-1])) <= cfg.default_lane_width_m / 2
     try:
         return (
             float(q["progress_coverage"]) >= cfg.lane_min_progress_coverage
             and abs(float(q["heading_mismatch_deg"])) <= cfg.lane_max_heading_mismatch_deg
-            and (not from_start or abs(float(q["start_offset_m"])) <= cfg.lane_max_start_offset_m)
+            and (not from_start or settles or abs(float(q["start_offset_m"])) <= cfg.lane_max_start_offset_m)
             and float(q["max_abs_offset_m"]) <= cfg.lane_max_abs_offset_m
         )
     except (KeyError, TypeError, ValueError):
