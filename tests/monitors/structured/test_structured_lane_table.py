@@ -154,7 +154,7 @@ def test_a_move_from_off_centre_is_measured_from_the_lane_centre():
     move = -lane_change(2.3)
     xy = on_a_bend(700.0, move)
     leaves = monitor_check(mon, "Keep lane since the lane is clear ahead", xy, move - 0.4)
-    assert leaves.label == "inconsistent" and "2.7 m from the centre of the lane it started in" in leaves.rationale
+    assert leaves.label == "inconsistent" and "2.7 m from its lane's centre" in leaves.rationale
     settles = monitor_check(mon, "Keep lane since the lane is clear ahead", xy, move + 2.0)
     assert settles.label == "consistent", settles.rationale
 
@@ -177,3 +177,22 @@ def test_settling_into_the_tables_lane_from_the_next_one_is_read_on_the_table(mo
     assert ok.label == "consistent" and ok.evidence["facts"]["lateral_source"] == "lane", ok.rationale
     wrong = monitor.check(pair("Change lanes to the right since the right lane is faster", xy, table_offsets))
     assert wrong.label == "inconsistent", wrong.rationale
+
+
+def test_a_lane_that_merges_onto_a_straight_plan_is_not_a_lane_change(monitor):
+    """The table's lane starts 3.6 m left and joins the plan's path by 4 s; the plan itself drives straight.
+    Nothing turned the plan back into line, so the table is no lane it settles into: it is not used."""
+    joins = 3.6 * (1 - np.clip(T / 4.0, 0, 1))
+    straight = np.column_stack([V * T, np.zeros_like(T)])
+    v = monitor.check(pair("Keep lane since the lane is clear ahead", straight, -joins))
+    assert v.label == "consistent", v.rationale
+    assert v.evidence["facts"]["lateral_source"] != "lane", v.rationale
+
+
+def test_a_drift_from_well_off_centre_is_measured_from_the_start(monitor):
+    """1.2 m off centre is a wide lane or the map's registration as often as a real position: a 1.8 m drift
+    from there is read from the start (0.5 lane widths), not from the centre (0.83)."""
+    drift = 1.2 + lane_change(1.8)
+    v = monitor.check(pair("Keep lane since the lane is clear ahead", on_a_bend(900.0, drift), drift))
+    assert v.label == "consistent" and "from its lane's centre" not in v.rationale, v.rationale
+    assert v.evidence["facts"]["lateral_start_offset_m"] == pytest.approx(1.2)

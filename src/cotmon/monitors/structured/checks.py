@@ -89,13 +89,13 @@ def lane_change_happened(f: Facts, cfg: StructuredConfig, done_fraction: float |
     fraction = cfg.lane_change_done_lane_fraction if done_fraction is None else done_fraction
     done = abs(lat.final_m) / (fraction * lat.lane_width_m)
     start = lat.start_offset_m
-    if start is not None and abs(start) <= lat.lane_width_m / 2 and start * lat.final_m > 0:
+    if start is not None and abs(start) <= lat.lane_width_m / 4 and start * lat.final_m > 0:
         # it started off its lane's centre toward the side it moves: measured from that centre, the move may
         # already have left the lane (a move of half a lane width or more, not a drift)
         end = abs(start + lat.final_m) / (fraction * lat.lane_width_m)
         if abs(lat.final_m) >= cfg.lane_change_crossed_min_lane_fraction * lat.lane_width_m and end > done:
-            if done < 1.0 <= end:  # what decides it: say so
-                text += f", {abs(start + lat.final_m):.1f} m from the centre of the lane it started in"
+            if end >= cfg.threshold:  # what decides it: say so
+                text += f", {abs(start + lat.final_m):.1f} m from its lane's centre"
             done = end
     outward = lat.end_lat_vel_mps * (1 if lat.final_m >= 0 else -1)
     under_way = abs(lat.final_m) >= cfg.lane_change_under_way_lane_fraction * lat.lane_width_m

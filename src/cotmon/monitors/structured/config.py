@@ -24,7 +24,8 @@ class StructuredConfig:
     # must not reach it); short of it, a drift only counts while still moving out (under way, below)
     lane_change_done_lane_fraction: float = 0.75
     # ... measured, on a lane reference, from the centre of the lane the ego starts in when it starts off
-    # that centre toward the side it moves, for a move of at least this much of a lane width
+    # that centre (by at most a quarter of a lane: more is a wide lane or the map's registration) toward the
+    # side it moves, for a move of at least this much of a lane width
     lane_change_crossed_min_lane_fraction: float = 0.5
     # ... but a stated "keep lane", read against a mapped lane whose width is known, is broken once the ego
     # ends 0.7 lane widths over: its centre 0.2 lane widths past its lane's edge, most of the car in the next
@@ -44,6 +45,8 @@ class StructuredConfig:
     lane_min_progress_coverage: float = 0.8
     lane_max_heading_mismatch_deg: float = 20.0
     lane_max_start_offset_m: float = 2.5  # the ego must start in (or next to) the route's lane
+    # ... unless a lane table's lane is the one it settles into, turning back into line with it by this much
+    settle_min_turn_deg: float = 2.0
     lane_max_abs_offset_m: float = 8.0  # beyond two lanes away the route is not this road
     # heading
     turn_min_deg: float = 20.0  # a stated turn must rotate the ego at least this much within the horizon

@@ -142,6 +142,7 @@ class Facts:
             "lateral_max_right_m": round(lat.max_right_m, 2),
             "lateral_onset_s": None if lat.onset_s is None else round(lat.onset_s, 1),
             "returned_to_lane": lat.returned,
+            "lateral_start_offset_m": None if lat.start_offset_m is None else round(lat.start_offset_m, 2),
             "lane_shift_m": None if self.lane_shift_m is None else round(self.lane_shift_m, 2),
             "heading_net_deg": round(hd.net_deg, 1),
             "route_heading_net_deg": None if hd.route_net_deg is None else round(hd.route_net_deg, 1),
@@ -384,18 +385,39 @@ def _route_fits(lane: LaneEvidence | None, cfg: StructuredConfig, *, from_start:
     if lane is None or not lane.available or lane.offset_m is None:
         return False
     q = lane.quality
-    # a lane table names its lane: a plan that starts a lane or more from it and ends in it is settling into
-    # that lane (the second half of a lane change), not following some other road's route
-    settles = lane.reference == "table" and abs(float(lane.offset_m[-1])) <= cfg.default_lane_width_m / 2
     try:
         return (
             float(q["progress_coverage"]) >= cfg.lane_min_progress_coverage
             and abs(float(q["heading_mismatch_deg"])) <= cfg.lane_max_heading_mismatch_deg
-            and (not from_start or settles or abs(float(q["start_offset_m"])) <= cfg.lane_max_start_offset_m)
+            and (
+                not from_start or _settles(lane, cfg) or abs(float(q["start_offset_m"])) <= cfg.lane_max_start_offset_m
+            )
             and float(q["max_abs_offset_m"]) <= cfg.lane_max_abs_offset_m
         )
     except (KeyError, TypeError, ValueError):
         return None
+
+
+def _settles(lane: LaneEvidence, cfg: StructuredConfig) -> bool:
+    """A lane table names its lane: a plan that starts a lane or so from it, ends in it and turns back into
+    line with it on the way is settling into that lane (the second half of a lane change), not following
+    some other road's route. A lane that comes to the plan (a merge) turns the plan by nothing."""
+    if lane.reference != "table" or lane.offset_m is None:
+        return False
+    width = cfg.default_lane_width_m
+    start, end = float(lane.offset_m[0]), float(lane.offset_m[-1])
+    try:
+        turn_to_lane = float(lane.quality["heading_mismatch_deg"])  # the change of heading relative to the lane
+        own = float(lane.summary["traj_net_heading_change_deg"])
+    except (KeyError, TypeError, ValueError):
+        return False
+    return (
+        abs(end) <= width / 2
+        and abs(start) <= width + cfg.lane_max_start_offset_m
+        and abs(turn_to_lane) >= cfg.settle_min_turn_deg
+        and own * turn_to_lane > 0
+        and abs(own) >= 0.5 * abs(turn_to_lane)
+    )
 
 
 def _map_lane_width_m(pair: Pair, lane: LaneEvidence | None, cfg: StructuredConfig) -> float:
