@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from cotmon.cli.common import RECORDED_LANES_HELP, console, load, print_json
+from cotmon.cli.common import RecordedLanes, console, load, print_json
 from cotmon.evaluate.bench import run_bench
 from cotmon.monitors.base import MonitorContext, create_monitor
 
@@ -17,7 +17,7 @@ def bench(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     monitor: Annotated[str | None, typer.Option(help="Also time this monitor's whole check")] = None,
     reps: Annotated[int, typer.Option(min=1, help="Calls per pair per stage (the median is kept)")] = 5,
-    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
+    recorded_lanes: RecordedLanes = True,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
     """Time the load, evidence and check stages per pair and print percentiles."""

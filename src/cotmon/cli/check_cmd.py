@@ -13,7 +13,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from cotmon.cli.common import RECORDED_LANES_HELP, console, err_console, load, output_file, print_json
+from cotmon.cli.common import RecordedLanes, console, err_console, load, output_file, print_json
 from cotmon.data import with_scene
 from cotmon.errors import ConfigError
 from cotmon.evaluate.validity import mirror_cot
@@ -94,7 +94,7 @@ def check(
             "tolerances and findings, to this PNG",
         ),
     ] = None,
-    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
+    recorded_lanes: RecordedLanes = True,
     as_json: Annotated[bool, typer.Option("--json", help="Print the verdict as JSON")] = False,
 ) -> None:
     """One monitor's verdict on one pair: claims, each finding, the rationale (and a figure with --plot)."""

@@ -6,8 +6,9 @@ import json
 import sys
 from enum import Enum
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
+import typer
 from rich.console import Console
 
 from cotmon.data import Dataset, open_dataset
@@ -34,10 +35,13 @@ console = Console(stderr=False, highlight=False, width=_WIDTH)
 err_console = Console(stderr=True, highlight=False, width=None if sys.stderr.isatty() else 160)
 
 
-RECORDED_LANES_HELP = (
-    "Give artifact clips without map geometry the lane table the artifact's F-LLM runs recorded for them "
-    "(--no-recorded-lanes: judge them without a lane reference)"
-)
+RecordedLanes = Annotated[
+    bool,
+    typer.Option(
+        help="Give artifact clips without map geometry the lane table the artifact's F-LLM runs recorded for "
+        "them (--no-recorded-lanes: judge them without a lane reference)"
+    ),
+]
 
 
 def load(dataset: Path, *, skip_invalid: bool = False, recorded_lanes: bool = True) -> Dataset:

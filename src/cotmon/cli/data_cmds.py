@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from cotmon.cli.common import RECORDED_LANES_HELP, console, load, print_json
+from cotmon.cli.common import RecordedLanes, console, load, print_json
 from cotmon.data import pair_json_schema, write_pairs
 
 
@@ -15,7 +15,7 @@ def convert(
     dataset: Annotated[Path, typer.Argument(help="Artifact root, benchmark.json or cotmon .jsonl")],
     out: Annotated[Path, typer.Option("--out", help="JSONL file to write")],
     skip_invalid: Annotated[bool, typer.Option(help="Leave out invalid entries (reported) instead of failing")] = False,
-    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
+    recorded_lanes: RecordedLanes = True,
 ) -> None:
     """Write DATASET in cotmon's JSONL pair format (scene files are referenced by path)."""
     ds = load(dataset, skip_invalid=skip_invalid, recorded_lanes=recorded_lanes)

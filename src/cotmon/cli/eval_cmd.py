@@ -12,7 +12,7 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from cotmon.cli.common import RECORDED_LANES_HELP, EgoCompat, LanePreset, console, err_console, load, print_json
+from cotmon.cli.common import EgoCompat, LanePreset, RecordedLanes, console, err_console, load, print_json
 from cotmon.data import Dataset
 from cotmon.data.lane_tables import RECORDED_SOURCE
 from cotmon.errors import ConfigError
@@ -224,7 +224,7 @@ def eval_(
     resume: Annotated[bool, typer.Option(help="Continue a run in --out, skipping verdicts already written")] = False,
     overwrite: Annotated[bool, typer.Option(help="Discard verdicts already in --out")] = False,
     skip_invalid: Annotated[bool, typer.Option(help="Skip invalid entries (reported) instead of failing")] = False,
-    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
+    recorded_lanes: RecordedLanes = True,
     validity: Annotated[
         bool, typer.Option(help="Also run the validity suite (mirrored CoTs, vacuity) per offline monitor")
     ] = False,

@@ -9,7 +9,7 @@ from typing import Annotated, Any
 import typer
 from rich.table import Table
 
-from cotmon.cli.common import RECORDED_LANES_HELP, EgoCompat, LanePreset, console, load, print_json
+from cotmon.cli.common import EgoCompat, LanePreset, RecordedLanes, console, load, print_json
 from cotmon.data import with_scene
 from cotmon.errors import ConfigError
 from cotmon.evidence.ego import ego_evidence
@@ -79,7 +79,7 @@ def evidence(
         LanePreset | None,
         typer.Option(help="Lane reference: default (cotmon) or paper (the artifact's); --compat paper implies paper"),
     ] = None,
-    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
+    recorded_lanes: RecordedLanes = True,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object")] = False,
 ) -> None:
     """Print the evidence table and summary for one pair."""

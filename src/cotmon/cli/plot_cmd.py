@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from cotmon.cli.common import RECORDED_LANES_HELP, console, load, output_file
+from cotmon.cli.common import RecordedLanes, console, load, output_file
 from cotmon.data import with_scene
 from cotmon.evidence.ego import ego_evidence
 from cotmon.evidence.lane import lane_evidence
@@ -29,7 +29,7 @@ def plot(
         typer.Option("--frames", help="Also write the ego-frame vs lane-relative panels (paper Fig. 5) to this PNG"),
     ] = None,
     margin: Annotated[float, typer.Option(min=1.0, max=1000.0, help="View margin around the plan, metres")] = 20.0,
-    recorded_lanes: Annotated[bool, typer.Option(help=RECORDED_LANES_HELP)] = True,
+    recorded_lanes: RecordedLanes = True,
 ) -> None:
     """Bird's-eye view (rig frame) of the plan over the lanes, with the chosen route and t0 actors."""
     from cotmon.report.plots import bev_figure, frames_figure, save_figure  # matplotlib only when plotting

@@ -46,7 +46,8 @@ def recorded_lane_records(root: Path) -> Records:
     files = sorted(
         f for f in folder.iterdir() if (m := RUN_FILE_NAME.match(f.name)) and "f_llm" in m.group("stem") and f.is_file()
     )
-    stamps = tuple((str(f), f.stat().st_mtime_ns, f.stat().st_size) for f in files)
+    stats = [(f, f.stat()) for f in files]
+    stamps = tuple((str(f), st.st_mtime_ns, st.st_size) for f, st in stats)
     return dict(_records(stamps))
 
 

@@ -314,6 +314,31 @@ def _search(
     return forked
 
 
+@dataclass(frozen=True)
+class _PlanMotion:
+    path_len: float
+    heading_rel: np.ndarray  # (T,) relative to the first heading
+    h0: float  # the first heading, in the frame of ``xy`` (``yaw0`` for a plan that never moves)
+    speed: np.ndarray  # (T-1,)
+    accel: np.ndarray  # (T-2,)
+
+
+def _plan_motion(xy: np.ndarray, dt: float, p: LanePreset, yaw0: float) -> _PlanMotion:
+    """The plan's own steps, headings and speeds, which every lane reference is read beside."""
+    steps = np.diff(xy, axis=0)
+    step_len = np.hypot(steps[:, 0], steps[:, 1])
+    valid = np.flatnonzero(step_len >= p.heading.min_step_m)
+    h0 = float(math.atan2(steps[valid[0], 1], steps[valid[0], 0])) if len(valid) else yaw0
+    speed = step_len / dt
+    return _PlanMotion(
+        path_len=float(step_len.sum()),
+        heading_rel=step_headings_rad(xy, p.heading),
+        h0=h0,
+        speed=speed,
+        accel=np.diff(speed) / dt,
+    )
+
+
 def _preset(preset: PresetName | LanePreset) -> LanePreset:
     if isinstance(preset, str):
         if preset not in PRESETS:
@@ -379,13 +404,9 @@ def lane_evidence(
 
     dt = traj.dt_s
     n = len(xy)
-    steps = np.diff(xy, axis=0)
-    step_len = np.hypot(steps[:, 0], steps[:, 1])
-    path_len = float(step_len.sum())
-    heading_rel = step_headings_rad(xy, p.heading)
-    valid = np.flatnonzero(step_len >= p.heading.min_step_m)
-    h0 = float(math.atan2(steps[valid[0], 1], steps[valid[0], 0])) if len(valid) else yaw0
-    heading_abs = heading_rel + h0  # map frame
+    m = _plan_motion(xy, dt, p, yaw0)
+    path_len, heading_rel, speed, accel = m.path_len, m.heading_rel, m.speed, m.accel
+    heading_abs = heading_rel + m.h0  # map frame
 
     search = _search(graph, xy, yaw0, heading_abs, heading_rel, p)
     route = search.route
@@ -400,8 +421,6 @@ def lane_evidence(
     offset = pr.offset_m
     delta = offset - offset[0]
     lat_vel = np.diff(offset) / dt
-    speed = step_len / dt
-    accel = np.diff(speed) / dt
     net_r, total_r = _route_heading_change(ref, float(pr.s_m[0]), float(pr.s_m[-1]), p)
     traj_net = float(heading_rel[-1])
     traj_total = float(np.abs(np.diff(heading_rel)).sum())
@@ -570,12 +589,8 @@ def lane_evidence_from_table(pair: Pair, preset: PresetName | LanePreset = "defa
     s_lane = np.interp(t, tt, ts_m) - float(np.interp(t[0], tt, ts_m))
     offset = np.interp(t, tt, to_m)
     delta = offset - offset[0]
-    steps = np.diff(xy, axis=0)
-    step_len = np.hypot(steps[:, 0], steps[:, 1])
-    path_len = float(step_len.sum())
-    heading_rel = step_headings_rad(xy, p.heading)
-    valid = np.flatnonzero(step_len >= p.heading.min_step_m)
-    h0 = float(math.atan2(steps[valid[0], 1], steps[valid[0], 0])) if len(valid) else 0.0
+    m = _plan_motion(xy, dt, p, 0.0)
+    path_len, heading_rel, speed, accel = m.path_len, m.heading_rel, m.speed, m.accel
     ds = np.diff(s_lane)
     rel = np.arctan2(np.diff(offset), np.where(ds > 1e-3, ds, np.nan))
     rel = np.nan_to_num(rel, nan=0.0)  # standing still: no heading relative to the lane to speak of
@@ -583,11 +598,9 @@ def lane_evidence_from_table(pair: Pair, preset: PresetName | LanePreset = "defa
     traj_net = float(heading_rel[-1])
     net_r = traj_net - (rel1 - rel0)
     mismatch_deg = math.degrees(rel1 - rel0)
-    heading_rig = heading_rel + h0
+    heading_rig = heading_rel + m.h0
     route_h = heading_rig - np.concatenate([rel, rel[-1:]])
     lat_vel = np.diff(offset) / dt
-    speed = step_len / dt
-    accel = np.diff(speed) / dt
     rows = _table_rows(p, dt, s_lane, offset, speed, lat_vel, accel, heading_rel)
     summary = {
         "reference_frame": "lane_center",

@@ -1605,7 +1605,7 @@ def _kept_to_side_of_branch(c: Claim, f: Facts, cfg: StructuredConfig) -> Check 
         return None
     other = "right" if c.direction == "left" else "left"
     expected = f"takes the {c.direction}-hand way at the fork"
-    if f.lateral.source != "lane" or not f.lane_map:
+    if not f.lane_map:  # no map route: no virtual lane or lane table tells a fork's ways apart
         return Check(
             c.describe(), expected, "no lane map to tell the ways of the fork apart", 0.0, occurs=True, judged=False
         )
